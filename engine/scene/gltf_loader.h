@@ -1,0 +1,30 @@
+// glTF 2.0 (.gltf, .glb) import through tinygltf (SPEC 3).
+#pragma once
+
+#include "scene/scene.h"
+#include "util/error.h"
+
+#include <filesystem>
+
+namespace gbr {
+
+struct GltfImportOptions {
+    // Placement of the glTF's default scene inside the gbr scene.
+    glm::dmat4 parent_transform{1.0};
+    // Value written to Instance::object for everything imported; -1 = one object per glTF node
+    // (numbered after the instances already in the scene).
+    int object = -1;
+    // A scene-file `material` replacing the file's own materials; -1 = keep them.
+    int material_override = -1;
+    // True when the glTF is the whole scene (`gbr render model.glb`): also import the first
+    // camera, KHR_lights_punctual lights, and the default light + ambient if it has none,
+    // and frame the bounds when it has no camera.
+    bool as_scene = false;
+};
+
+// Appends the file's meshes, materials, textures and instances to `scene` (and, with
+// `as_scene`, its camera and lights). Errors name the file and the glTF element, exit 2.
+Result<void> appendGltf(Scene& scene, const std::filesystem::path& file,
+                        const GltfImportOptions& options);
+
+}  // namespace gbr

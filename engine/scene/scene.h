@@ -1,0 +1,166 @@
+// The in-memory scene: what every loader produces and every renderer consumes.
+//
+// Plain data, no GL. Units: metres, linear RGB, right-handed, y up (SPEC section 2).
+// World-space quantities are double so that scenes far from the origin keep their precision
+// until the renderer makes them camera-relative; mesh-local vertex data is float.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gbr {
+
+enum class Tonemap { Clamp, Reinhard, Aces };
+
+struct Outline {
+    double width_px = 1.0;
+    glm::dvec3 color{0.0};
+};
+
+struct ImageSettings {
+    int width = 960;
+    int height = 540;
+    glm::dvec3 background{0.0};
+    Tonemap tonemap = Tonemap::Clamp;
+    double exposure = 1.0;
+    std::optional<Outline> outline;  // toon outline (SPEC 4.2), absent = no outline pass
+};
+
+enum class Projection { Perspective, Orthographic };
+
+// The camera is stored as an eye position plus a unit forward vector; `target` and
+// `direction` of the scene file both reduce to this.
+struct Camera {
+    glm::dvec3 position{0.0, 2.0, 6.0};
+    glm::dvec3 forward{0.0, -2.0 / std::sqrt(40.0), -6.0 / std::sqrt(40.0)};  // towards (0,0,0)
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    Projection projection = Projection::Perspective;
+    double fov_y_deg = 60.0;        // perspective
+    double ortho_half_height = 1.0; // orthographic: half the view height in metres (glTF ymag)
+    double near = 0.1;
+    double far = 1000.0;            // may be +infinity
+};
+
+enum class ShadingModel { Phong, Toon };
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// glTF sampler state, kept as GL enum values so a texture's sampler maps 1:1.
+struct Sampler {
+    int mag_filter = 0x2601;  // GL_LINEAR
+    int min_filter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
+    int wrap_s = 0x2901;      // GL_REPEAT
+    int wrap_t = 0x2901;
+};
+
+// A decoded image: 8-bit RGBA, rows top to bottom as stored in the file.
+struct Texture {
+    std::string name;     // file name or glTF element, for messages and GL labels
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba8;  // width * height * 4
+    bool srgb = true;     // colour data (decoded to linear when sampled); false for data maps
+    Sampler sampler;
+};
+
+// A reference to a texture from a material; index into Scene::textures, -1 = none.
+struct TextureRef {
+    int texture = -1;
+    int texcoord = 0;  // which UV set (TEXCOORD_0 or _1)
+    bool valid() const { return texture >= 0; }
+};
+
+struct Material {
+    std::string name;
+    glm::dvec3 color{0.8};
+    glm::dvec3 specular_color{1.0};
+    double k_ambient = 0.1;
+    double k_diffuse = 0.6;
+    double k_specular = 0.3;
+    double shininess = 12.0;
+    glm::dvec3 emission{0.0};
+    double opacity = 1.0;
+    bool double_sided = false;
+    ShadingModel model = ShadingModel::Phong;
+    int toon_bands = 4;
+    TextureRef base_texture;       // multiplies `color` (sRGB)
+    // glTF extras
+    TextureRef normal_texture;     // tangent-space normal map (linear)
+    double normal_scale = 1.0;
+    TextureRef emissive_texture;   // multiplies `emission` (sRGB)
+    AlphaMode alpha_mode = AlphaMode::Opaque;  // opacity < 1 in a scene file means Blend
+    double alpha_cutoff = 0.5;
+
+    bool transparent() const { return alpha_mode == AlphaMode::Blend || opacity < 1.0; }
+};
+
+enum class LightType { Directional, Point, Spot };
+
+struct Light {
+    LightType type = LightType::Point;
+    glm::dvec3 position{0.0};     // point, spot
+    glm::dvec3 direction{0.0, -1.0, 0.0};  // directional, spot: direction of travel (normalised)
+    glm::dvec3 intensity{1.0};
+    glm::dvec3 attenuation{1.0, 0.0, 1.0};  // (a, b, c); spot default is (1, 0, 0)
+    std::optional<double> range;  // SPEC 4.1 window; absent = none
+    double cutoff_deg = 30.0;     // spot
+    double exponent = 1.0;        // spot, used when inner_deg is absent
+    std::optional<double> inner_deg;  // spot: glTF smooth cone
+};
+
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f};
+    glm::vec4 tangent{0.0f};  // xyz tangent, w handedness; all zero = none
+    glm::vec2 uv0{0.0f};
+    glm::vec2 uv1{0.0f};
+    glm::vec4 color{1.0f};    // COLOR_0, linear
+};
+
+// One triangle list with one material. Indices are validated: every index < vertices.size().
+struct Mesh {
+    std::string name;  // "sphere", or "model.glb: meshes[2].primitives[0]"
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;  // 3 per triangle
+    int material = -1;                  // index into Scene::materials; -1 = default material
+    bool has_tangents = false;
+    bool has_vertex_colors = false;
+    std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// A placed mesh. `object` is the index of the scene-file object (or glTF node) it came from,
+// reported in the `object` channel of dumps; several instances may share one object.
+struct Instance {
+    int mesh = 0;
+    glm::dmat4 transform{1.0};
+    int material_override = -1;  // scene-file `material` on a glTF mesh; -1 = keep mesh's own
+    int object = 0;
+
+    int material(const std::vector<Mesh>& meshes) const {
+        return material_override >= 0 ? material_override : meshes[mesh].material;
+    }
+};
+
+struct Scene {
+    std::string source;  // the file it came from, "" for built-in scenes
+    ImageSettings image;
+    Camera camera;
+    glm::dvec3 ambient{0.0};
+    std::vector<Material> materials;  // materials[0] is always the default material
+    std::vector<Light> lights;        // generators already expanded
+    std::vector<Mesh> meshes;
+    std::vector<Instance> instances;
+    std::vector<Texture> textures;
+    std::vector<std::string> warnings;  // non-fatal problems found while loading, shown once each
+};
+
+// Limits of SPEC section 11.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::size_t kMaxLights = 1u << 20;
+
+}  // namespace gbr

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package gbr needs to build, test and run headless.
+# Idempotent: a machine that already has them only pays for one dpkg query.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  # GL: headers, EGL (glvnd), OSMesa, Mesa's llvmpipe driver, the glad 2 loader generator
+  libgl-dev libegl-dev libegl1-mesa-dev libosmesa6-dev libgl1-mesa-dri python3-glad
+  # libraries
+  libglfw3-dev libglm-dev libtinygltf-dev libopenexr-dev python3-imath
+  nlohmann-json3-dev libstb-dev libcli11-dev
+  # tests: GoogleTest, offline GLSL validation, third-party EXR readers, a display for the viewer
+  libgtest-dev glslang-tools openexr openimageio-tools xvfb xauth
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

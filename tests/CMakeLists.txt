@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the Khronos glTF samples live (beside the checkout); tests skip when absent.
+set(GBR_GLTF_SAMPLES "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
+find_program(GLSLANG_VALIDATOR glslangValidator)
+
+# Tier 1: plain-data tests (scene, image, metrics, reference), no GL context needed.
+file(GLOB GBR_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(gbr_unit_tests ${GBR_UNIT_TESTS})
+target_link_libraries(gbr_unit_tests PRIVATE gbr_reference gbr_scene gbr_image GTest::gtest_main)
+target_compile_definitions(gbr_unit_tests PRIVATE
+  GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
+  GBR_BINARY="$<TARGET_FILE:gbr>")
+gtest_discover_tests(gbr_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+
+# Tier 2: GL tests, run once per headless backend (GBR_TEST_BACKEND selects it).
+file(GLOB GBR_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+add_executable(gbr_gl_tests ${GBR_GL_TESTS})
+target_link_libraries(gbr_gl_tests PRIVATE gbr_cli GTest::gtest_main)
+target_compile_definitions(gbr_gl_tests PRIVATE
+  GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
+  GBR_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}" GBR_BINARY="$<TARGET_FILE:gbr>")
+foreach(backend egl osmesa)
+  gtest_discover_tests(gbr_gl_tests TEST_PREFIX "${backend}." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=${backend};LP_NUM_THREADS=2")
+endforeach()
+
+# Tier 3: the command line, driven as a user would (exit codes, atomic writes, outputs).
+file(GLOB GBR_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${GBR_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+    COMMAND bash ${script} $<TARGET_FILE:gbr> ${CMAKE_SOURCE_DIR} ${GBR_GLTF_SAMPLES})
+  set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2")
+endforeach()
