@@ -90,6 +90,11 @@ add_custom_command(
 function(gbr_module name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
+  if(NOT srcs AND NOT ARGN)
+    # A module still without sources (early in development) builds as an empty library.
+    set(srcs ${CMAKE_BINARY_DIR}/generated/empty.cpp)
+    file(WRITE ${srcs} "")
+  endif()
   add_library(${name} STATIC ${srcs} ${ARGN})
   target_link_libraries(${name} PUBLIC gbr_compile_flags)
 endfunction()

@@ -5,25 +5,33 @@ include(GoogleTest)
 set(GBR_GLTF_SAMPLES "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
 find_program(GLSLANG_VALIDATOR glslangValidator)
 
+# One executable per test file, so a file's tests build and fail on their own.
+function(gbr_test_executable file libs)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
+    GBR_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}" GBR_BINARY="$<TARGET_FILE:gbr>")
+  set(GBR_LAST_TEST ${name} PARENT_SCOPE)
+endfunction()
+
 # Tier 1: plain-data tests (scene, image, metrics, reference), no GL context needed.
 file(GLOB GBR_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(gbr_unit_tests ${GBR_UNIT_TESTS})
-target_link_libraries(gbr_unit_tests PRIVATE gbr_reference gbr_scene gbr_image GTest::gtest_main)
-target_compile_definitions(gbr_unit_tests PRIVATE
-  GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
-  GBR_BINARY="$<TARGET_FILE:gbr>")
-gtest_discover_tests(gbr_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+foreach(file ${GBR_UNIT_TESTS})
+  gbr_test_executable(${file} "gbr_reference;gbr_scene;gbr_image")
+  gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+endforeach()
 
 # Tier 2: GL tests, run once per headless backend (GBR_TEST_BACKEND selects it).
 file(GLOB GBR_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
-add_executable(gbr_gl_tests ${GBR_GL_TESTS})
-target_link_libraries(gbr_gl_tests PRIVATE gbr_cli GTest::gtest_main)
-target_compile_definitions(gbr_gl_tests PRIVATE
-  GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
-  GBR_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}" GBR_BINARY="$<TARGET_FILE:gbr>")
-foreach(backend egl osmesa)
-  gtest_discover_tests(gbr_gl_tests TEST_PREFIX "${backend}." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=${backend};LP_NUM_THREADS=2")
+foreach(file ${GBR_GL_TESTS})
+  gbr_test_executable(${file} "gbr_cli")
+  add_dependencies(${GBR_LAST_TEST} gbr)
+  foreach(backend egl osmesa)
+    gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "${backend}." DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=${backend};LP_NUM_THREADS=2")
+  endforeach()
 endforeach()
 
 # Tier 3: the command line, driven as a user would (exit codes, atomic writes, outputs).

@@ -1,0 +1,4 @@
+#include "cli/commands.h"
+namespace gbr {
+int runCli(int, char**) { return 0; }
+}
