@@ -157,6 +157,7 @@ struct Scene {
     std::vector<Instance> instances;
     std::vector<Texture> textures;
     std::vector<std::string> warnings;  // non-fatal problems found while loading, shown once each
+    std::vector<std::string> notes;     // decisions taken for the user, shown with --verbose
 };
 
 // Limits of SPEC section 11.
