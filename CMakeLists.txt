@@ -38,7 +38,9 @@ find_program(GLAD_EXECUTABLE glad REQUIRED)
 # Warnings and sanitizers, applied to our own targets through this interface library.
 add_library(gbr_compile_flags INTERFACE)
 target_compile_options(gbr_compile_flags INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-missing-field-initializers>)
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-missing-field-initializers
+    # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>>)
 if(GBR_WERROR)
   target_compile_options(gbr_compile_flags INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
@@ -129,7 +131,7 @@ gbr_module(gbr_render engine/render)
 target_link_libraries(gbr_render PUBLIC gbr_passes gbr_platform gbr_image)
 
 gbr_module(gbr_cli engine/cli)
-target_link_libraries(gbr_cli PUBLIC gbr_render gbr_reference CLI11::CLI11)
+target_link_libraries(gbr_cli PUBLIC gbr_render gbr_reference CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(gbr engine/cli/main.cpp)
 target_link_libraries(gbr PRIVATE gbr_cli)

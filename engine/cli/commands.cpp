@@ -1,4 +1,44 @@
 #include "cli/commands.h"
+
+#include "cli/cli_common.h"
+#include "cli/subcommands.h"
+#include "platform/gl_context.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
 namespace gbr {
-int runCli(int, char**) { return 0; }
+
+static std::string versionText() {
+    std::string backends;
+    for (const std::string& b : builtBackends()) backends += (backends.empty() ? "" : ", ") + b;
+    return std::string("gbr ") + GBR_VERSION + " (" + GBR_BUILD_TYPE + " build; GL backends: " +
+           backends + ")";
 }
+
+int runCli(int argc, char** argv) {
+    CLI::App app{"gbr: a deferred-shading G-buffer renderer on OpenGL 4.5 core.", "gbr"};
+    app.set_version_flag("--version", versionText(), "print the version, build type and GL backends, then exit");
+    app.require_subcommand(1);
+    app.fallthrough(false);
+    std::vector<std::unique_ptr<cli::Subcommand>> commands = cli::makeSubcommands();
+    for (auto& c : commands) c->attach(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return int(ExitCode::BadInput);  // SPEC 1: bad usage exits 2
+    }
+    for (auto& c : commands)
+        if (c->parsed()) return c->run();
+    return int(ExitCode::BadInput);
+}
+
+}  // namespace gbr

@@ -1,0 +1,100 @@
+#include "cli/cli_common.h"
+
+#include "gl/debug_output.h"
+#include "scene/scene_loader.h"
+
+#include <cstdio>
+#include <regex>
+
+namespace gbr::cli {
+
+void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering) {
+    command.add_option("--size", o.size, "image size WxH, overriding the scene's (1..16384 each)");
+    command.add_option("--cutoff", o.cutoff,
+                       "light cutoff EPS (SPEC 4.4): a light counts as zero where max(intensity)/D(d) < EPS; 0 = exact")
+        ->capture_default_str();
+    command.add_flag("--allow-energy-gain", o.allow_energy_gain,
+                     "accept materials with k_ambient + k_diffuse + k_specular > 1");
+    command.add_flag("-q,--quiet", o.quiet, "print errors only");
+    command.add_flag("-v,--verbose", o.verbose, "print what was decided and why");
+    if (!rendering) return;
+    command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
+        ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+        ->capture_default_str();
+    command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive")
+        ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "volumes", "tiled", "clustered"}))
+        ->capture_default_str();
+    command.add_option("--gbuffer", o.gbuffer, "G-buffer layout: full")
+        ->check(CLI::IsMember({"full", "compact"}))
+        ->capture_default_str();
+    command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
+    command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
+}
+
+void printError(const Error& error) { std::fprintf(stderr, "gbr: error: %s\n", error.message.c_str()); }
+
+void printWarning(const CommonOptions& o, const std::string& message) {
+    if (!o.quiet) std::fprintf(stderr, "gbr: warning: %s\n", message.c_str());
+}
+
+void printNote(const CommonOptions& o, const std::string& message) {
+    if (o.verbose && !o.quiet) std::fprintf(stderr, "gbr: %s\n", message.c_str());
+}
+
+int exitCode(const Error& error) { return int(error.code); }
+
+Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& o) {
+    Scene scene;
+    if (path.empty()) {
+        scene = builtinShowcaseScene();
+        printNote(o, "no SCENE given: rendering the built-in showcase scene");
+    } else {
+        auto loaded = loadScene(path, LoadOptions{o.allow_energy_gain});
+        if (!loaded) return loaded;
+        scene = std::move(*loaded);
+    }
+    if (!o.size.empty()) {
+        static const std::regex kSize(R"(^([0-9]{1,6})x([0-9]{1,6})$)");
+        std::smatch m;
+        if (!std::regex_match(o.size, m, kSize))
+            return badInput("--size: expected WxH such as 320x180, got '" + o.size + "'");
+        const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+        if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+            return badInput("--size: each side must be in 1.." + std::to_string(kMaxImageSide) +
+                            ", got " + o.size);
+        scene.image.width = w;
+        scene.image.height = h;
+    }
+    for (const std::string& w : scene.warnings) printWarning(o, w);
+    for (const std::string& n : scene.notes) printNote(o, n);
+    return scene;
+}
+
+Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
+    RenderOptions r;
+    if (o.lighting == "forward") r.strategy = LightingStrategy::Forward;
+    else if (o.lighting == "deferred-naive") r.strategy = LightingStrategy::DeferredNaive;
+    else if (o.lighting != "auto")
+        return badInput("--lighting " + o.lighting + ": not implemented yet (available: auto, forward, deferred-naive)");
+    if (o.gbuffer != "full")
+        return badInput("--gbuffer " + o.gbuffer + ": not implemented yet (available: full)");
+    if (!(o.cutoff >= 0.0) || o.cutoff > 1e30)
+        return badInput("--cutoff: must be a finite number >= 0");
+    r.cutoff = o.cutoff;
+    return r;
+}
+
+Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& o) {
+    ContextOptions c;
+    c.backend = o.backend == "egl" ? Backend::Egl : o.backend == "osmesa" ? Backend::OsMesa : Backend::Auto;
+#ifdef GBR_GL_DEBUG
+    c.debug = true;
+#endif
+    std::vector<std::string> attempts;
+    auto context = createHeadlessContext(c, &attempts);
+    for (const std::string& a : attempts) printNote(o, "backend " + a);
+    if (context && c.debug) gl::enableDebugOutput();
+    return context;
+}
+
+}  // namespace gbr::cli

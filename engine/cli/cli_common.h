@@ -1,0 +1,51 @@
+// What the subcommands share: the common options of SPEC 1, messages, the GL context, the
+// scene, and the exit-code mapping of Result errors.
+#pragma once
+
+#include "platform/gl_context.h"
+#include "render/frame_plan.h"
+#include "scene/scene.h"
+#include "util/error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace gbr::cli {
+
+struct CommonOptions {
+    std::string size;  // "WxH"
+    std::string backend = "auto";
+    std::string lighting = "auto";
+    std::string gbuffer = "full";
+    double cutoff = 1e-3;
+    bool explain = false;
+    std::string stats_path;
+    bool quiet = false;
+    bool verbose = false;
+    bool allow_energy_gain = false;
+};
+
+// Adds the common options to a subcommand. `rendering` adds the ones that only matter when
+// the GL renderer runs (backend, lighting, gbuffer, explain, stats).
+void addCommonOptions(CLI::App& command, CommonOptions& options, bool rendering);
+
+// Messages: errors always, warnings unless --quiet, notes only with --verbose.
+void printError(const Error& error);
+void printWarning(const CommonOptions& options, const std::string& message);
+void printNote(const CommonOptions& options, const std::string& message);
+
+// Loads SCENE (or the built-in showcase when empty) and applies --size. Prints its warnings
+// and notes.
+Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& options);
+
+Result<RenderOptions> renderOptionsFrom(const CommonOptions& options);
+
+// A current headless context for --backend; lists every attempt with --verbose.
+Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& options);
+
+int exitCode(const Error& error);
+
+}  // namespace gbr::cli

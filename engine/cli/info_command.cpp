@@ -1,0 +1,62 @@
+// gbr info [SCENE]: the GL backend, version and renderer; with SCENE, what it contains and
+// the frame plan it needs, without rendering.
+#include "cli/cli_common.h"
+#include "cli/subcommands.h"
+#include "render/renderer.h"
+
+#include <cstdio>
+
+namespace gbr::cli {
+
+namespace {
+
+class InfoCommand final : public Subcommand {
+public:
+    void attach(CLI::App& app) override {
+        command_ = app.add_subcommand("info", "print the GL backend, version and renderer; with SCENE, its contents and frame plan");
+        command_->add_option("SCENE", scene_path_, "scene file to describe (not rendered)");
+        addCommonOptions(*command_, options_, true);
+    }
+
+    int run() override {
+        auto context = openContext(options_);
+        if (!context) {
+            printError(context.error());
+            return exitCode(context.error());
+        }
+        const GlInfo gl = queryGlInfo((*context)->backendName());
+        std::printf("backend: %s\nGL version: %s\nGL renderer: %s\nGL vendor: %s\n",
+                    gl.backend.c_str(), gl.version.c_str(), gl.renderer.c_str(), gl.vendor.c_str());
+        if (scene_path_.empty()) return 0;
+        auto scene = loadSceneForCommand(scene_path_, options_);
+        if (!scene) {
+            printError(scene.error());
+            return exitCode(scene.error());
+        }
+        auto render_options = renderOptionsFrom(options_);
+        if (!render_options) {
+            printError(render_options.error());
+            return exitCode(render_options.error());
+        }
+        std::size_t vertices = 0;
+        for (const Mesh& m : scene->meshes) vertices += m.vertices.size();
+        std::printf("scene: %s\nimage: %dx%d\nmeshes: %zu (%zu vertices)\ninstances: %zu\n"
+                    "materials: %zu\ntextures: %zu\nlights: %zu\n",
+                    scene->source.empty() ? "(built-in)" : scene->source.c_str(),
+                    scene->image.width, scene->image.height, scene->meshes.size(), vertices,
+                    scene->instances.size(), scene->materials.size(), scene->textures.size(),
+                    scene->lights.size());
+        std::fputs(Renderer::plan(*scene, *render_options).explain().c_str(), stdout);
+        return 0;
+    }
+
+private:
+    std::string scene_path_;
+    CommonOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Subcommand> makeInfoCommand() { return std::make_unique<InfoCommand>(); }
+
+}  // namespace gbr::cli

@@ -1,0 +1,92 @@
+// gbr render SCENE [-o OUT]: scene file (or the built-in showcase) to PNG or EXR.
+#include "cli/cli_common.h"
+#include "cli/stats_json.h"
+#include "cli/subcommands.h"
+#include "image/image.h"
+#include "render/renderer.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace gbr::cli {
+
+namespace {
+
+enum class OutputKind { Png, Exr };
+
+Result<OutputKind> outputKind(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".png" || ext == ".PNG") return OutputKind::Png;
+    if (ext == ".exr" || ext == ".EXR") return OutputKind::Exr;
+    return badInput(path + ": unknown output type '" + ext + "' (expected .png or .exr)");
+}
+
+class RenderCommand final : public Subcommand {
+public:
+    void attach(CLI::App& app) override {
+        command_ = app.add_subcommand("render", "render SCENE (scene JSON, .gltf or .glb; none: the built-in showcase) to an image");
+        command_->add_option("SCENE", scene_path_, "scene file; omitted: the built-in showcase scene");
+        command_->add_option("-o,--output", output_, ".png (tonemapped 8-bit sRGB) or .exr (linear float RGBA)")
+            ->capture_default_str();
+        command_->add_flag("--half", half_, "EXR output in half floats");
+        addCommonOptions(*command_, options_, true);
+    }
+
+    int run() override {
+        auto result = execute();
+        if (!result) {
+            printError(result.error());
+            return exitCode(result.error());
+        }
+        return 0;
+    }
+
+private:
+    Result<void> execute() {
+        auto kind = outputKind(output_);
+        if (!kind) return std::unexpected(kind.error());
+        auto scene = loadSceneForCommand(scene_path_, options_);
+        if (!scene) return std::unexpected(scene.error());
+        auto render_options = renderOptionsFrom(options_);
+        if (!render_options) return std::unexpected(render_options.error());
+        render_options->png_output = *kind == OutputKind::Png;
+        if (options_.explain) std::fputs(Renderer::plan(*scene, *render_options).explain().c_str(), stdout);
+
+        auto context = openContext(options_);
+        if (!context) return std::unexpected(context.error());
+        Renderer renderer;
+        auto frame = renderer.render(*scene, *render_options);
+        if (!frame) return std::unexpected(frame.error());
+        for (const std::string& w : frame->plan.warnings) printWarning(options_, w);
+
+        if (*kind == OutputKind::Png) {
+            auto written = writePng(output_, frame->radiance, {scene->image.tonemap, scene->image.exposure});
+            if (!written) return written;
+        } else {
+            auto report = writeExr(output_, frame->radiance, half_);
+            if (!report) return std::unexpected(report.error());
+            if (report->saturated_values > 0)
+                printWarning(options_, output_ + ": " + std::to_string(report->saturated_values) +
+                                           " values beyond the half-float range saturated at 65504");
+        }
+        if (!options_.stats_path.empty()) {
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo((*context)->backendName()), *frame);
+            if (!ok) return ok;
+        }
+        printNote(options_, "wrote " + output_ + " (" + std::to_string(frame->radiance.width) + "x" +
+                                std::to_string(frame->radiance.height) + ", " +
+                                std::to_string(frame->total_ms) + " ms)");
+        return {};
+    }
+
+    std::string scene_path_;
+    std::string output_ = "render.png";
+    bool half_ = false;
+    CommonOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Subcommand> makeRenderCommand() { return std::make_unique<RenderCommand>(); }
+
+}  // namespace gbr::cli

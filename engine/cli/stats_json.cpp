@@ -1,0 +1,49 @@
+#include "cli/stats_json.h"
+
+#include "util/atomic_file.h"
+
+#include <nlohmann/json.hpp>
+
+namespace gbr::cli {
+
+Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const FrameResult& frame) {
+    using nlohmann::json;
+    const FramePlan& plan = frame.plan;
+    json passes = json::array();
+    for (const PlannedPass& p : plan.passes) {
+        json entry = {{"name", p.name}, {"runs", p.runs}, {"reason", p.reason}};
+        for (const PassTiming& t : frame.timings)
+            if (t.pass == p.name) entry["ms"] = t.ms;
+        passes.push_back(entry);
+    }
+    json timings = json::object();
+    for (const PassTiming& t : frame.timings) timings[t.pass] = t.ms;
+    json attachments = json::array();
+    for (const AttachmentInfo& a : plan.attachments)
+        attachments.push_back({{"name", a.name}, {"format", a.format}, {"bytes_per_pixel", a.bytes_per_pixel}});
+    const auto& n = plan.lights.per_type;
+    json stats = {
+        {"backend", gl.backend},
+        {"gl_version", gl.version},
+        {"gl_renderer", gl.renderer},
+        {"image", {{"width", frame.radiance.width}, {"height", frame.radiance.height}}},
+        {"strategy", strategyName(plan.strategy)},
+        {"pass_ms", timings},
+        {"frame_ms", frame.total_ms},
+        {"passes", passes},
+        {"shader_variant", plan.features.defines()},
+        {"gbuffer", {{"bytes_per_pixel", plan.gbuffer_bytes_per_pixel}, {"attachments", attachments}}},
+        {"lights", {{"total", plan.lights.total},
+                    {"after_culling", plan.lights.lights.size()},
+                    {"directional", n[0]}, {"point", n[1]}, {"spot", n[2]},
+                    {"dropped_zero_intensity", plan.lights.dropped_zero},
+                    {"dropped_outside_view", plan.lights.dropped_outside}}},
+        {"covered_pixels", frame.covered_pixels},
+        {"pixel_light_pairs", frame.pixel_light_pairs},
+        {"triangles", plan.triangles},
+    };
+    const std::string text = stats.dump(2) + "\n";
+    return writeFileAtomically(path, text);
+}
+
+}  // namespace gbr::cli

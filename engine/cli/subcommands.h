@@ -1,0 +1,32 @@
+// One class per subcommand: it declares its options on the CLI11 app and runs when chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace gbr::cli {
+
+class Subcommand {
+public:
+    virtual ~Subcommand() = default;
+    virtual void attach(CLI::App& app) = 0;
+    virtual int run() = 0;  // the process exit status
+    bool parsed() const { return command_ && command_->parsed(); }
+
+protected:
+    CLI::App* command_ = nullptr;
+};
+
+std::unique_ptr<Subcommand> makeRenderCommand();
+std::unique_ptr<Subcommand> makeInfoCommand();
+
+inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
+    std::vector<std::unique_ptr<Subcommand>> all;
+    all.push_back(makeRenderCommand());
+    all.push_back(makeInfoCommand());
+    return all;
+}
+
+}  // namespace gbr::cli

@@ -1,0 +1,34 @@
+// A framebuffer object over textures owned elsewhere (the G-buffer, the HDR target).
+#pragma once
+
+#include "gl/object.h"
+#include "gl/texture.h"
+#include "util/error.h"
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+namespace gbr::gl {
+
+namespace detail {
+inline void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
+}  // namespace detail
+
+class Framebuffer : public GlObject<detail::deleteFramebuffer> {
+public:
+    Framebuffer() = default;
+    static Framebuffer create(std::string_view label);
+    void attachColor(int index, const Texture2D& texture) const;
+    void attachDepth(const Texture2D& texture) const;
+    // Sets draw buffers 0..count-1 to the colour attachments of the same index.
+    void setDrawBuffers(int count) const;
+    // A readable error naming the framebuffer when it is not complete.
+    Result<void> checkComplete(std::string_view label) const;
+    void bind() const { glBindFramebuffer(GL_FRAMEBUFFER, id()); }
+
+private:
+    explicit Framebuffer(GLuint id) : GlObject(id) {}
+};
+
+}  // namespace gbr::gl

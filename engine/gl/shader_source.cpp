@@ -1,0 +1,68 @@
+#include "gl/shader_source.h"
+
+#include "util/resources.h"
+
+#include <set>
+#include <sstream>
+
+namespace gbr::gl {
+
+namespace {
+
+// GLSL #line takes a source-string number, not a name: files are numbered in the order they
+// are first included, and the numbering is written as a comment at the top.
+struct Assembler {
+    std::set<std::string> included;
+    std::vector<std::string> files;
+    std::string out;
+
+    Result<void> append(const std::string& path, int depth) {
+        if (depth > 16) return runtimeError("shaders/" + path + ": #include nested too deeply");
+        auto text = findResource("shaders/" + path);
+        if (!text) return runtimeError("shaders/" + path + ": no such embedded shader");
+        const int file_number = int(files.size());
+        files.push_back(path);
+        out += "#line 1 " + std::to_string(file_number) + "\n";
+        std::istringstream lines{std::string(*text)};
+        std::string line;
+        int line_number = 0;
+        while (std::getline(lines, line)) {
+            ++line_number;
+            const auto first = line.find_first_not_of(" \t");
+            if (first != std::string::npos && line.compare(first, 8, "#include") == 0) {
+                const auto open = line.find('"');
+                const auto close = line.rfind('"');
+                if (open == std::string::npos || close <= open)
+                    return runtimeError("shaders/" + path + ":" + std::to_string(line_number) +
+                                        ": malformed #include");
+                const std::string target = line.substr(open + 1, close - open - 1);
+                if (included.insert(target).second) {
+                    auto ok = append(target, depth + 1);
+                    if (!ok) return ok;
+                }
+                out += "#line " + std::to_string(line_number + 1) + " " +
+                       std::to_string(file_number) + "\n";
+                continue;
+            }
+            out += line;
+            out += '\n';
+        }
+        return {};
+    }
+};
+
+}  // namespace
+
+Result<std::string> assembleShader(std::string_view path, const std::vector<std::string>& defines) {
+    Assembler assembler;
+    auto ok = assembler.append(std::string(path), 0);
+    if (!ok) return std::unexpected(ok.error());
+    std::string header = "#version 450 core\n// source strings:";
+    for (std::size_t i = 0; i < assembler.files.size(); ++i)
+        header += " " + std::to_string(i) + "=" + assembler.files[i];
+    header += "\n";
+    for (const std::string& d : defines) header += "#define " + d + "\n";
+    return header + assembler.out;
+}
+
+}  // namespace gbr::gl

@@ -1,0 +1,36 @@
+// A 2D GL texture with immutable storage, created with DSA.
+#pragma once
+
+#include "gl/object.h"
+
+#include <string_view>
+
+namespace gbr::gl {
+
+namespace detail {
+inline void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
+}  // namespace detail
+
+class Texture2D : public GlObject<detail::deleteTexture> {
+public:
+    Texture2D() = default;
+    static Texture2D create(std::string_view label, GLenum internal_format, int width, int height,
+                            int levels = 1);
+    int width() const { return width_; }
+    int height() const { return height_; }
+    GLenum format() const { return format_; }
+    void bind(GLuint unit) const { glBindTextureUnit(unit, id()); }
+
+private:
+    Texture2D(GLuint id, GLenum format, int width, int height)
+        : GlObject(id), format_(format), width_(width), height_(height) {}
+    GLenum format_ = 0;
+    int width_ = 0;
+    int height_ = 0;
+};
+
+// Human-readable name and size of the internal formats gbr uses, for --explain.
+const char* formatName(GLenum internal_format);
+int bytesPerPixel(GLenum internal_format);
+
+}  // namespace gbr::gl

@@ -1,0 +1,26 @@
+// The camera as matrices: view in double (world -> view space), reversed-Z projection with
+// a [0, 1] depth range (glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)), near -> 1, far -> 0.
+// No GL here.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+namespace gbr {
+
+struct ViewSetup {
+    int width = 0;
+    int height = 0;
+    glm::dvec3 eye{0.0};
+    glm::dmat4 view{1.0};        // world -> view (camera at the origin looking down -z)
+    glm::dmat4 projection{1.0};  // view -> clip, reversed-Z
+    bool orthographic = false;
+};
+
+// Orthographic cameras have no infinite far plane; an infinite far becomes near + kOrthoDepth.
+inline constexpr double kOrthoDepth = 1e7;
+
+ViewSetup makeViewSetup(const Camera& camera, int width, int height);
+
+}  // namespace gbr

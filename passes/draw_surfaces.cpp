@@ -1,0 +1,41 @@
+#include "passes/draw_surfaces.h"
+
+#include "passes/bindings.h"
+
+namespace gbr {
+
+std::size_t drawSurfaces(const SceneResources& scene, const ViewSetup& view,
+                         const gl::Program& program, SurfaceSet set) {
+    program.use();
+    std::size_t triangles = 0;
+    for (const SurfaceDraw& d : scene.draws) {
+        if (set != SurfaceSet::All && d.transparent != (set == SurfaceSet::Transparent)) continue;
+        // Composed in double so large world coordinates cancel before the cast (4.3).
+        const glm::dmat4 model_view = view.view * d.transform;
+        program.set("u_model_view", glm::mat4(model_view));
+        program.set("u_normal_matrix", glm::mat4(glm::transpose(glm::inverse(model_view))));
+        program.set("u_material", d.material);
+        program.set("u_object", d.object);
+        program.set("u_base_color", d.base_color);
+        program.set("u_double_sided", d.double_sided ? 1 : 0);
+        program.set("u_alpha_cutoff", d.alpha_cutoff);
+        program.set("u_base_texture_uv", d.base_texture >= 0 ? d.base_texture_uv : -1);
+        if (d.base_texture >= 0) scene.textures[std::size_t(d.base_texture)].bind(binding::kUnitBaseTexture);
+        if (d.double_sided) {
+            glDisable(GL_CULL_FACE);
+        } else {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+        }
+        glFrontFace(d.flip_winding ? GL_CW : GL_CCW);
+        const GpuMesh& mesh = scene.meshes[std::size_t(d.mesh)];
+        mesh.vertex_array.bind();
+        glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        triangles += std::size_t(mesh.index_count) / 3;
+    }
+    glFrontFace(GL_CCW);
+    glDisable(GL_CULL_FACE);
+    return triangles;
+}
+
+}  // namespace gbr

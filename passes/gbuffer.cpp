@@ -1,0 +1,65 @@
+#include "passes/gbuffer.h"
+
+namespace gbr {
+
+namespace {
+constexpr GLenum kPositionFormat = GL_RGBA32F;
+constexpr GLenum kNormalFormat = GL_RGBA32F;
+constexpr GLenum kAlbedoFormat = GL_RGBA32F;
+constexpr GLenum kIdsFormat = GL_RG32UI;
+constexpr GLenum kDepthFormat = GL_DEPTH_COMPONENT32F;
+
+AttachmentInfo describe(const char* name, GLenum format) {
+    return {name, gl::formatName(format), gl::bytesPerPixel(format)};
+}
+}  // namespace
+
+std::vector<AttachmentInfo> fullLayoutAttachments(bool with_ids) {
+    std::vector<AttachmentInfo> out = {describe("position", kPositionFormat),
+                                       describe("normal+material", kNormalFormat),
+                                       describe("albedo", kAlbedoFormat)};
+    if (with_ids) out.push_back(describe("ids", kIdsFormat));
+    out.push_back(describe("depth", kDepthFormat));
+    return out;
+}
+
+int totalBytesPerPixel(const std::vector<AttachmentInfo>& attachments) {
+    int total = 0;
+    for (const AttachmentInfo& a : attachments) total += a.bytes_per_pixel;
+    return total;
+}
+
+Result<GBuffer> createGBuffer(int width, int height, bool with_ids) {
+    GBuffer g;
+    g.width = width;
+    g.height = height;
+    g.position = gl::Texture2D::create("gbuffer position", kPositionFormat, width, height);
+    g.normal = gl::Texture2D::create("gbuffer normal+material", kNormalFormat, width, height);
+    g.albedo = gl::Texture2D::create("gbuffer albedo", kAlbedoFormat, width, height);
+    if (with_ids) g.ids = gl::Texture2D::create("gbuffer ids", kIdsFormat, width, height);
+    g.depth = gl::Texture2D::create("gbuffer depth", kDepthFormat, width, height);
+    g.framebuffer = gl::Framebuffer::create("gbuffer");
+    g.framebuffer.attachColor(0, g.position);
+    g.framebuffer.attachColor(1, g.normal);
+    g.framebuffer.attachColor(2, g.albedo);
+    if (with_ids) g.framebuffer.attachColor(3, g.ids);
+    g.framebuffer.attachDepth(g.depth);
+    g.framebuffer.setDrawBuffers(with_ids ? 4 : 3);
+    if (auto ok = g.framebuffer.checkComplete("gbuffer"); !ok) return std::unexpected(ok.error());
+    return g;
+}
+
+Result<HdrTarget> createHdrTarget(int width, int height, const gl::Texture2D* shared_depth) {
+    HdrTarget t;
+    t.color = gl::Texture2D::create("hdr radiance", GL_RGBA32F, width, height);
+    if (!shared_depth)
+        t.own_depth = gl::Texture2D::create("hdr depth", GL_DEPTH_COMPONENT32F, width, height);
+    t.framebuffer = gl::Framebuffer::create("hdr");
+    t.framebuffer.attachColor(0, t.color);
+    t.framebuffer.attachDepth(shared_depth ? *shared_depth : t.own_depth);
+    t.framebuffer.setDrawBuffers(1);
+    if (auto ok = t.framebuffer.checkComplete("hdr"); !ok) return std::unexpected(ok.error());
+    return t;
+}
+
+}  // namespace gbr

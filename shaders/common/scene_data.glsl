@@ -1,0 +1,34 @@
+// The scene data every lighting shader reads: lights, the material table and per-frame values.
+// Layouts are std430/std140 and mirrored by passes/gpu_types.h (static_asserts there).
+
+struct GpuLight {
+    vec4 position_range;       // view-space position (point, spot); w: range, 0 = none
+    vec4 direction_cos_cutoff; // view-space unit direction of travel (directional, spot); w: cos(cutoff)
+    vec4 intensity_exponent;   // rgb intensity; w: spot exponent
+    vec4 attenuation_cos_inner;// (a, b, c); w: cos(inner) for the smooth cone, or 2 = use exponent
+};
+
+struct GpuMaterial {
+    vec4 specular_color_k_ambient; // rgb C_spec; w k_ambient
+    vec4 k_diffuse_specular_shininess_model; // x k_d, y k_s, z shininess, w model (0 phong, 1 toon)
+    vec4 emission_toon_bands;  // rgb emission; w toon bands
+    vec4 color_opacity;        // rgb material colour (forward path); w opacity
+};
+
+layout(std430, binding = GBR_BINDING_LIGHTS) readonly buffer LightBuffer {
+    GpuLight u_lights[];
+};
+
+layout(std430, binding = GBR_BINDING_MATERIALS) readonly buffer MaterialBuffer {
+    GpuMaterial u_materials[];
+};
+
+layout(std140, binding = GBR_BINDING_FRAME) uniform FrameUniforms {
+    mat4 u_projection;          // view -> clip (reversed-Z)
+    mat4 u_inverse_projection;
+    uvec4 u_light_ranges;       // x: end of directional, y: end of point, z: end of spot lights
+    vec4 u_ambient;             // rgb scene ambient I_a
+    vec4 u_viewport;            // width, height, 1/width, 1/height
+    vec4 u_background;          // rgb background
+    vec4 u_params;              // x: light cutoff EPS of 4.4 (0 = exact)
+};

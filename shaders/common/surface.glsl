@@ -1,0 +1,57 @@
+// Building the shading inputs of a rasterised fragment: the geometry pass stores them in the
+// G-buffer, the forward paths shade them at once. One copy, so both see the same surface.
+//
+// Variant defines: GBR_HAS_TEXTURES (base colour textures are sampled).
+
+in vec3 v_position;  // view space
+in vec3 v_normal;    // view space, not normalised
+in vec2 v_uv0;
+in vec2 v_uv1;
+in vec4 v_color;
+
+uniform uint u_material;       // index into the material table
+uniform vec4 u_base_color;     // rgb material colour, a opacity
+uniform int u_double_sided;    // 1: flip the normal to face the viewer
+uniform float u_alpha_cutoff;  // alpha-masked materials: discard below; < 0: no mask
+uniform int u_base_texture_uv; // -1: no base texture; else the UV set it uses
+
+#ifdef GBR_HAS_TEXTURES
+layout(binding = GBR_UNIT_BASE_TEXTURE) uniform sampler2D u_base_texture;
+#endif
+
+// The unit shading normal of 4.3: the interpolated normal, else the geometric normal, else
+// the direction to the eye; flipped towards the viewer for double-sided materials.
+vec3 shadingNormal(vec3 to_eye) {
+    vec3 n = v_normal;
+    if (dot(n, n) < GBR_MIN_SQUARED_LENGTH) {
+        // cross(dFdx, dFdy) faces the viewer; the winding normal of a back face does not.
+        n = cross(dFdx(v_position), dFdy(v_position));
+        if (!gl_FrontFacing) n = -n;
+        if (dot(n, n) < GBR_MIN_SQUARED_LENGTH) n = to_eye;
+    }
+    n = normalize(n);
+    if (u_double_sided == 1 && dot(n, to_eye) < 0.0) n = -n;
+    return n;
+}
+
+// C_dif with its alpha (material x texture x vertex colour).
+vec4 diffuseColorAndAlpha() {
+    vec4 c = u_base_color * v_color;
+#ifdef GBR_HAS_TEXTURES
+    if (u_base_texture_uv >= 0) c *= texture(u_base_texture, u_base_texture_uv == 0 ? v_uv0 : v_uv1);
+#endif
+    return c;
+}
+
+// The surface at this fragment; discards fragments an alpha mask removes.
+Surface rasterSurface() {
+    vec4 color = diffuseColorAndAlpha();
+    if (color.a < u_alpha_cutoff) discard;
+    Surface s;
+    s.position = v_position;
+    s.to_eye = directionToEye(v_position);
+    s.normal = shadingNormal(s.to_eye);
+    s.diffuse_color = color.rgb;
+    s.material = u_material;
+    return s;
+}

@@ -1,0 +1,29 @@
+// Transforms a mesh into view space: model-view is composed in double on the CPU, so the
+// vertex data never meets large world coordinates (4.3).
+#include "common/bindings.glsl"
+#include "common/scene_data.glsl"
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 3) in vec2 a_uv0;
+layout(location = 4) in vec2 a_uv1;
+layout(location = 5) in vec4 a_color;
+
+uniform mat4 u_model_view;
+uniform mat4 u_normal_matrix;  // inverse transpose of model-view (upper 3x3 used)
+
+out vec3 v_position;
+out vec3 v_normal;
+out vec2 v_uv0;
+out vec2 v_uv1;
+out vec4 v_color;
+
+void main() {
+    vec4 view_position = u_model_view * vec4(a_position, 1.0);
+    v_position = view_position.xyz;
+    v_normal = mat3(u_normal_matrix) * a_normal;
+    v_uv0 = a_uv0;
+    v_uv1 = a_uv1;
+    v_color = a_color;
+    gl_Position = u_projection * view_position;
+}
