@@ -10,6 +10,7 @@ function(gbr_test_executable file libs)
   get_filename_component(name ${file} NAME_WE)
   add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
     GBR_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}" GBR_BINARY="$<TARGET_FILE:gbr>")

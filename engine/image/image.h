@@ -1,9 +1,16 @@
-// Linear float images and the files they travel in (SPEC 6). No GL.
+// Linear float images and the files they travel in (SPEC 6, 7). No GL.
+//
+// Rows run top to bottom everywhere: in memory, in PNG and in EXR (SPEC 2). Every writer is
+// atomic (util/atomic_file.h): a failed write leaves an existing output untouched. No
+// exception escapes: OpenEXR's are caught and returned as errors naming the file.
+// Formats, channels and limits are described in docs/image-formats.md.
 #pragma once
 
+#include "image/tonemap.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -31,24 +38,44 @@ struct ChannelImage {
     int height = 0;
     std::vector<ImageChannel> channels;
     std::map<std::string, std::string> string_attributes;  // header attributes
-    std::map<std::string, std::vector<float>> matrix_attributes;  // 16 floats, column-major
+    // 16 floats in the memory order of Imath::M44f, which is the column-major order of a
+    // glm::mat4 (Imath's row-vector convention keeps the translation in x[3][0..2], where
+    // glm's column 3 holds it): pass glm::value_ptr(m) straight in.
+    std::map<std::string, std::vector<float>> matrix_attributes;
     const ImageChannel* find(const std::string& name) const;
 };
 
-struct PngEncoding {
-    Tonemap tonemap = Tonemap::Clamp;
-    double exposure = 1.0;
+using PngEncoding = ToneMapping;
+
+// What a writer had to change so the file holds only finite values of its pixel type
+// (SPEC 4.3: overflow saturates, with one warning printed by the caller).
+struct WriteReport {
+    std::size_t saturated_values = 0;  // beyond the type's range or +-Inf, stored as +-max
+    std::size_t nan_values = 0;        // NaN, stored as 0
+    bool clean() const { return saturated_values == 0 && nan_values == 0; }
 };
 
-// Writes atomically: a temporary file in the same folder, renamed into place when complete.
+// RGB, 8 bits per channel, tonemapped and sRGB-encoded by encodeDisplay8 (alpha is dropped).
 Result<void> writePng(const std::filesystem::path& path, const ImageRGBA& image,
                       const PngEncoding& encoding);
-Result<void> writeExr(const std::filesystem::path& path, const ImageRGBA& image, bool half);
-Result<void> writeExrChannels(const std::filesystem::path& path, const ChannelImage& image,
-                              bool half);
+// Linear R, G, B, A, FLOAT (or HALF when `half`), ZIP. Values are made finite (see WriteReport).
+Result<WriteReport> writeExr(const std::filesystem::path& path, const ImageRGBA& image,
+                             bool half);
+// Every channel of `image` under its own name, plus its string and matrix attributes; single
+// part, ZIP. With `half`, channels are HALF except those that keepsFloatInHalfMode names;
+// HALF channels saturate like writeExr, FLOAT channels are written verbatim (the dump's Z
+// background is +Inf by contract).
+Result<WriteReport> writeExrChannels(const std::filesystem::path& path,
+                                     const ChannelImage& image, bool half);
+// Channels whose values half cannot hold: Z (+Inf background, depth precision), P.X/Y/Z (world
+// positions), and the integers material, object, primitive, lights (exact only to 2048 in half).
+bool keepsFloatInHalfMode(const std::string& channel_name);
 
-// Reads PNG (decoded to linear with the inverse sRGB transfer) or EXR (R,G,B,A; missing A = 1).
+// Reads PNG (8 or 16 bit, grey or RGB, with or without alpha; colour decoded to linear with
+// the inverse sRGB transfer, alpha linear) or EXR (R, G, B, A of the data window; missing A = 1,
+// a file with only Y is grey), told apart by their signatures. Refuses sides > kMaxImageSide (scene.h).
 Result<ImageRGBA> readImage(const std::filesystem::path& path);
+// Every channel as float, plus the string and M44f (and M44d, narrowed) attributes.
 Result<ChannelImage> readExrChannels(const std::filesystem::path& path);
 
 }  // namespace gbr

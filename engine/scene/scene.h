@@ -72,7 +72,23 @@ struct Texture {
 struct TextureRef {
     int texture = -1;
     int texcoord = 0;  // which UV set (TEXCOORD_0 or _1)
+    // KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv, applied to the
+    // chosen UV set before sampling. Identity unless the glTF says otherwise.
+    glm::dvec2 uv_offset{0.0};
+    double uv_rotation = 0.0;  // radians, counter-clockwise in UV space as glTF defines it
+    glm::dvec2 uv_scale{1.0};
     bool valid() const { return texture >= 0; }
+    bool has_uv_transform() const {
+        return uv_offset != glm::dvec2(0.0) || uv_rotation != 0.0 || uv_scale != glm::dvec2(1.0);
+    }
+    // The 3x3 matrix (column-major, as GLSL's mat3) to multiply vec3(uv, 1) with.
+    glm::dmat3 uv_transform() const {
+        const double c = std::cos(uv_rotation), s = std::sin(uv_rotation);
+        // Columns of T * R * S with R = [[c, s], [-s, c]] in glTF's row notation.
+        return glm::dmat3(glm::dvec3(c * uv_scale.x, -s * uv_scale.x, 0.0),
+                          glm::dvec3(s * uv_scale.y, c * uv_scale.y, 0.0),
+                          glm::dvec3(uv_offset, 1.0));
+    }
 };
 
 struct Material {
@@ -95,6 +111,11 @@ struct Material {
     TextureRef emissive_texture;   // multiplies `emission` (sRGB)
     AlphaMode alpha_mode = AlphaMode::Opaque;  // opacity < 1 in a scene file means Blend
     double alpha_cutoff = 0.5;
+    // glTF metallic-roughness values the Phong terms above were derived from (docs/gltf.md),
+    // after folding in the mean of a metallicRoughness texture. Informational only: the
+    // shading uses k_*, shininess and specular_color. Scene-file materials keep the defaults.
+    double metallic = 0.0;
+    double roughness = 1.0;
 
     bool transparent() const { return alpha_mode == AlphaMode::Blend || opacity < 1.0; }
 };

@@ -1,0 +1,96 @@
+// Text forms of ImageMetrics: the table of `gbr diff` and a JSON object for --stats and bench.
+#include "image/metrics.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace gbr {
+namespace {
+
+// %.6g, with infinities as "inf" / "-inf" on every platform.
+std::string number(double v) {
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (std::isnan(v)) return "nan";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
+
+std::string jsonNumber(double v) { return std::isfinite(v) ? number(v) : "null"; }
+
+const char* tonemapName(Tonemap t) {
+    switch (t) {
+        case Tonemap::Clamp: return "clamp";
+        case Tonemap::Reinhard: return "reinhard";
+        case Tonemap::Aces: return "aces";
+    }
+    return "?";
+}
+
+}  // namespace
+
+std::string formatMetrics(const ImageMetrics& m) {
+    std::string out;
+    auto line = [&](const std::string& name, const std::string& value) {
+        out += name + ": " + value + "\n";
+    };
+    auto count = [](std::size_t n) { return std::to_string(n); };
+    line("size", std::to_string(m.width) + "x" + std::to_string(m.height));
+    line("surface pixels", count(m.surface_pixels));
+    line("one-sided coverage pixels", count(m.one_sided_pixels));
+    if (m.has_triangle_ids) {
+        line("triangle mismatch pixels", count(m.triangle_mismatch_pixels));
+        line("coverage mismatch share", number(m.coverage_mismatch_share) + " (" +
+                                            number(100.0 * m.coverage_mismatch_share) + "%)");
+    }
+    if (m.nonfinite_excluded_pixels > 0)
+        line("non-finite pixels excluded", count(m.nonfinite_excluded_pixels));
+    line("compared pixels", count(m.compared_pixels));
+    line("max abs error", number(m.max_abs));
+    line("rmse", number(m.rmse));
+    line("relative rmse", number(m.relative_rmse));
+    line("psnr 8-bit", number(m.psnr_db) + " dB (" + tonemapName(m.tonemap.tonemap) +
+                           ", exposure " + number(m.tonemap.exposure) + ")");
+    line("pixels over 1/255", count(m.pixels_over_one_step));
+    line("nan pixels", "A " + count(m.nonfinite_a.nan_pixels) + ", B " +
+                           count(m.nonfinite_b.nan_pixels));
+    line("inf pixels", "A " + count(m.nonfinite_a.inf_pixels) + ", B " +
+                           count(m.nonfinite_b.inf_pixels));
+    line("peak radiance B", number(m.peak_radiance_b));
+    return out;
+}
+
+std::string metricsToJson(const ImageMetrics& m) {
+    std::string out = "{";
+    bool first = true;
+    auto field = [&](const char* name, const std::string& value) {
+        out += (first ? "\"" : ", \"") + std::string(name) + "\": " + value;
+        first = false;
+    };
+    auto count = [](std::size_t n) { return std::to_string(n); };
+    field("width", std::to_string(m.width));
+    field("height", std::to_string(m.height));
+    field("surface_pixels", count(m.surface_pixels));
+    field("one_sided_pixels", count(m.one_sided_pixels));
+    field("has_triangle_ids", m.has_triangle_ids ? "true" : "false");
+    field("triangle_mismatch_pixels", count(m.triangle_mismatch_pixels));
+    field("coverage_mismatch_share", jsonNumber(m.coverage_mismatch_share));
+    field("nonfinite_excluded_pixels", count(m.nonfinite_excluded_pixels));
+    field("compared_pixels", count(m.compared_pixels));
+    field("max_abs", jsonNumber(m.max_abs));
+    field("rmse", jsonNumber(m.rmse));
+    field("relative_rmse", jsonNumber(m.relative_rmse));
+    field("psnr_db", jsonNumber(m.psnr_db));
+    field("tonemap", std::string("\"").append(tonemapName(m.tonemap.tonemap)).append("\""));
+    field("exposure", jsonNumber(m.tonemap.exposure));
+    field("pixels_over_one_step", count(m.pixels_over_one_step));
+    field("nan_pixels_a", count(m.nonfinite_a.nan_pixels));
+    field("inf_pixels_a", count(m.nonfinite_a.inf_pixels));
+    field("nan_pixels_b", count(m.nonfinite_b.nan_pixels));
+    field("inf_pixels_b", count(m.nonfinite_b.inf_pixels));
+    field("peak_radiance_b", jsonNumber(m.peak_radiance_b));
+    return out + "}";
+}
+
+}  // namespace gbr

@@ -1,0 +1,94 @@
+#include "image/png_io.h"
+
+#include "image/image_limits.h"
+#include "util/atomic_file.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace gbr {
+
+using image_detail::checkImageSize;
+
+Result<void> writePng(const std::filesystem::path& path, const ImageRGBA& image,
+                      const PngEncoding& encoding) {
+    if (auto ok = checkImageSize(path, image.width, image.height); !ok) return ok;
+    const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
+    if (image.pixels.size() != count * 4)
+        return badInput(path.string() + ": image holds " + std::to_string(image.pixels.size()) +
+                        " floats, expected " + std::to_string(count * 4));
+    std::vector<std::uint8_t> rgb(count * 3);
+    for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < 3; ++c)
+            rgb[i * 3 + c] = encodeDisplay8(image.pixels[i * 4 + c], encoding);
+    return writeFileAtomically(path, [&](const std::filesystem::path& temp) -> Result<void> {
+        // Memory row 0 is the top row, which is what PNG stores first: no flip.
+        if (stbi_write_png(temp.c_str(), image.width, image.height, 3, rgb.data(),
+                           image.width * 3) == 0)
+            return runtimeError(path.string() + ": cannot write the PNG data");
+        return {};
+    });
+}
+
+namespace image_detail {
+namespace {
+
+struct StbFree {
+    void operator()(void* p) const { stbi_image_free(p); }
+};
+
+std::string stbReason() {
+    const char* reason = stbi_failure_reason();
+    return reason ? reason : "unknown failure";
+}
+
+// Converts decoded samples of `channels` components (grey, grey+alpha, RGB, RGBA) to linear
+// RGBA: colour through the inverse sRGB curve, alpha as stored (PNG alpha is linear).
+template <class Sample>
+ImageRGBA toLinear(const Sample* samples, int width, int height, int channels, double scale) {
+    ImageRGBA image{width, height, std::vector<float>(std::size_t(width) * height * 4)};
+    // A table per code value: 256 or 65536 entries instead of a pow per sample.
+    std::vector<float> decode(std::size_t(scale) + 1);
+    for (std::size_t v = 0; v < decode.size(); ++v)
+        decode[v] = float(srgbDecode(double(v) / scale));
+    const std::size_t count = std::size_t(width) * height;
+    for (std::size_t i = 0; i < count; ++i) {
+        const Sample* s = samples + i * std::size_t(channels);
+        float* out = &image.pixels[i * 4];
+        if (channels <= 2) {
+            out[0] = out[1] = out[2] = decode[s[0]];
+        } else {
+            for (int c = 0; c < 3; ++c) out[c] = decode[s[c]];
+        }
+        const bool has_alpha = channels == 2 || channels == 4;
+        out[3] = has_alpha ? float(double(s[channels - 1]) / scale) : 1.0f;
+    }
+    return image;
+}
+
+}  // namespace
+
+Result<ImageRGBA> readPng(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    int width = 0, height = 0, channels = 0;
+    // The header alone first, so an absurd size is refused before anything is allocated.
+    if (stbi_info(name.c_str(), &width, &height, &channels) == 0)
+        return badInput(name + ": not a readable PNG: " + stbReason());
+    if (auto ok = checkImageSize(path, width, height); !ok) return std::unexpected(ok.error());
+    if (stbi_is_16_bit(name.c_str())) {
+        std::unique_ptr<stbi_us, StbFree> data(
+            stbi_load_16(name.c_str(), &width, &height, &channels, 0));
+        if (!data) return badInput(name + ": corrupt or truncated PNG: " + stbReason());
+        return toLinear(data.get(), width, height, channels, 65535.0);
+    }
+    std::unique_ptr<stbi_uc, StbFree> data(stbi_load(name.c_str(), &width, &height, &channels, 0));
+    if (!data) return badInput(name + ": corrupt or truncated PNG: " + stbReason());
+    return toLinear(data.get(), width, height, channels, 255.0);
+}
+
+}  // namespace image_detail
+}  // namespace gbr

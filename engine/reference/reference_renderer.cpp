@@ -1,0 +1,275 @@
+#include "reference/reference_renderer.h"
+
+#include "reference/camera_rays.h"
+#include "reference/hit_surface.h"
+#include "reference/message.h"
+#include "reference/scene_geometry.h"
+#include "reference/shading.h"
+#include "util/progress.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <optional>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace gbr {
+
+using namespace reference;
+
+namespace {
+
+struct TransparentHit {
+    BvhHit hit;
+    std::uint32_t instance = 0;
+};
+
+// Two hits on coplanar triangles of one instance at the same distance are one surface seen
+// through a shared edge (Möller–Trumbore's inclusive edges may report both, where the
+// rasterizer's fill rule draws one): keep only the first.
+bool sameSurface(const Bvh& bvh, const TransparentHit& a, const TransparentHit& b) {
+    if (a.instance != b.instance) return false;
+    if (std::abs(a.hit.t - b.hit.t) > 1e-9 * std::max(1.0, std::abs(a.hit.t))) return false;
+    auto unitNormal = [&bvh](const BvhHit& h) {
+        const BvhTriangle& t = bvh.triangles()[h.primitive];
+        return glm::normalize(glm::cross(t.v1 - t.v0, t.v2 - t.v0));
+    };
+    return glm::dot(unitNormal(a.hit), unitNormal(b.hit)) > 1.0 - 1e-9;
+}
+
+class PixelTracer {
+public:
+    PixelTracer(const SceneGeometry& geometry, const CameraRays& camera,
+                const ShadingScene& shading)
+        : geometry_(geometry), camera_(camera), shading_(shading) {}
+
+    ReferencePixel trace(int i, int j, std::vector<TransparentHit>& scratch) const {
+        const Ray ray = camera_.ray(i, j);
+        const double t_min = camera_.tMin(ray);
+        const double t_max = camera_.tMax(ray);
+        ReferencePixel out;
+        out.color = geometry_.scene->image.background;
+        const auto opaque = geometry_.bvh.nearestHit(ray, t_min, t_max, [&](const BvhHit& h) {
+            return classifyHit(geometry_, camera_, ray, h) == HitKind::Opaque;
+        });
+        if (opaque) {
+            const SurfacePoint p = surfaceAt(geometry_, camera_, *opaque);
+            const LightingTerms terms = shadeAllLights(p.surface, shading_);
+            out.color = finiteRadiance(totalRadiance(terms));
+            out.ambient = terms.ambient;
+            out.diffuse = terms.diffuse;
+            out.specular = terms.specular;
+            out.emission = terms.emission;
+            out.alpha = 1.0;
+            out.object = geometry_.instances[p.instance].object;
+            out.primitive = int(p.triangle);
+        }
+        if (geometry_.has_transparent) composite(ray, t_min, opaque ? opaque->t : t_max,
+                                                 opaque.has_value(), out, scratch);
+        return out;
+    }
+
+private:
+    // Transparent surfaces strictly in front of the opaque hit (the depth test), back to
+    // front with "over", each lit by the same equations as an opaque surface.
+    void composite(const Ray& ray, double t_min, double t_limit, bool limit_is_opaque,
+                   ReferencePixel& out, std::vector<TransparentHit>& hits) const {
+        hits.clear();
+        geometry_.bvh.forEachHit(ray, t_min, t_limit, [&](const BvhHit& h) {
+            if (limit_is_opaque && h.t >= t_limit) return;
+            if (classifyHit(geometry_, camera_, ray, h) != HitKind::Transparent) return;
+            hits.push_back({h, geometry_.bvh.triangles()[h.primitive].instance});
+        });
+        // Farthest first; ties broken by primitive so the order never depends on traversal.
+        std::sort(hits.begin(), hits.end(), [](const TransparentHit& a, const TransparentHit& b) {
+            return a.hit.t != b.hit.t ? a.hit.t > b.hit.t : a.hit.primitive < b.hit.primitive;
+        });
+        const TransparentHit* previous = nullptr;
+        for (const TransparentHit& h : hits) {
+            if (previous && sameSurface(geometry_.bvh, *previous, h)) continue;
+            previous = &h;
+            const SurfacePoint p = surfaceAt(geometry_, camera_, h.hit);
+            const glm::dvec3 c =
+                finiteRadiance(totalRadiance(shadeAllLights(p.surface, shading_)));
+            out.color = p.alpha * c + (1.0 - p.alpha) * out.color;
+            out.alpha = p.alpha + (1.0 - p.alpha) * out.alpha;
+        }
+    }
+
+    const SceneGeometry& geometry_;
+    const CameraRays& camera_;
+    const ShadingScene& shading_;
+};
+
+// The output channels as flat arrays, written row by row from many threads (each pixel once).
+struct ChannelSet {
+    std::vector<ImageChannel> channels;
+    std::size_t terms_first = 0;  // index of ambient.R, or 0 when absent
+    std::size_t ids_first = 0;    // index of object, or 0 when absent
+
+    ChannelSet(std::size_t pixels, const ReferenceOptions& options) {
+        auto add = [&](std::string name) {
+            channels.push_back(ImageChannel{std::move(name), std::vector<float>(pixels, 0.0f)});
+        };
+        for (const char* c : {"R", "G", "B", "A"}) add(c);
+        if (options.terms) {
+            terms_first = channels.size();
+            for (const char* layer : {"ambient", "diffuse", "specular", "emission"})
+                for (const char* c : {"R", "G", "B"}) add(std::string(layer) + "." + c);
+        }
+        if (options.ids) {
+            ids_first = channels.size();
+            add("object");
+            add("primitive");
+        }
+    }
+
+    void store(std::size_t pixel, const ReferencePixel& s) {
+        auto put3 = [&](std::size_t first, const glm::dvec3& v) {
+            const glm::dvec3 f = finiteRadiance(v);
+            for (int c = 0; c < 3; ++c) channels[first + c].values[pixel] = float(f[c]);
+        };
+        put3(0, s.color);
+        channels[3].values[pixel] = float(s.alpha);
+        if (terms_first) {
+            put3(terms_first, s.ambient);
+            put3(terms_first + 3, s.diffuse);
+            put3(terms_first + 6, s.specular);
+            put3(terms_first + 9, s.emission);
+        }
+        if (ids_first) {
+            channels[ids_first].values[pixel] = float(s.object);
+            channels[ids_first + 1].values[pixel] = float(s.primitive);
+        }
+    }
+};
+
+int threadCount(const ReferenceOptions& options, int rows) {
+    int n = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+    return std::clamp(n, 1, std::max(1, rows));
+}
+
+}  // namespace
+
+// The pieces reference one another (the tracer borrows the geometry and camera), so they live
+// together behind one pointer that a move does not disturb.
+struct ReferenceRenderer::State {
+    const Scene& scene;
+    ReferenceOptions options;
+    CameraRays camera;
+    SceneGeometry geometry;
+    ShadingScene shading;
+    PixelTracer tracer;
+    double bvh_seconds = 0.0;
+
+    State(const Scene& s, const ReferenceOptions& o, CameraRays c, SceneGeometry g,
+          ShadingScene sh, double seconds)
+        : scene(s), options(o), camera(std::move(c)), geometry(std::move(g)),
+          shading(std::move(sh)), tracer(geometry, camera, shading), bvh_seconds(seconds) {}
+};
+
+Result<ReferenceRenderer> ReferenceRenderer::make(const Scene& scene,
+                                                  const ReferenceOptions& options) {
+    if (!(options.cutoff >= 0.0) || !std::isfinite(options.cutoff))
+        return badInput(message("reference: cutoff ", options.cutoff, " must be finite and >= 0"));
+    auto camera = CameraRays::make(scene.camera, scene.image.width, scene.image.height);
+    if (!camera) return std::unexpected(camera.error());
+    const auto start = std::chrono::steady_clock::now();
+    auto geometry = buildSceneGeometry(scene);
+    if (!geometry) return std::unexpected(geometry.error());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return ReferenceRenderer(std::make_unique<State>(scene, options, std::move(*camera),
+                                                     std::move(*geometry),
+                                                     prepareShadingScene(scene, options.cutoff),
+                                                     seconds));
+}
+
+ReferenceRenderer::ReferenceRenderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ReferenceRenderer::ReferenceRenderer(ReferenceRenderer&&) noexcept = default;
+ReferenceRenderer& ReferenceRenderer::operator=(ReferenceRenderer&&) noexcept = default;
+ReferenceRenderer::~ReferenceRenderer() = default;
+
+double ReferenceRenderer::bvhBuildSeconds() const { return state_->bvh_seconds; }
+std::size_t ReferenceRenderer::bvhTriangles() const {
+    return state_->geometry.bvh.triangles().size();
+}
+
+ReferencePixel ReferenceRenderer::pixel(int i, int j) const {
+    std::vector<TransparentHit> scratch;
+    return state_->tracer.trace(i, j, scratch);
+}
+
+Result<ChannelImage> ReferenceRenderer::render() const {
+    const Scene& scene = state_->scene;
+    const ReferenceOptions& options = state_->options;
+    const PixelTracer& tracer = state_->tracer;
+    const int width = scene.image.width;
+    const int height = scene.image.height;
+    auto outOfMemory = [&] {
+        return runtimeError(message("reference: out of memory for a ", width, "x", height,
+                                    " image"));
+    };
+
+    std::optional<ChannelSet> channels;
+    try {
+        channels.emplace(std::size_t(width) * std::size_t(height), options);
+    } catch (const std::bad_alloc&) {
+        return outOfMemory();
+    }
+    ChannelSet& out = *channels;
+    ProgressReporter progress("reference", std::uint64_t(height), !options.progress);
+    // Rows are handed out one at a time: cost varies a lot between rows (sky versus
+    // geometry), so a shared counter balances better than fixed bands.
+    std::atomic<int> next_row{0};
+    std::atomic<bool> failed{false};
+    auto work = [&] {
+        try {
+            std::vector<TransparentHit> scratch;
+            for (int j = next_row++; j < height; j = next_row++) {
+                for (int i = 0; i < width; ++i)
+                    out.store(std::size_t(j) * width + i, tracer.trace(i, j, scratch));
+                progress.advance();
+            }
+        } catch (const std::bad_alloc&) {
+            // Only the transparency scratch list allocates; stop every worker.
+            failed = true;
+            next_row = height;
+        }
+    };
+    {
+        std::vector<std::jthread> workers;
+        const int threads = threadCount(options, height);
+        for (int k = 1; k < threads; ++k) {
+            try {
+                workers.emplace_back(work);
+            } catch (const std::system_error&) {
+                break;  // the system gives no more threads: render with those we have
+            }
+        }
+        work();
+    }  // joins
+    progress.finish();
+    if (failed) return outOfMemory();
+
+    ChannelImage image;
+    image.width = width;
+    image.height = height;
+    image.channels = std::move(out.channels);
+    image.string_attributes["gbr.renderer"] = "reference";
+    image.string_attributes["gbr.scene"] = scene.source;
+    image.string_attributes["gbr.cutoff"] = message(options.cutoff);
+    return image;
+}
+
+Result<ChannelImage> renderReference(const Scene& scene, const ReferenceOptions& options) {
+    auto renderer = ReferenceRenderer::make(scene, options);
+    if (!renderer) return std::unexpected(renderer.error());
+    return renderer->render();
+}
+
+}  // namespace gbr

@@ -1,0 +1,70 @@
+// The CPU double-precision reference render of SPEC 8: the independent yardstick the GL
+// renderer's accuracy is measured against. No GL; same camera, geometry and shading rules as
+// the GL path (docs/reference.md), one primary ray per pixel centre through a BVH.
+#pragma once
+
+#include "image/image.h"
+#include "scene/scene.h"
+#include "util/error.h"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+
+namespace gbr {
+
+struct ReferenceOptions {
+    double cutoff = 0.0;   // the light cutoff EPS of SPEC 4.4; 0 = exact
+    int threads = 0;       // 0 = all cores
+    bool progress = true;  // progress on stderr (shown only when stderr is a terminal)
+    bool terms = true;     // also ambient.*, diffuse.*, specular.*, emission.* of the opaque hit
+    bool ids = true;       // also object and primitive of the opaque hit, -1 on background
+};
+
+// One pixel in full double precision, before the conversion to float channels: what tests
+// compare against analytic values, and what a user debugging one pixel wants to see.
+struct ReferencePixel {
+    glm::dvec3 color{0.0};  // final radiance (opaque + transparent, or background)
+    double alpha = 0.0;     // 1 on opaque, 1 - prod(1 - alpha_i) over background
+    glm::dvec3 ambient{0.0};   // the four terms of the opaque surface; 0 on background
+    glm::dvec3 diffuse{0.0};
+    glm::dvec3 specular{0.0};
+    glm::dvec3 emission{0.0};
+    int object = -1;        // Instance::object of the opaque surface, -1 on background
+    int primitive = -1;     // its triangle index within the mesh, -1 on background
+};
+
+// The prepared scene (BVH, camera, lights); build once, then trace pixels or whole images.
+// Borrows `scene`, which must outlive it. Move-only.
+class ReferenceRenderer {
+public:
+    // Fails with BadInput when the scene is not renderable (camera, indices, textures,
+    // image size, cutoff).
+    static Result<ReferenceRenderer> make(const Scene& scene, const ReferenceOptions& options);
+    ReferenceRenderer(ReferenceRenderer&&) noexcept;
+    ReferenceRenderer& operator=(ReferenceRenderer&&) noexcept;
+    ~ReferenceRenderer();
+
+    // Pixel (i, j): column i, row j from the top.
+    ReferencePixel pixel(int i, int j) const;
+    // Every pixel, on options.threads threads, with progress on stderr. Fails (Runtime) only
+    // when memory runs out.
+    Result<ChannelImage> render() const;
+    // Seconds spent building the BVH in make(), and its size, for --verbose and stats.
+    double bvhBuildSeconds() const;
+    std::size_t bvhTriangles() const;
+
+private:
+    struct State;
+    explicit ReferenceRenderer(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
+};
+
+// ReferenceRenderer::make(scene, options) then render(). Channels, in this order: R, G, B, A;
+// with `terms` ambient.R/G/B, diffuse.R/G/B, specular.R/G/B, emission.R/G/B; with `ids`
+// object, primitive. Size Scene::image. Attributes: "gbr.renderer" = "reference",
+// "gbr.scene" = Scene::source, "gbr.cutoff". Fails with BadInput when the scene is not
+// renderable (camera, indices, textures), with Runtime when memory runs out.
+Result<ChannelImage> renderReference(const Scene& scene, const ReferenceOptions& options = {});
+
+}  // namespace gbr

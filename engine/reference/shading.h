@@ -1,0 +1,90 @@
+// The shading model of SPEC 4 in double: the mirror of shaders/common/shading.glsl, function
+// for function, in the same order and under the same names, so the two can be read side by
+// side. The only differences are the ones of the language: the GLSL reads its lights and
+// materials from buffers by index, this reads them from ShadingScene and Material; the GLSL
+// works in view space, this in world space (double keeps far-away scenes precise, 4.3); the
+// GLSL compiles out light types and specular that a scene lacks, this always evaluates them
+// (an absent type contributes nothing either way).
+#pragma once
+
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace gbr::reference {
+
+inline constexpr double kUseExponent = 2.0;           // ShadingLight::cos_inner: no smooth cone
+inline constexpr double kMinAttenuation = 1e-8;       // D(d) floor of 4.1
+inline constexpr double kMinSquaredLength = 1e-30;    // below this a vector is treated as zero
+
+// GpuLight in double: a Scene light with its cone cosines computed once.
+struct ShadingLight {
+    glm::dvec3 position{0.0};   // point, spot
+    double range = 0.0;         // 0 = no window
+    glm::dvec3 direction{0.0, -1.0, 0.0};  // unit direction of travel (directional, spot)
+    double cos_cutoff = 0.0;    // spot
+    glm::dvec3 intensity{1.0};
+    double exponent = 1.0;      // spot
+    glm::dvec3 attenuation{1.0, 0.0, 1.0};  // (a, b, c)
+    double cos_inner = kUseExponent;        // spot: smooth cone, or kUseExponent
+};
+
+// The lights in the order the GL light buffer holds them: directional, then point, then spot
+// (light_ranges are the ends of each run, as u_light_ranges), so sums round alike.
+struct ShadingScene {
+    std::vector<ShadingLight> lights;
+    glm::uvec3 light_ranges{0u};
+    glm::dvec3 ambient{0.0};
+    double cutoff = 0.0;  // EPS of 4.4; 0 = exact
+};
+
+ShadingLight prepareLight(const Light& light);
+ShadingScene prepareShadingScene(const Scene& scene, double cutoff);
+
+// A surface point ready to be lit: position, unit shading normal (already facing the viewer
+// for double-sided materials), unit direction towards the eye, and its material.
+struct Surface {
+    glm::dvec3 position{0.0};
+    glm::dvec3 normal{0.0, 1.0, 0.0};
+    glm::dvec3 to_eye{0.0, 1.0, 0.0};
+    glm::dvec3 diffuse_color{1.0};  // C_dif = colour x texture x vertex colour
+    const Material* material = nullptr;
+};
+
+// The four terms of 4.2, kept apart for `gbr dump`; their sum is the pixel.
+struct LightingTerms {
+    glm::dvec3 ambient{0.0};
+    glm::dvec3 diffuse{0.0};
+    glm::dvec3 specular{0.0};
+    glm::dvec3 emission{0.0};
+};
+
+// x^e with the base clamped to >= 0 and x^0 = 1 for every x >= 0 (4.3).
+double safePow(double x, double e);
+// 1 / D(d) with D(d) = max(a + b d + c d^2, 1e-8).
+double distanceFalloff(const glm::dvec3& abc, double d);
+// w(d) = clamp(1 - (d / range)^4, 0, 1); range 0 means no window.
+double rangeWindow(double range, double d);
+// The cone factor of a spot light for unit direction of travel l.
+double spotCone(const ShadingLight& light, const glm::dvec3& l);
+// Direction of travel from the light to p; a light on the surface shines down the normal.
+glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal);
+// 4.2 for one light with incident intensity I_e travelling along l.
+void addDirectLight(const glm::dvec3& l, const glm::dvec3& incident, const Surface& s,
+                    const Material& m, LightingTerms& terms);
+void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const Material& m,
+                    double cutoff, LightingTerms& terms);
+// Light `index` of scene.lights, its type given by where it lies in scene.light_ranges.
+void addLight(unsigned index, const Surface& s, const Material& m, const ShadingScene& scene,
+              LightingTerms& terms);
+// Ambient and emission: the terms that need no light.
+LightingTerms unlitTerms(const Surface& s, const Material& m, const glm::dvec3& ambient);
+// Every light of the scene.
+LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene);
+glm::dvec3 totalRadiance(const LightingTerms& t);
+// Saturates to the largest finite float so no pixel is ever Inf; NaN is mapped to 0.
+glm::dvec3 finiteRadiance(const glm::dvec3& c);
+
+}  // namespace gbr::reference

@@ -1,0 +1,98 @@
+#include "scene/gltf_camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace gbr::gltf {
+namespace {
+
+bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
+
+void applyAspect(Scene& scene, double aspect) {
+    if (!finitePositive(aspect)) return;
+    const double width = std::round(scene.image.height * aspect);
+    scene.image.width = static_cast<int>(std::clamp(width, 1.0, double(kMaxImageSide)));
+}
+
+}  // namespace
+
+Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world, const std::string& node) {
+    if (index < 0 || static_cast<std::size_t>(index) >= ctx.model.cameras.size())
+        return std::unexpected(ctx.error(node + ".camera", "camera " + std::to_string(index) +
+                                                               " does not exist"));
+    const auto& c = ctx.model.cameras[static_cast<std::size_t>(index)];
+    const std::string element = indexed("cameras", static_cast<std::size_t>(index));
+    Camera cam;
+    const glm::dvec3 position(world[3]);
+    const glm::dvec3 forward = -glm::dvec3(world[2]);
+    const glm::dvec3 up = glm::dvec3(world[1]);
+    if (!(glm::length(forward) > 1e-12) || !(glm::length(up) > 1e-12) ||
+        !(glm::length(glm::cross(forward, up)) > 1e-12))
+        return std::unexpected(ctx.error(node, "the transform of the node carrying " + element +
+                                                   " is degenerate"));
+    cam.position = position;
+    cam.forward = glm::normalize(forward);
+    // Gram-Schmidt: a sheared node transform must still give an up perpendicular to forward.
+    cam.up = glm::normalize(up - cam.forward * glm::dot(cam.forward, up));
+
+    if (c.type == "perspective") {
+        const auto& p = c.perspective;
+        if (!finitePositive(p.yfov) || p.yfov >= std::numbers::pi)
+            return std::unexpected(ctx.error(element + ".perspective.yfov",
+                                             "must be in (0, pi), is " + num(p.yfov)));
+        if (!finitePositive(p.znear))
+            return std::unexpected(ctx.error(element + ".perspective.znear",
+                                             "must be > 0, is " + num(p.znear)));
+        // tinygltf gives 0 for an absent zfar: glTF's infinite projection.
+        if (p.zfar != 0.0 && (!std::isfinite(p.zfar) || p.zfar <= p.znear))
+            return std::unexpected(ctx.error(element + ".perspective.zfar",
+                                             "must be greater than znear, is " + num(p.zfar)));
+        cam.projection = Projection::Perspective;
+        cam.fov_y_deg = p.yfov * 180.0 / std::numbers::pi;
+        cam.near = p.znear;
+        cam.far = p.zfar == 0.0 ? std::numeric_limits<double>::infinity() : p.zfar;
+        applyAspect(ctx.scene, p.aspectRatio);
+    } else if (c.type == "orthographic") {
+        const auto& o = c.orthographic;
+        if (!finitePositive(std::abs(o.ymag)) || !finitePositive(std::abs(o.xmag)))
+            return std::unexpected(ctx.error(element + ".orthographic",
+                                             "xmag and ymag must be finite and nonzero"));
+        if (!std::isfinite(o.znear) || o.znear < 0.0 || !std::isfinite(o.zfar) || o.zfar <= o.znear)
+            return std::unexpected(ctx.error(element + ".orthographic",
+                                             "needs 0 <= znear < zfar, has znear " +
+                                                 num(o.znear) + ", zfar " +
+                                                 num(o.zfar)));
+        cam.projection = Projection::Orthographic;
+        cam.ortho_half_height = std::abs(o.ymag);
+        cam.near = o.znear;
+        cam.far = o.zfar;
+        applyAspect(ctx.scene, std::abs(o.xmag / o.ymag));
+    } else {
+        return std::unexpected(ctx.error(element + ".type", "'" + c.type +
+                                                                "' is not perspective or orthographic"));
+    }
+    ctx.scene.camera = cam;
+    return {};
+}
+
+void frameBounds(Scene& scene, const glm::dvec3& lo, const glm::dvec3& hi) {
+    constexpr double kFovDeg = 45.0;
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
+    const double distance = radius / std::sin(0.5 * kFovDeg * std::numbers::pi / 180.0);
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    cam.fov_y_deg = kFovDeg;
+    cam.position = centre + glm::dvec3(0.0, 0.0, distance);
+    cam.forward = glm::dvec3(0.0, 0.0, -1.0);
+    cam.up = glm::dvec3(0.0, 1.0, 0.0);
+    // The sphere spans [distance - radius, distance + radius] in depth; keep a margin on both
+    // sides (reversed-Z float depth keeps the precision of a small near plane).
+    cam.near = std::max(0.5 * (distance - radius), 1e-3 * radius);
+    cam.far = 2.0 * (distance + radius);
+    scene.camera = cam;
+}
+
+}  // namespace gbr::gltf

@@ -1,0 +1,200 @@
+#include "scene/gltf_file.h"
+
+#include "scene/file_read.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <new>
+
+namespace gbr::gltf {
+namespace {
+
+std::string oneLine(const std::string& text) {
+    std::string out;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(start, end - start);
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        if (!line.empty()) out += (out.empty() ? "" : "; ") + line;
+        start = end + 1;
+    }
+    return out;
+}
+
+std::uint32_t le32(const std::string& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+}
+
+// tinygltf checks the GLB header too, but with messages that name neither the field nor the
+// sizes; this says which and how much.
+Result<void> checkGlbHeader(const std::string& file, const std::string& bytes) {
+    const auto bad = [&](const std::string& what) { return badInput(file + ": GLB header: " + what); };
+    if (bytes.size() < 20)
+        return bad("the file has " + std::to_string(bytes.size()) +
+                   " bytes, fewer than a header and a chunk header (20)");
+    if (const auto version = le32(bytes, 4); version != 2)
+        return bad("version " + std::to_string(version) + ", only glTF 2 is supported");
+    const std::uint64_t length = le32(bytes, 8);
+    if (length > bytes.size())
+        return bad("declares " + std::to_string(length) + " bytes but the file has " +
+                   std::to_string(bytes.size()) + " (truncated file?)");
+    const std::uint64_t json_length = le32(bytes, 12);
+    if (le32(bytes, 16) != 0x4E4F534Au)
+        return bad("the first chunk is not the JSON chunk");
+    if (20 + json_length > length)
+        return bad("JSON chunk of " + std::to_string(json_length) + " bytes runs past the end (" +
+                   std::to_string(length) + " bytes)");
+    return {};
+}
+
+// Parses the JSON (of a .gltf, or a GLB's JSON chunk) once up front: nlohmann's message says
+// where the syntax breaks, tinygltf's does not.
+Result<nlohmann::json> parseJson(const std::string& file, const char* what, const char* text,
+                                 std::size_t size) {
+    try {
+        return nlohmann::json::parse(text, text + size);
+    } catch (const nlohmann::json::exception& e) {
+        std::string message = e.what();
+        // "[json.exception.parse_error.101] parse error at line 3, column 1: ..." -> the message
+        if (const auto pos = message.find("] "); pos != std::string::npos) message = message.substr(pos + 2);
+        return badInput(file + ": " + what + ": " + oneLine(message));
+    }
+}
+
+std::string percentDecoded(const std::string& uri) {
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+            out.push_back(static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16)));
+            i += 2;
+        } else {
+            out.push_back(uri[i]);
+        }
+    }
+    return out;
+}
+
+// External buffers, checked before tinygltf reads them, so the message names `buffers[i]`.
+Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json& doc,
+                                  const std::filesystem::path& base_dir) {
+    if (!doc.is_object() || !doc.contains("buffers") || !doc["buffers"].is_array()) return {};
+    const auto& buffers = doc["buffers"];
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+        const auto& b = buffers[i];
+        if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+        const std::string uri = b["uri"].get<std::string>();
+        if (uri.starts_with("data:")) continue;
+        const std::string element = file + ": buffers[" + std::to_string(i) + "]: ";
+        const std::filesystem::path path = base_dir / percentDecoded(uri);
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(path, ec))
+            return badInput(element + "file '" + uri + "' not found");
+        const auto size = std::filesystem::file_size(path, ec);
+        if (!ec && b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
+            size < b["byteLength"].get<std::uint64_t>())
+            return badInput(element + "file '" + uri + "' has " + std::to_string(size) +
+                            " bytes, byteLength says " + std::to_string(b["byteLength"].get<std::uint64_t>()));
+    }
+    return {};
+}
+
+// Keeps an image's encoded bytes instead of decoding every image up front: only referenced
+// images are decoded, each once, by the material code. Images inside a buffer view are
+// bounds-checked here because tinygltf 2.7 hands over buffer.data + byteOffset unchecked.
+bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err, std::string*,
+                      int, int, const unsigned char* bytes, int size, void* user) {
+    const auto* model = static_cast<const tinygltf::Model*>(user);
+    const std::string name = "images[" + std::to_string(index) + "]";
+    if (image->bufferView >= 0) {
+        const auto& bv = model->bufferViews[static_cast<std::size_t>(image->bufferView)];
+        const auto& buffer = model->buffers[static_cast<std::size_t>(bv.buffer)];
+        if (bv.byteLength > buffer.data.size() ||
+            bv.byteOffset > buffer.data.size() - bv.byteLength) {
+            if (err)
+                *err += name + ": bufferViews[" + std::to_string(image->bufferView) +
+                        "] lies outside buffers[" + std::to_string(bv.buffer) + "] (" +
+                        std::to_string(buffer.data.size()) + " bytes)\n";
+            return false;
+        }
+    }
+    if (size <= 0) {
+        if (err) *err += name + ": image data is empty\n";
+        return false;
+    }
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+// External buffers and images go through the same size cap as the main file, so a `uri` naming
+// /dev/zero or a huge file is refused rather than read.
+bool readCapped(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                void*) {
+    auto bytes = readFileCapped(path, kMaxGltfFileBytes);
+    if (!bytes) {
+        if (err) *err += bytes.error().message;
+        return false;
+    }
+    out->assign(bytes->begin(), bytes->end());
+    return true;
+}
+
+}  // namespace
+
+Result<void> readModel(const std::filesystem::path& path, tinygltf::Model& model,
+                       std::vector<std::string>& warnings) {
+    const std::string file = path.string();
+    auto bytes = readFileCapped(path, kMaxGltfFileBytes);
+    if (!bytes) return std::unexpected(std::move(bytes.error()));
+
+    const bool glb = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0;
+    if (!glb && path.extension() == ".glb")
+        return badInput(file + ": GLB header: the file does not start with the magic 'glTF'");
+    if (glb) {
+        if (auto r = checkGlbHeader(file, *bytes); !r) return r;
+    }
+    const std::size_t json_start = glb ? 20 : 0;
+    const std::size_t json_size = glb ? le32(*bytes, 12) : bytes->size();
+    auto doc = parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes->data() + json_start, json_size);
+    if (!doc) return std::unexpected(std::move(doc.error()));
+    if (auto r = checkExternalBuffers(file, *doc, path.parent_path()); !r) return r;
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&keepEncodedImage, &model);
+    loader.SetFsCallbacks(tinygltf::FsCallbacks{&tinygltf::FileExists, &tinygltf::ExpandFilePath,
+                                                &readCapped, &tinygltf::WriteWholeFile, nullptr});
+    std::string err, warn;
+    const std::string base_dir = path.parent_path().string();
+    bool ok = false;
+    try {
+        ok = glb ? loader.LoadBinaryFromMemory(
+                       &model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes->data()),
+                       static_cast<unsigned int>(bytes->size()), base_dir)
+                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(),
+                                              static_cast<unsigned int>(bytes->size()), base_dir);
+    } catch (const std::bad_alloc&) {
+        return runtimeError(file + ": glTF: out of memory while parsing");
+    } catch (const std::exception& e) {
+        return badInput(file + ": glTF: " + oneLine(e.what()));
+    }
+    if (!ok) {
+        // Our image callback's messages already start with their element.
+        const char* prefix = err.starts_with("images[") ? ": " : ": glTF: ";
+        return badInput(file + prefix +
+                        (err.empty() ? std::string("tinygltf could not parse the file") : oneLine(err)));
+    }
+    // tinygltf also reports some tolerable defects (chunk padding) through `err`.
+    if (!err.empty()) warnings.push_back(file + ": glTF: " + oneLine(err));
+    if (!warn.empty()) warnings.push_back(file + ": glTF: " + oneLine(warn));
+    return {};
+}
+
+}  // namespace gbr::gltf

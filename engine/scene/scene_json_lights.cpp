@@ -1,0 +1,224 @@
+// The `lights` section of gbr-scene/1 (SPEC 2, 4.1): single lights and generators.
+#include "scene/scene_json_sections.h"
+
+#include "scene/light_generator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gbr::scene_json {
+namespace {
+
+const char* typeName(LightType type) {
+    switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+    }
+    return "?";
+}
+
+Result<LightType> readLightType(const Node& node) {
+    GBR_TRY_ASSIGN(const std::string name, readString(node));
+    if (name == "directional") return LightType::Directional;
+    if (name == "point") return LightType::Point;
+    if (name == "spot") return LightType::Spot;
+    return node.error("unknown light type '" + name + "' (expected directional, point or spot)");
+}
+
+// The keys describing how a light of `type` shines, shared by lights and generators.
+std::vector<std::string_view> shapeKeys(LightType type) {
+    switch (type) {
+    case LightType::Directional: return {"direction"};
+    case LightType::Point: return {"attenuation", "range"};
+    case LightType::Spot:
+        return {"direction", "attenuation", "range", "cutoff_deg", "exponent", "inner_deg"};
+    }
+    return {};
+}
+
+constexpr std::string_view kAllShapeKeys[] = {"position", "direction", "attenuation", "range",
+                                              "cutoff_deg", "exponent", "inner_deg"};
+
+// A light key that exists but not for this type gets a clearer message than "unknown key".
+Result<void> rejectKeysOfOtherTypes(const Node& node, LightType type, bool is_generator) {
+    auto own = shapeKeys(type);
+    if (!is_generator && type != LightType::Directional) own.push_back("position");
+    for (std::string_view key : kAllShapeKeys) {
+        if (!node.find(key) || std::find(own.begin(), own.end(), key) != own.end()) continue;
+        const std::string problem =
+            is_generator && key == "position"
+                ? "does not apply to light generators (positions are drawn from box)"
+                : "does not apply to " + std::string(typeName(type)) + " lights";
+        return errorAt(node.file(), node.childPath(key), problem);
+    }
+    return {};
+}
+
+Result<glm::dvec3> readAttenuation(const Node& node) {
+    GBR_TRY_ASSIGN(const glm::dvec3 abc, readVec3(node));
+    if (abc.x < 0.0 || abc.y < 0.0 || abc.z < 0.0 || abc == glm::dvec3(0.0))
+        return node.error("coefficients must be >= 0 and not all zero");
+    return abc;
+}
+
+// Direction, attenuation, range and cone of `light.type`; `direction_required` is false for
+// generators, whose lights all point down unless told otherwise.
+Result<void> readShape(const Node& node, Light& light, bool direction_required) {
+    if (light.type == LightType::Spot) light.attenuation = {1.0, 0.0, 0.0};
+    if (light.type != LightType::Point) {
+        if (auto direction = node.find("direction")) {
+            GBR_TRY_ASSIGN(light.direction, readDirection(*direction));
+        } else if (direction_required) {
+            return errorAt(node.file(), node.childPath("direction"),
+                           "required key is missing (a " + std::string(typeName(light.type)) +
+                               " light needs a direction)");
+        }
+    }
+    if (light.type == LightType::Directional) return {};
+
+    if (auto attenuation = node.find("attenuation")) {
+        GBR_TRY_ASSIGN(light.attenuation, readAttenuation(*attenuation));
+    }
+    if (auto range = node.find("range"); range && !range->json().is_null()) {
+        GBR_TRY_ASSIGN(light.range, readNumber(*range, above(0.0)));
+    }
+    if (light.type != LightType::Spot) return {};
+
+    if (auto cutoff = node.find("cutoff_deg")) {
+        GBR_TRY_ASSIGN(light.cutoff_deg, readNumber(*cutoff, Interval{0.0, 90.0, true, false}));
+    }
+    const auto exponent = node.find("exponent");
+    if (exponent) {
+        GBR_TRY_ASSIGN(light.exponent, readNumber(*exponent, atLeast(0.0)));
+    }
+    if (auto inner = node.find("inner_deg")) {
+        if (exponent)
+            return inner->error("inner_deg (smooth cone) and exponent (cosine power) are "
+                                "alternatives; give one");
+        GBR_TRY_ASSIGN(light.inner_deg, readNumber(*inner, Interval{0.0, light.cutoff_deg, false, true}));
+    }
+    return {};
+}
+
+Result<void> checkLightCount(const Node& where, std::size_t existing, std::size_t added) {
+    if (added > kMaxLights || existing + added > kMaxLights)
+        return where.error("the scene would have " + std::to_string(existing + added) +
+                           " lights, more than the limit of " + std::to_string(kMaxLights));
+    return {};
+}
+
+Result<void> readSingleLight(const Node& node, Scene& scene) {
+    GBR_TRY_ASSIGN(const Node type_node, node.require("type"));
+    Light light;
+    GBR_TRY_ASSIGN(light.type, readLightType(type_node));
+    GBR_TRY(rejectKeysOfOtherTypes(node, light.type, /*is_generator=*/false));
+    std::vector<std::string_view> keys = {"type", "intensity"};
+    if (light.type != LightType::Directional) keys.push_back("position");
+    for (std::string_view key : shapeKeys(light.type)) keys.push_back(key);
+    GBR_TRY(checkObject(node, keys));
+
+    if (light.type != LightType::Directional) {
+        GBR_TRY_ASSIGN(const Node position, node.require("position"));
+        GBR_TRY_ASSIGN(light.position, readVec3(position));
+    }
+    if (auto intensity = node.find("intensity")) {
+        GBR_TRY_ASSIGN(light.intensity, readVec3(*intensity, atLeast(0.0)));
+    }
+    GBR_TRY(readShape(node, light, /*direction_required=*/true));
+    GBR_TRY(checkLightCount(node, scene.lights.size(), 1));
+    scene.lights.push_back(light);
+    return {};
+}
+
+Result<std::uint64_t> readSeed(const Node& node) {
+    if (node.json().is_number_unsigned()) return node.json().get<std::uint64_t>();
+    const auto problem = [&](const std::string& got) {
+        return node.error("must be an integer in 0..18446744073709551615, got " + got);
+    };
+    if (node.json().is_number_integer()) return problem(std::to_string(node.json().get<long long>()));
+    GBR_TRY_ASSIGN(const double seed, readNumber(node));
+    // Integral doubles are exact only up to 2^53; beyond that the seed would silently change.
+    if (seed != std::floor(seed) || seed < 0.0) return problem(formatNumber(seed));
+    if (seed > 0x1.0p53) return node.error("seeds above 2^53 must be written as integers, not decimals");
+    return static_cast<std::uint64_t>(seed);
+}
+
+struct Bounds {
+    glm::dvec3 min, max;
+};
+
+Result<Bounds> readBounds(const Node& node, const Interval& components) {
+    GBR_TRY(checkObject(node, {"min", "max"}));
+    GBR_TRY_ASSIGN(const Node min_node, node.require("min"));
+    GBR_TRY_ASSIGN(const Node max_node, node.require("max"));
+    Bounds bounds;
+    GBR_TRY_ASSIGN(bounds.min, readVec3(min_node, components));
+    GBR_TRY_ASSIGN(bounds.max, readVec3(max_node, components));
+    if (glm::any(glm::greaterThan(bounds.min, bounds.max)))
+        return node.error("min " + formatVec3(bounds.min) + " must be <= max " +
+                          formatVec3(bounds.max) + " in every component");
+    return bounds;
+}
+
+Result<void> readGenerator(const Node& node, Scene& scene) {
+    GBR_TRY_ASSIGN(const Node generate, node.require("generate"));
+    LightGenerator generator;
+    GBR_TRY_ASSIGN(generator.prototype.type, readLightType(generate));
+    const LightType type = generator.prototype.type;
+    GBR_TRY(rejectKeysOfOtherTypes(node, type, /*is_generator=*/true));
+    std::vector<std::string_view> keys = {"generate", "count", "seed", "box", "intensity"};
+    for (std::string_view key : shapeKeys(type)) keys.push_back(key);
+    GBR_TRY(checkObject(node, keys));
+
+    GBR_TRY_ASSIGN(const Node count, node.require("count"));
+    GBR_TRY_ASSIGN(generator.count, readInteger(count, 1, static_cast<long long>(kMaxLights)));
+    GBR_TRY(checkLightCount(count, scene.lights.size(), generator.count));
+    if (auto seed = node.find("seed")) {
+        GBR_TRY_ASSIGN(generator.seed, readSeed(*seed));
+    }
+    GBR_TRY_ASSIGN(const Node box_node, node.require("box"));
+    GBR_TRY_ASSIGN(const Bounds box, readBounds(box_node, Interval{}));
+    generator.box_min = box.min;
+    generator.box_max = box.max;
+    if (auto intensity = node.find("intensity")) {
+        if (intensity->json().is_object()) {
+            GBR_TRY_ASSIGN(const Bounds range, readBounds(*intensity, atLeast(0.0)));
+            generator.intensity_min = range.min;
+            generator.intensity_max = range.max;
+        } else {
+            GBR_TRY_ASSIGN(generator.intensity_min, readVec3(*intensity, atLeast(0.0)));
+            generator.intensity_max = generator.intensity_min;
+        }
+    }
+    GBR_TRY(readShape(node, generator.prototype, /*direction_required=*/false));
+
+    std::vector<Light> lights = generateLights(generator);
+    scene.lights.insert(scene.lights.end(), lights.begin(), lights.end());
+    scene.notes.push_back(node.file() + ": " + node.path() + ": generated " +
+                          std::to_string(generator.count) + " " + typeName(type) +
+                          " lights from seed " + std::to_string(generator.seed));
+    return {};
+}
+
+}  // namespace
+
+Result<void> readLights(const Node& node, Scene& scene) {
+    GBR_TRY(checkArray(node));
+    for (std::size_t i = 0; i < node.json().size(); ++i) {
+        const Node light = node.element(i);
+        if (!light.json().is_object())
+            return light.error("expected an object, got " + describeType(light.json()));
+        const bool is_generator = light.find("generate").has_value();
+        if (is_generator && light.find("type"))
+            return light.error("give either type (one light) or generate (a generator), not both");
+        if (is_generator) {
+            GBR_TRY(readGenerator(light, scene));
+        } else {
+            GBR_TRY(readSingleLight(light, scene));
+        }
+    }
+    return {};
+}
+
+}  // namespace gbr::scene_json

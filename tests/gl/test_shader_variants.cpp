@@ -1,0 +1,104 @@
+// Every shader variant the renderer can request compiles offline with glslangValidator (the
+// Khronos reference front end, independent of the driver), and the binding points shared by
+// GLSL and C++ agree. Needs no context; runs once (under the egl label).
+#include "support/gl_test_support.h"
+
+#include "gl/shader_source.h"
+#include "passes/bindings.h"
+#include "passes/shader_variant.h"
+#include "util/resources.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace gbr::test {
+namespace {
+
+void skipUnlessEgl() {
+    if (backendUnderTestName() == "osmesa") GTEST_SKIP() << "backend-independent: runs under egl only";
+}
+
+struct Stage {
+    const char* file;
+    const char* glslang_stage;
+};
+constexpr Stage kStages[] = {
+    {"geometry.vert", "vert"}, {"geometry.frag", "frag"}, {"fullscreen.vert", "vert"},
+    {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
+};
+
+TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
+    skipUnlessEgl();
+    const std::string validator = GBR_GLSLANG_VALIDATOR;
+    if (validator.empty() || validator.find("NOTFOUND") != std::string::npos)
+        GTEST_SKIP() << "glslangValidator not installed (package glslang-tools)";
+    const auto dir = std::filesystem::temp_directory_path() / ("gbr-glsl-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    // All variants go to one glslangValidator run (it compiles each file on its own and
+    // names the failing file), which is ~100x faster than one process per variant.
+    std::string command = validator;
+    std::map<std::string, std::string> described;
+    int index = 0;
+    for (const ShaderFeatures& features : allShaderFeatureCombinations()) {
+        for (const Stage& stage : kStages) {
+            auto source = gl::assembleShader(stage.file, features.defines());
+            ASSERT_TRUE(source) << source.error().message;
+            const std::string name = "v" + std::to_string(index++) + "." + stage.glslang_stage;
+            std::ofstream(dir / name) << *source;
+            described[name] = std::string(stage.file) + " [" + features.describe() + "]";
+            command += " " + (dir / name).string();
+        }
+    }
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+    const int status = pclose(pipe);
+    std::string failing;
+    for (const auto& [name, what] : described)
+        if (output.find(name + "\nERROR") != std::string::npos || output.find("ERROR: " + (dir / name).string()) != std::string::npos)
+            failing += "  " + what + "\n";
+    EXPECT_EQ(status, 0) << failing << output.substr(0, 4000);
+    EXPECT_EQ(index, int(allShaderFeatureCombinations().size() * std::size(kStages)));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
+    skipUnlessEgl();
+    auto text = findResource("shaders/common/bindings.glsl");
+    ASSERT_TRUE(text);
+    std::map<std::string, unsigned> glsl;
+    std::istringstream lines{std::string(*text)};
+    std::string line;
+    const std::regex define(R"(#define\s+(\w+)\s+(\d+))");
+    std::smatch m;
+    while (std::getline(lines, line))
+        if (std::regex_search(line, m, define)) glsl[m[1]] = unsigned(std::stoul(m[2]));
+    const std::map<std::string, unsigned> cpp = {
+        {"GBR_BINDING_LIGHTS", binding::kLights},
+        {"GBR_BINDING_MATERIALS", binding::kMaterials},
+        {"GBR_BINDING_FRAME", binding::kFrame},
+        {"GBR_UNIT_GBUFFER_POSITION", binding::kUnitGBufferPosition},
+        {"GBR_UNIT_GBUFFER_NORMAL", binding::kUnitGBufferNormal},
+        {"GBR_UNIT_GBUFFER_ALBEDO", binding::kUnitGBufferAlbedo},
+        {"GBR_UNIT_BASE_TEXTURE", binding::kUnitBaseTexture},
+        {"GBR_UNIT_GBUFFER_DEPTH", binding::kUnitGBufferDepth},
+        {"GBR_UNIT_HDR", binding::kUnitHdr},
+    };
+    EXPECT_EQ(glsl, cpp);
+}
+
+TEST(ShaderVariants, AssemblerReportsAMissingInclude) {
+    skipUnlessEgl();
+    auto missing = gl::assembleShader("no-such-shader.frag", {});
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().message.find("no-such-shader.frag"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gbr::test
