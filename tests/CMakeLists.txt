@@ -36,9 +36,10 @@ foreach(file ${GBR_GL_TESTS})
 endforeach()
 
 # Tier 3: the command line, driven as a user would (exit codes, atomic writes, outputs).
-file(GLOB GBR_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+file(GLOB GBR_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${GBR_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
   add_test(NAME cli.${name}
     COMMAND bash ${script} $<TARGET_FILE:gbr> ${CMAKE_SOURCE_DIR} ${GBR_GLTF_SAMPLES})
   set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2")

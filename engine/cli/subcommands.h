@@ -21,10 +21,14 @@ protected:
 
 std::unique_ptr<Subcommand> makeRenderCommand();
 std::unique_ptr<Subcommand> makeInfoCommand();
+std::unique_ptr<Subcommand> makeReferenceCommand();
+std::unique_ptr<Subcommand> makeDiffCommand();
 
 inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
     std::vector<std::unique_ptr<Subcommand>> all;
     all.push_back(makeRenderCommand());
+    all.push_back(makeReferenceCommand());
+    all.push_back(makeDiffCommand());
     all.push_back(makeInfoCommand());
     return all;
 }

@@ -1,0 +1,78 @@
+// gbr reference SCENE -o OUT.exr: the CPU double-precision reference render (SPEC 8).
+#include "cli/cli_common.h"
+#include "cli/subcommands.h"
+#include "image/image.h"
+#include "reference/reference_renderer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+namespace gbr::cli {
+
+namespace {
+
+class ReferenceCommand final : public Subcommand {
+public:
+    void attach(CLI::App& app) override {
+        command_ = app.add_subcommand("reference", "render SCENE on the CPU in double precision (the accuracy yardstick) to an EXR");
+        command_->add_option("SCENE", scene_path_, "scene file; omitted: the built-in showcase scene");
+        command_->add_option("-o,--output", output_, "output .exr: R G B A, the four lighting terms, object and primitive")
+            ->capture_default_str();
+        command_->add_option("--threads", threads_, "worker threads (0 = all cores)")->capture_default_str();
+        command_->add_flag("--half", half_, "half-float colour channels");
+        addCommonOptions(*command_, options_, false);
+        // The reference is exact unless asked otherwise (SPEC 8).
+        options_.cutoff = 0.0;
+    }
+
+    int run() override {
+        auto ok = execute();
+        if (!ok) {
+            printError(ok.error());
+            return exitCode(ok.error());
+        }
+        return 0;
+    }
+
+private:
+    Result<void> execute() {
+        const std::string ext = std::filesystem::path(output_).extension().string();
+        if (ext != ".exr" && ext != ".EXR")
+            return badInput(output_ + ": the reference writes EXR only (linear float)");
+        if (!(options_.cutoff >= 0.0)) return badInput("--cutoff: must be >= 0");
+        if (threads_ < 0) return badInput("--threads: must be >= 0");
+        auto scene = loadSceneForCommand(scene_path_, options_);
+        if (!scene) return std::unexpected(scene.error());
+        ReferenceOptions options;
+        options.cutoff = options_.cutoff;
+        options.threads = threads_;
+        options.progress = !options_.quiet;
+        const auto start = std::chrono::steady_clock::now();
+        auto image = renderReference(*scene, options);
+        if (!image) return std::unexpected(image.error());
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        image->string_attributes["gbr.version"] = GBR_VERSION;
+        auto report = writeExrChannels(output_, *image, half_);
+        if (!report) return std::unexpected(report.error());
+        if (report->saturated_values > 0)
+            printWarning(options_, output_ + ": " + std::to_string(report->saturated_values) +
+                                       " values beyond the half-float range saturated");
+        printNote(options_, "wrote " + output_ + " (" + std::to_string(image->width) + "x" +
+                                std::to_string(image->height) + ", " + std::to_string(seconds) + " s)");
+        return {};
+    }
+
+    std::string scene_path_;
+    std::string output_ = "reference.exr";
+    int threads_ = 0;
+    bool half_ = false;
+    CommonOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Subcommand> makeReferenceCommand() { return std::make_unique<ReferenceCommand>(); }
+
+}  // namespace gbr::cli
