@@ -10,6 +10,7 @@ Result<void> runForwardOpaquePass(const SceneResources& scene, const ViewSetup& 
                                   ProgramCache& programs) {
     ShaderFeatures forward = features;
     forward.write_ids = false;
+    forward.write_terms = false;
     auto program = programs.get("geometry.vert", "forward.frag", forward);
     if (!program) return std::unexpected(program.error());
     target.framebuffer.bind();

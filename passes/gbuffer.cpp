@@ -49,15 +49,22 @@ Result<GBuffer> createGBuffer(int width, int height, bool with_ids) {
     return g;
 }
 
-Result<HdrTarget> createHdrTarget(int width, int height, const gl::Texture2D* shared_depth) {
+Result<HdrTarget> createHdrTarget(int width, int height, const gl::Texture2D* shared_depth,
+                                  bool with_terms) {
     HdrTarget t;
     t.color = gl::Texture2D::create("hdr radiance", GL_RGBA32F, width, height);
+    if (with_terms) {
+        const char* names[kTermAttachments] = {"ambient", "diffuse", "specular", "emission", "light count"};
+        for (const char* name : names)
+            t.terms.push_back(gl::Texture2D::create(std::string("hdr ") + name, GL_RGBA32F, width, height));
+    }
     if (!shared_depth)
         t.own_depth = gl::Texture2D::create("hdr depth", GL_DEPTH_COMPONENT32F, width, height);
     t.framebuffer = gl::Framebuffer::create("hdr");
     t.framebuffer.attachColor(0, t.color);
+    for (std::size_t i = 0; i < t.terms.size(); ++i) t.framebuffer.attachColor(int(i) + 1, t.terms[i]);
     t.framebuffer.attachDepth(shared_depth ? *shared_depth : t.own_depth);
-    t.framebuffer.setDrawBuffers(1);
+    t.framebuffer.setDrawBuffers(1 + int(t.terms.size()));
     if (auto ok = t.framebuffer.checkComplete("hdr"); !ok) return std::unexpected(ok.error());
     return t;
 }

@@ -40,12 +40,18 @@ Result<GBuffer> createGBuffer(int width, int height, bool with_ids);
 
 // The linear HDR colour target the lighting and forward passes write, with the depth it tests
 // against (the G-buffer's for deferred strategies, its own for forward).
+// With `with_terms` (dumps) it also holds ambient, diffuse, specular, emission and the light
+// count at colour attachments 1..5.
 struct HdrTarget {
     gl::Texture2D color;  // RGBA32F
+    std::vector<gl::Texture2D> terms;
     gl::Texture2D own_depth;
     gl::Framebuffer framebuffer;
 };
 
-Result<HdrTarget> createHdrTarget(int width, int height, const gl::Texture2D* shared_depth);
+inline constexpr int kTermAttachments = 5;
+
+Result<HdrTarget> createHdrTarget(int width, int height, const gl::Texture2D* shared_depth,
+                                  bool with_terms = false);
 
 }  // namespace gbr

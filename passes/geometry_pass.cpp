@@ -12,7 +12,9 @@ void setReversedZDepth(bool write) {
 }
 
 Result<void> runGeometryPass(const GeometryPassInput& in, GBuffer& target, ProgramCache& programs) {
-    auto program = programs.get("geometry.vert", "geometry.frag", in.features);
+    ShaderFeatures features = in.features;
+    features.write_terms = false;  // the lighting pass writes those
+    auto program = programs.get("geometry.vert", "geometry.frag", features);
     if (!program) return std::unexpected(program.error());
     target.framebuffer.bind();
     glViewport(0, 0, target.width, target.height);

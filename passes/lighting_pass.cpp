@@ -8,8 +8,10 @@ namespace gbr {
 void clearHdrTarget(const HdrTarget& target, const glm::vec3& background, bool clear_depth) {
     const float color[4] = {background.r, background.g, background.b, 0.0f};
     glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 0, color);
-    const float zero = 0.0f;
-    if (clear_depth) glClearNamedFramebufferfv(target.framebuffer.id(), GL_DEPTH, 0, &zero);
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    for (std::size_t i = 0; i < target.terms.size(); ++i)
+        glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, GLint(i) + 1, zero);
+    if (clear_depth) glClearNamedFramebufferfv(target.framebuffer.id(), GL_DEPTH, 0, zero);
 }
 
 Result<void> runDeferredLightingPass(const GBuffer& gbuffer, const ShaderFeatures& features,

@@ -16,6 +16,7 @@ constexpr Flag kFlags[] = {
     {&ShaderFeatures::toon, "GBR_HAS_TOON", "toon"},
     {&ShaderFeatures::textures, "GBR_HAS_TEXTURES", "textures"},
     {&ShaderFeatures::write_ids, "GBR_WRITE_IDS", "ids"},
+    {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},
 };
 }  // namespace
 

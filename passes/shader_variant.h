@@ -15,6 +15,7 @@ struct ShaderFeatures {
     bool toon = false;         // GBR_HAS_TOON: some material uses the toon model
     bool textures = false;     // GBR_HAS_TEXTURES: some material samples a base texture
     bool write_ids = false;    // GBR_WRITE_IDS: the geometry pass writes object/primitive ids
+    bool write_terms = false;  // GBR_WRITE_TERMS: lighting also writes its four terms (dumps)
 
     std::vector<std::string> defines() const;
     std::string describe() const;  // "directional point specular", for --explain

@@ -8,6 +8,15 @@ layout(binding = GBR_UNIT_GBUFFER_NORMAL) uniform sampler2D u_gbuffer_normal;
 layout(binding = GBR_UNIT_GBUFFER_ALBEDO) uniform sampler2D u_gbuffer_albedo;
 
 layout(location = 0) out vec4 o_radiance;
+#ifdef GBR_WRITE_TERMS
+// gbr dump: the four terms of 4.2 and the number of lights evaluated, from the same
+// evaluation as the radiance, so their sum is the pixel by construction.
+layout(location = 1) out vec4 o_ambient;
+layout(location = 2) out vec4 o_diffuse;
+layout(location = 3) out vec4 o_specular;
+layout(location = 4) out vec4 o_emission;
+layout(location = 5) out vec4 o_light_count;
+#endif
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -20,5 +29,13 @@ void main() {
     s.to_eye = directionToEye(s.position);
     s.diffuse_color = texelFetch(u_gbuffer_albedo, pixel, 0).rgb;
     s.material = uint(normal_material.w);
-    o_radiance = vec4(finiteRadiance(totalRadiance(shadeAllLights(s))), 1.0);
+    LightingTerms terms = shadeAllLights(s);
+    o_radiance = vec4(finiteRadiance(totalRadiance(terms)), 1.0);
+#ifdef GBR_WRITE_TERMS
+    o_ambient = vec4(finiteRadiance(terms.ambient), 1.0);
+    o_diffuse = vec4(finiteRadiance(terms.diffuse), 1.0);
+    o_specular = vec4(finiteRadiance(terms.specular), 1.0);
+    o_emission = vec4(finiteRadiance(terms.emission), 1.0);
+    o_light_count = vec4(float(u_light_ranges.z), 0.0, 0.0, 1.0);  // every pixel loops over all
+#endif
 }

@@ -23,10 +23,12 @@ std::unique_ptr<Subcommand> makeRenderCommand();
 std::unique_ptr<Subcommand> makeInfoCommand();
 std::unique_ptr<Subcommand> makeReferenceCommand();
 std::unique_ptr<Subcommand> makeDiffCommand();
+std::unique_ptr<Subcommand> makeDumpCommand();
 
 inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
     std::vector<std::unique_ptr<Subcommand>> all;
     all.push_back(makeRenderCommand());
+    all.push_back(makeDumpCommand());
     all.push_back(makeReferenceCommand());
     all.push_back(makeDiffCommand());
     all.push_back(makeInfoCommand());

@@ -19,7 +19,8 @@ bool FramePlan::runs(const std::string& pass) const {
     return false;
 }
 
-static ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool write_ids) {
+static ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool write_ids,
+                                 bool write_terms) {
     ShaderFeatures f;
     f.directional = lights.per_type[std::size_t(LightType::Directional)] > 0;
     f.point = lights.per_type[std::size_t(LightType::Point)] > 0;
@@ -40,6 +41,7 @@ static ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bo
     // No light reaches anything: no specular code either.
     if (lights.lights.empty()) f.specular = false;
     f.write_ids = write_ids;
+    f.write_terms = write_terms;
     return f;
 }
 
@@ -50,7 +52,8 @@ FramePlan planFrame(const Scene& scene, const RenderOptions& options, LightList 
     plan.strategy = options.strategy == LightingStrategy::Auto ? LightingStrategy::DeferredNaive
                                                               : options.strategy;
     plan.lights = std::move(lights);
-    plan.features = featuresOf(scene, plan.lights, options.write_ids);
+    const bool ids = options.write_ids || options.dump;
+    plan.features = featuresOf(scene, plan.lights, ids, options.dump);
     for (const Instance& i : scene.instances) {
         plan.triangles += scene.meshes[std::size_t(i.mesh)].triangle_count();
         const int m = i.material(scene.meshes);
@@ -59,7 +62,7 @@ FramePlan planFrame(const Scene& scene, const RenderOptions& options, LightList 
     const bool deferred = plan.strategy != LightingStrategy::Forward;
     const std::string strategy = strategyName(plan.strategy);
     if (deferred) {
-        plan.attachments = fullLayoutAttachments(options.write_ids);
+        plan.attachments = fullLayoutAttachments(ids);
         plan.gbuffer_bytes_per_pixel = totalBytesPerPixel(plan.attachments);
     }
     plan.passes.push_back({"geometry", deferred,

@@ -21,6 +21,7 @@ struct RenderOptions {
     LightingStrategy strategy = LightingStrategy::Auto;
     double cutoff = 1e-3;    // SPEC 4.4
     bool write_ids = false;  // object/primitive ids (dumps, coverage comparison)
+    bool dump = false;       // keep every G-buffer layer and lighting term (gbr dump)
     bool png_output = true;  // the tonemap/encode step runs for PNG outputs only
 };
 

@@ -90,11 +90,13 @@ Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& op
     PassTimer timer(result.timings);
     GBuffer gbuffer;
     if (deferred) {
-        auto created = createGBuffer(width, height, options.write_ids);
+        auto created = createGBuffer(width, height, plan.features.write_ids);
         if (!created) return std::unexpected(created.error());
         gbuffer = std::move(*created);
     }
-    auto hdr = createHdrTarget(width, height, deferred ? &gbuffer.depth : nullptr);
+    if (options.dump && !deferred)
+        return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
+    auto hdr = createHdrTarget(width, height, deferred ? &gbuffer.depth : nullptr, options.dump);
     if (!hdr) return std::unexpected(hdr.error());
     const glm::vec3 background(scene.image.background);
 
@@ -120,7 +122,23 @@ Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& op
     result.radiance.height = height;
     result.radiance.pixels = readRowsTopDown<float>(hdr->framebuffer.id(), GL_COLOR_ATTACHMENT0,
                                                     width, height, GL_RGBA, GL_FLOAT, 4);
-    if (options.write_ids && deferred) {
+    if (options.dump) {
+        auto read4 = [&](GLuint framebuffer, int attachment) {
+            return readRowsTopDown<float>(framebuffer, GL_COLOR_ATTACHMENT0 + GLenum(attachment),
+                                          width, height, GL_RGBA, GL_FLOAT, 4);
+        };
+        DumpBuffers d;
+        d.position = read4(gbuffer.framebuffer.id(), 0);
+        d.normal = read4(gbuffer.framebuffer.id(), 1);
+        d.albedo = read4(gbuffer.framebuffer.id(), 2);
+        d.ambient = read4(hdr->framebuffer.id(), 1);
+        d.diffuse = read4(hdr->framebuffer.id(), 2);
+        d.specular = read4(hdr->framebuffer.id(), 3);
+        d.emission = read4(hdr->framebuffer.id(), 4);
+        d.light_count = read4(hdr->framebuffer.id(), 5);
+        result.dump = std::move(d);
+    }
+    if (plan.features.write_ids && deferred) {
         const auto ids = readRowsTopDown<std::uint32_t>(gbuffer.framebuffer.id(),
                                                         GL_COLOR_ATTACHMENT3, width, height,
                                                         GL_RG_INTEGER, GL_UNSIGNED_INT, 2);

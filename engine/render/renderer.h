@@ -10,6 +10,7 @@
 #include "util/error.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,20 @@ struct PassTiming {
     double ms = 0.0;
 };
 
+// Everything `gbr dump` reads back besides the radiance, top-down, 4 floats per pixel.
+struct DumpBuffers {
+    std::vector<float> position;  // view space xyz, w = 1 on surfaces
+    std::vector<float> normal;    // view space unit xyz, w = material index
+    std::vector<float> albedo;
+    std::vector<float> ambient, diffuse, specular, emission, light_count;
+};
+
 struct FrameResult {
     ImageRGBA radiance;  // linear, top-down; A = 1 on surfaces, 0 on background
     // object and primitive ids of the visible opaque surface (-1 = background), when asked.
     std::vector<float> object_ids;
     std::vector<float> primitive_ids;
+    std::optional<DumpBuffers> dump;  // with RenderOptions::dump
     FramePlan plan;
     std::vector<PassTiming> timings;  // wall ms around glFinish, per pass run
     double total_ms = 0.0;

@@ -11,35 +11,52 @@ namespace {
 int componentSize(int type) {
     switch (type) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
         case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        default: return 0;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        default:
+            return 0;
     }
 }
 
 int componentCount(int type) {
     switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return 1;
-        case TINYGLTF_TYPE_VEC2: return 2;
-        case TINYGLTF_TYPE_VEC3: return 3;
-        case TINYGLTF_TYPE_VEC4: return 4;
-        default: return 0;  // matrices are never vertex attributes or indices
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+            return 4;
+        default:
+            return 0;  // matrices are never vertex attributes or indices
     }
 }
 
 const char* typeName(int type) {
     switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-        case TINYGLTF_TYPE_VEC2: return "VEC2";
-        case TINYGLTF_TYPE_VEC3: return "VEC3";
-        case TINYGLTF_TYPE_VEC4: return "VEC4";
-        case TINYGLTF_TYPE_MAT2: return "MAT2";
-        case TINYGLTF_TYPE_MAT3: return "MAT3";
-        case TINYGLTF_TYPE_MAT4: return "MAT4";
-        default: return "unknown";
+        case TINYGLTF_TYPE_SCALAR:
+            return "SCALAR";
+        case TINYGLTF_TYPE_VEC2:
+            return "VEC2";
+        case TINYGLTF_TYPE_VEC3:
+            return "VEC3";
+        case TINYGLTF_TYPE_VEC4:
+            return "VEC4";
+        case TINYGLTF_TYPE_MAT2:
+            return "MAT2";
+        case TINYGLTF_TYPE_MAT3:
+            return "MAT3";
+        case TINYGLTF_TYPE_MAT4:
+            return "MAT4";
+        default:
+            return "unknown";
     }
 }
 
@@ -69,8 +86,10 @@ double readComponent(const unsigned char* p, int type, bool normalized) {
             const double v = load<std::uint16_t>(p);
             return normalized ? v / 65535.0 : v;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return load<std::uint32_t>(p);
-        default: return load<float>(p);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return load<std::uint32_t>(p);
+        default:
+            return load<float>(p);
     }
 }
 
@@ -98,8 +117,7 @@ Result<std::pair<const unsigned char*, std::size_t>> viewBytes(const Context& ct
     const std::string bv_name = indexed("bufferViews", static_cast<std::size_t>(view));
     if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size())
         return std::unexpected(ctx.error(where, user + ": " + bv_name + ": buffer " +
-                                                    std::to_string(bv.buffer) +
-                                                    " does not exist"));
+                                                    std::to_string(bv.buffer) + " does not exist"));
     const auto& buffer = m.buffers[static_cast<std::size_t>(bv.buffer)];
     const std::size_t size = buffer.data.size();
     if (bv.byteLength > size || bv.byteOffset > size - bv.byteLength) {
@@ -145,21 +163,20 @@ Result<Checked> checkAccessor(const Context& ctx, int index, const std::string& 
     name = indexed("accessors", static_cast<std::size_t>(index)) + " (" + semantic + ")";
     Checked c{&a, name, componentCount(a.type), componentSize(a.componentType), {}};
     if (c.component_size == 0)
-        return std::unexpected(ctx.error(where, name + ": invalid componentType " +
-                                                    std::to_string(a.componentType)));
+        return std::unexpected(
+            ctx.error(where, name + ": invalid componentType " + std::to_string(a.componentType)));
     if (c.components == 0)
-        return std::unexpected(ctx.error(where, name + ": type " + typeName(a.type) +
-                                                    " cannot be a vertex attribute or index"));
-    if (a.count == 0)
-        return std::unexpected(ctx.error(where, name + ": count is 0"));
+        return std::unexpected(ctx.error(
+            where, name + ": type " + typeName(a.type) + " cannot be a vertex attribute or index"));
+    if (a.count == 0) return std::unexpected(ctx.error(where, name + ": count is 0"));
     const std::size_t element = static_cast<std::size_t>(c.components * c.component_size);
 
     if (a.bufferView < 0) {
         if (a.count > kMaxUnbackedElements)
-            return std::unexpected(ctx.error(
-                where, name + ": count " + std::to_string(a.count) +
-                           " without a bufferView is absurd (limit " +
-                           std::to_string(kMaxUnbackedElements) + ")"));
+            return std::unexpected(ctx.error(where, name + ": count " + std::to_string(a.count) +
+                                                        " without a bufferView is absurd (limit " +
+                                                        std::to_string(kMaxUnbackedElements) +
+                                                        ")"));
         return c;  // all zeros, then sparse values (glTF 2.0 "Sparse Accessors")
     }
     auto view = viewBytes(ctx, a.bufferView, where, name);
@@ -179,8 +196,8 @@ Result<Checked> checkAccessor(const Context& ctx, int index, const std::string& 
     std::size_t needed = 0;
     if (!fits(a.byteOffset, a.count, stride, element, view->second, &needed))
         return std::unexpected(ctx.error(
-            where, name + ": byteOffset + (count-1)*stride + elementSize = " +
-                       neededText(needed) + " exceeds " +
+            where, name + ": byteOffset + (count-1)*stride + elementSize = " + neededText(needed) +
+                       " exceeds " +
                        indexed("bufferViews", static_cast<std::size_t>(a.bufferView)) +
                        ".byteLength " + std::to_string(view->second) + " (count " +
                        std::to_string(a.count) + ", stride " + std::to_string(stride) + ")"));
@@ -197,8 +214,8 @@ Result<void> applySparse(const Context& ctx, const Checked& c, const std::string
     const std::string name = c.name + ".sparse";
     if (sp.count < 1 || static_cast<std::size_t>(sp.count) > a.count)
         return std::unexpected(ctx.error(where, name + ": count " + std::to_string(sp.count) +
-                                                    " is outside [1, " +
-                                                    std::to_string(a.count) + "]"));
+                                                    " is outside [1, " + std::to_string(a.count) +
+                                                    "]"));
     const std::size_t n = static_cast<std::size_t>(sp.count);
     const int index_size = componentSize(sp.indices.componentType);
     if (index_size == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
@@ -219,27 +236,23 @@ Result<void> applySparse(const Context& ctx, const Checked& c, const std::string
         return std::unexpected(ctx.error(where, name + ".indices: byteOffset " +
                                                     std::to_string(sp.indices.byteOffset) +
                                                     " + count*size exceeds its bufferView (" +
-                                                    std::to_string(idx_view->second) +
-                                                    " bytes)"));
-    if (sp.values.byteOffset < 0 ||
-        !fits(static_cast<std::size_t>(sp.values.byteOffset), n, element, element,
-              val_view->second, &needed))
-        return std::unexpected(ctx.error(where, name + ".values: byteOffset " +
-                                                    std::to_string(sp.values.byteOffset) +
-                                                    " + count*elementSize exceeds its bufferView (" +
-                                                    std::to_string(val_view->second) +
-                                                    " bytes)"));
+                                                    std::to_string(idx_view->second) + " bytes)"));
+    if (sp.values.byteOffset < 0 || !fits(static_cast<std::size_t>(sp.values.byteOffset), n,
+                                          element, element, val_view->second, &needed))
+        return std::unexpected(
+            ctx.error(where, name + ".values: byteOffset " + std::to_string(sp.values.byteOffset) +
+                                 " + count*elementSize exceeds its bufferView (" +
+                                 std::to_string(val_view->second) + " bytes)"));
     const unsigned char* ip = idx_view->first + sp.indices.byteOffset;
     const unsigned char* vp = val_view->first + sp.values.byteOffset;
     for (std::size_t k = 0; k < n; ++k) {
-        const auto target = static_cast<std::size_t>(
-            readComponent(ip + k * static_cast<std::size_t>(index_size),
-                          sp.indices.componentType, false));
+        const auto target = static_cast<std::size_t>(readComponent(
+            ip + k * static_cast<std::size_t>(index_size), sp.indices.componentType, false));
         if (target >= a.count)
-            return std::unexpected(ctx.error(
-                where, name + ".indices: entry " + std::to_string(k) + " = " +
-                           std::to_string(target) + " is not below the accessor count " +
-                           std::to_string(a.count)));
+            return std::unexpected(ctx.error(where, name + ".indices: entry " + std::to_string(k) +
+                                                        " = " + std::to_string(target) +
+                                                        " is not below the accessor count " +
+                                                        std::to_string(a.count)));
         for (int comp = 0; comp < c.components; ++comp)
             out[target * static_cast<std::size_t>(c.components) + static_cast<std::size_t>(comp)] =
                 static_cast<T>(readComponent(
@@ -260,8 +273,8 @@ Result<FloatArray> readFloats(const Context& ctx, int accessor, const std::strin
     if (std::find(types.begin(), types.end(), a.type) == types.end()) {
         std::string allowed;
         for (int t : types) allowed += (allowed.empty() ? "" : " or ") + std::string(typeName(t));
-        return std::unexpected(ctx.error(where, c.name + ": type " + typeName(a.type) +
-                                                    ", expected " + allowed));
+        return std::unexpected(
+            ctx.error(where, c.name + ": type " + typeName(a.type) + ", expected " + allowed));
     }
     FloatArray out{a.count, c.components, {}};
     out.values.assign(a.count * static_cast<std::size_t>(c.components), 0.0f);
@@ -271,8 +284,8 @@ Result<FloatArray> readFloats(const Context& ctx, int accessor, const std::strin
             for (int comp = 0; comp < c.components; ++comp)
                 out.values[i * static_cast<std::size_t>(c.components) +
                            static_cast<std::size_t>(comp)] =
-                    static_cast<float>(readComponent(p + comp * c.component_size,
-                                                     a.componentType, a.normalized));
+                    static_cast<float>(
+                        readComponent(p + comp * c.component_size, a.componentType, a.normalized));
         }
     }
     if (a.sparse.isSparse) {
@@ -280,9 +293,9 @@ Result<FloatArray> readFloats(const Context& ctx, int accessor, const std::strin
     }
     for (std::size_t k = 0; k < out.values.size(); ++k) {
         if (!std::isfinite(out.values[k]))
-            return std::unexpected(ctx.error(
-                where, c.name + ": element " + std::to_string(k / c.components) + " is " +
-                           (std::isnan(out.values[k]) ? "NaN" : "infinite")));
+            return std::unexpected(
+                ctx.error(where, c.name + ": element " + std::to_string(k / c.components) + " is " +
+                                     (std::isnan(out.values[k]) ? "NaN" : "infinite")));
     }
     return out;
 }
@@ -294,10 +307,9 @@ Result<std::vector<std::uint32_t>> readIndices(const Context& ctx, int accessor,
     const Checked& c = *checked;
     const auto& a = *c.accessor;
     const int ct = a.componentType;
-    if (a.type != TINYGLTF_TYPE_SCALAR ||
-        (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-         ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-         ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+    if (a.type != TINYGLTF_TYPE_SCALAR || (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                           ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                           ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         return std::unexpected(ctx.error(
             where, c.name + ": indices must be SCALAR unsigned byte, short or int (type " +
                        typeName(a.type) + ", componentType " + std::to_string(ct) + ")"));

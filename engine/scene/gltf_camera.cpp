@@ -10,18 +10,21 @@ namespace {
 
 bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
 
-void applyAspect(Scene& scene, double aspect) {
+void applyAspect(Context& ctx, double aspect, const std::string& camera) {
     if (!finitePositive(aspect)) return;
-    const double width = std::round(scene.image.height * aspect);
-    scene.image.width = static_cast<int>(std::clamp(width, 1.0, double(kMaxImageSide)));
+    const double width = std::round(ctx.scene.image.height * aspect);
+    ctx.scene.image.width = static_cast<int>(std::clamp(width, 1.0, double(kMaxImageSide)));
+    ctx.note("image width " + std::to_string(ctx.scene.image.width) + " follows the aspect ratio of " +
+             camera + " (--size overrides it)");
 }
 
 }  // namespace
 
-Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world, const std::string& node) {
+Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world,
+                          const std::string& node) {
     if (index < 0 || static_cast<std::size_t>(index) >= ctx.model.cameras.size())
-        return std::unexpected(ctx.error(node + ".camera", "camera " + std::to_string(index) +
-                                                               " does not exist"));
+        return std::unexpected(
+            ctx.error(node + ".camera", "camera " + std::to_string(index) + " does not exist"));
     const auto& c = ctx.model.cameras[static_cast<std::size_t>(index)];
     const std::string element = indexed("cameras", static_cast<std::size_t>(index));
     Camera cam;
@@ -30,8 +33,8 @@ Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world, cons
     const glm::dvec3 up = glm::dvec3(world[1]);
     if (!(glm::length(forward) > 1e-12) || !(glm::length(up) > 1e-12) ||
         !(glm::length(glm::cross(forward, up)) > 1e-12))
-        return std::unexpected(ctx.error(node, "the transform of the node carrying " + element +
-                                                   " is degenerate"));
+        return std::unexpected(
+            ctx.error(node, "the transform of the node carrying " + element + " is degenerate"));
     cam.position = position;
     cam.forward = glm::normalize(forward);
     // Gram-Schmidt: a sheared node transform must still give an up perpendicular to forward.
@@ -40,11 +43,11 @@ Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world, cons
     if (c.type == "perspective") {
         const auto& p = c.perspective;
         if (!finitePositive(p.yfov) || p.yfov >= std::numbers::pi)
-            return std::unexpected(ctx.error(element + ".perspective.yfov",
-                                             "must be in (0, pi), is " + num(p.yfov)));
+            return std::unexpected(
+                ctx.error(element + ".perspective.yfov", "must be in (0, pi), is " + num(p.yfov)));
         if (!finitePositive(p.znear))
-            return std::unexpected(ctx.error(element + ".perspective.znear",
-                                             "must be > 0, is " + num(p.znear)));
+            return std::unexpected(
+                ctx.error(element + ".perspective.znear", "must be > 0, is " + num(p.znear)));
         // tinygltf gives 0 for an absent zfar: glTF's infinite projection.
         if (p.zfar != 0.0 && (!std::isfinite(p.zfar) || p.zfar <= p.znear))
             return std::unexpected(ctx.error(element + ".perspective.zfar",
@@ -53,25 +56,24 @@ Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world, cons
         cam.fov_y_deg = p.yfov * 180.0 / std::numbers::pi;
         cam.near = p.znear;
         cam.far = p.zfar == 0.0 ? std::numeric_limits<double>::infinity() : p.zfar;
-        applyAspect(ctx.scene, p.aspectRatio);
+        applyAspect(ctx, p.aspectRatio, element);
     } else if (c.type == "orthographic") {
         const auto& o = c.orthographic;
         if (!finitePositive(std::abs(o.ymag)) || !finitePositive(std::abs(o.xmag)))
-            return std::unexpected(ctx.error(element + ".orthographic",
-                                             "xmag and ymag must be finite and nonzero"));
+            return std::unexpected(
+                ctx.error(element + ".orthographic", "xmag and ymag must be finite and nonzero"));
         if (!std::isfinite(o.znear) || o.znear < 0.0 || !std::isfinite(o.zfar) || o.zfar <= o.znear)
-            return std::unexpected(ctx.error(element + ".orthographic",
-                                             "needs 0 <= znear < zfar, has znear " +
-                                                 num(o.znear) + ", zfar " +
-                                                 num(o.zfar)));
+            return std::unexpected(ctx.error(
+                element + ".orthographic",
+                "needs 0 <= znear < zfar, has znear " + num(o.znear) + ", zfar " + num(o.zfar)));
         cam.projection = Projection::Orthographic;
         cam.ortho_half_height = std::abs(o.ymag);
         cam.near = o.znear;
         cam.far = o.zfar;
-        applyAspect(ctx.scene, std::abs(o.xmag / o.ymag));
+        applyAspect(ctx, std::abs(o.xmag / o.ymag), element);
     } else {
-        return std::unexpected(ctx.error(element + ".type", "'" + c.type +
-                                                                "' is not perspective or orthographic"));
+        return std::unexpected(
+            ctx.error(element + ".type", "'" + c.type + "' is not perspective or orthographic"));
     }
     ctx.scene.camera = cam;
     return {};

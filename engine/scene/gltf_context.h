@@ -21,8 +21,8 @@ struct Context {
     std::string name;  // the file name alone, for mesh and texture names
 
     // Caches so that shared glTF objects become shared gbr objects.
-    std::map<int, int> materials;                 // glTF material -> Scene::materials
-    std::map<std::pair<int, bool>, int> textures; // (glTF texture, srgb) -> Scene::textures
+    std::map<int, int> materials;                  // glTF material -> Scene::materials
+    std::map<std::pair<int, bool>, int> textures;  // (glTF texture, srgb) -> Scene::textures
 
     // "FILE: ELEMENT: problem", the one-line form of SPEC 1.
     Error error(const std::string& element, const std::string& problem) const {

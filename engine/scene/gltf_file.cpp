@@ -35,7 +35,9 @@ std::uint32_t le32(const std::string& bytes, std::size_t at) {
 // tinygltf checks the GLB header too, but with messages that name neither the field nor the
 // sizes; this says which and how much.
 Result<void> checkGlbHeader(const std::string& file, const std::string& bytes) {
-    const auto bad = [&](const std::string& what) { return badInput(file + ": GLB header: " + what); };
+    const auto bad = [&](const std::string& what) {
+        return badInput(file + ": GLB header: " + what);
+    };
     if (bytes.size() < 20)
         return bad("the file has " + std::to_string(bytes.size()) +
                    " bytes, fewer than a header and a chunk header (20)");
@@ -46,8 +48,7 @@ Result<void> checkGlbHeader(const std::string& file, const std::string& bytes) {
         return bad("declares " + std::to_string(length) + " bytes but the file has " +
                    std::to_string(bytes.size()) + " (truncated file?)");
     const std::uint64_t json_length = le32(bytes, 12);
-    if (le32(bytes, 16) != 0x4E4F534Au)
-        return bad("the first chunk is not the JSON chunk");
+    if (le32(bytes, 16) != 0x4E4F534Au) return bad("the first chunk is not the JSON chunk");
     if (20 + json_length > length)
         return bad("JSON chunk of " + std::to_string(json_length) + " bytes runs past the end (" +
                    std::to_string(length) + " bytes)");
@@ -63,7 +64,8 @@ Result<nlohmann::json> parseJson(const std::string& file, const char* what, cons
     } catch (const nlohmann::json::exception& e) {
         std::string message = e.what();
         // "[json.exception.parse_error.101] parse error at line 3, column 1: ..." -> the message
-        if (const auto pos = message.find("] "); pos != std::string::npos) message = message.substr(pos + 2);
+        if (const auto pos = message.find("] "); pos != std::string::npos)
+            message = message.substr(pos + 2);
         return badInput(file + ": " + what + ": " + oneLine(message));
     }
 }
@@ -71,7 +73,8 @@ Result<nlohmann::json> parseJson(const std::string& file, const char* what, cons
 std::string percentDecoded(const std::string& uri) {
     std::string out;
     for (std::size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        if (uri[i] == '%' && i + 2 < uri.size() &&
+            std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
             std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
             out.push_back(static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16)));
             i += 2;
@@ -101,7 +104,8 @@ Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json&
         if (!ec && b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
             size < b["byteLength"].get<std::uint64_t>())
             return badInput(element + "file '" + uri + "' has " + std::to_string(size) +
-                            " bytes, byteLength says " + std::to_string(b["byteLength"].get<std::uint64_t>()));
+                            " bytes, byteLength says " +
+                            std::to_string(b["byteLength"].get<std::uint64_t>()));
     }
     return {};
 }
@@ -109,8 +113,8 @@ Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json&
 // Keeps an image's encoded bytes instead of decoding every image up front: only referenced
 // images are decoded, each once, by the material code. Images inside a buffer view are
 // bounds-checked here because tinygltf 2.7 hands over buffer.data + byteOffset unchecked.
-bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err, std::string*,
-                      int, int, const unsigned char* bytes, int size, void* user) {
+bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int,
+                      int, const unsigned char* bytes, int size, void* user) {
     const auto* model = static_cast<const tinygltf::Model*>(user);
     const std::string name = "images[" + std::to_string(index) + "]";
     if (image->bufferView >= 0) {
@@ -136,8 +140,7 @@ bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err,
 
 // External buffers and images go through the same size cap as the main file, so a `uri` naming
 // /dev/zero or a huge file is refused rather than read.
-bool readCapped(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                void*) {
+bool readCapped(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
     auto bytes = readFileCapped(path, kMaxGltfFileBytes);
     if (!bytes) {
         if (err) *err += bytes.error().message;
@@ -163,7 +166,8 @@ Result<void> readModel(const std::filesystem::path& path, tinygltf::Model& model
     }
     const std::size_t json_start = glb ? 20 : 0;
     const std::size_t json_size = glb ? le32(*bytes, 12) : bytes->size();
-    auto doc = parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes->data() + json_start, json_size);
+    auto doc =
+        parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes->data() + json_start, json_size);
     if (!doc) return std::unexpected(std::move(doc.error()));
     if (auto r = checkExternalBuffers(file, *doc, path.parent_path()); !r) return r;
 
@@ -188,8 +192,9 @@ Result<void> readModel(const std::filesystem::path& path, tinygltf::Model& model
     if (!ok) {
         // Our image callback's messages already start with their element.
         const char* prefix = err.starts_with("images[") ? ": " : ": glTF: ";
-        return badInput(file + prefix +
-                        (err.empty() ? std::string("tinygltf could not parse the file") : oneLine(err)));
+        return badInput(
+            file + prefix +
+            (err.empty() ? std::string("tinygltf could not parse the file") : oneLine(err)));
     }
     // tinygltf also reports some tolerable defects (chunk padding) through `err`.
     if (!err.empty()) warnings.push_back(file + ": glTF: " + oneLine(err));

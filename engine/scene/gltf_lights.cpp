@@ -12,38 +12,40 @@ Result<void> importLight(Context& ctx, const tinygltf::Value& ext, const glm::dm
         return std::unexpected(ctx.error(where, "needs a light index"));
     const int index = ext.Get("light").GetNumberAsInt();
     if (index < 0 || static_cast<std::size_t>(index) >= ctx.model.lights.size())
-        return std::unexpected(ctx.error(where + ".light", "light " + std::to_string(index) +
-                                                               " does not exist (the file has " +
-                                                               std::to_string(ctx.model.lights.size()) +
-                                                               ")"));
+        return std::unexpected(ctx.error(
+            where + ".light", "light " + std::to_string(index) + " does not exist (the file has " +
+                                  std::to_string(ctx.model.lights.size()) + ")"));
     if (ctx.scene.lights.size() >= kMaxLights)
-        return std::unexpected(ctx.error(where, "more than " + std::to_string(kMaxLights) + " lights"));
+        return std::unexpected(
+            ctx.error(where, "more than " + std::to_string(kMaxLights) + " lights"));
     const auto& g = ctx.model.lights[static_cast<std::size_t>(index)];
-    const std::string element = "extensions.KHR_lights_punctual." +
-                                indexed("lights", static_cast<std::size_t>(index));
+    const std::string element =
+        "extensions.KHR_lights_punctual." + indexed("lights", static_cast<std::size_t>(index));
     Light light;
     glm::dvec3 color(1.0);
     if (!g.color.empty()) {
-        if (g.color.size() != 3) return std::unexpected(ctx.error(element + ".color", "must have 3 numbers"));
+        if (g.color.size() != 3)
+            return std::unexpected(ctx.error(element + ".color", "must have 3 numbers"));
         color = glm::dvec3(g.color[0], g.color[1], g.color[2]);
     }
     if (!std::isfinite(color.r) || !std::isfinite(color.g) || !std::isfinite(color.b) ||
         glm::any(glm::lessThan(color, glm::dvec3(0.0))))
         return std::unexpected(ctx.error(element + ".color", "must be finite and >= 0"));
     if (!std::isfinite(g.intensity) || g.intensity < 0.0)
-        return std::unexpected(ctx.error(element + ".intensity", "must be finite and >= 0, is " +
-                                                                     num(g.intensity)));
+        return std::unexpected(
+            ctx.error(element + ".intensity", "must be finite and >= 0, is " + num(g.intensity)));
     light.intensity = color * g.intensity;
 
     light.position = glm::dvec3(world[3]);
     const glm::dvec3 dir = -glm::dvec3(world[2]);
     const bool directional = g.type == "directional", spot = g.type == "spot";
     if (!directional && !spot && g.type != "point")
-        return std::unexpected(ctx.error(element + ".type", "'" + g.type +
-                                                                "' is not directional, point or spot"));
+        return std::unexpected(
+            ctx.error(element + ".type", "'" + g.type + "' is not directional, point or spot"));
     if (directional || spot) {
         if (!(glm::length(dir) > 1e-12) || !std::isfinite(glm::length(dir)))
-            return std::unexpected(ctx.error(node, "degenerate transform: no direction for " + element));
+            return std::unexpected(
+                ctx.error(node, "degenerate transform: no direction for " + element));
         light.direction = glm::normalize(dir);
     }
     if (directional) {
@@ -54,8 +56,8 @@ Result<void> importLight(Context& ctx, const tinygltf::Value& ext, const glm::dm
         // tinygltf reads an absent range as 0.
         if (g.range != 0.0) {
             if (!std::isfinite(g.range) || g.range < 0.0)
-                return std::unexpected(ctx.error(element + ".range", "must be > 0, is " +
-                                                                         num(g.range)));
+                return std::unexpected(
+                    ctx.error(element + ".range", "must be > 0, is " + num(g.range)));
             light.range = g.range;
         }
     }
@@ -85,8 +87,9 @@ void addDefaultLighting(Context& ctx) {
     key.intensity = glm::dvec3(1.0);
     ctx.scene.lights.push_back(key);
     ctx.scene.ambient = glm::dvec3(kDefaultAmbient);
-    ctx.note("no KHR_lights_punctual light: added a directional light of intensity 1 from the "
-             "upper left behind the camera and an ambient of 1 (x k_ambient 0.1 = 0.1 x base colour)");
+    ctx.note(
+        "no KHR_lights_punctual light: added a directional light of intensity 1 from the "
+        "upper left behind the camera and an ambient of 1 (x k_ambient 0.1 = 0.1 x base colour)");
 }
 
 }  // namespace gbr::gltf

@@ -28,7 +28,8 @@ constexpr std::size_t kMaxNodeDepth = 1024;
 
 const std::set<std::string>& supportedExtensions() {
     static const std::set<std::string> s{"KHR_lights_punctual", "KHR_texture_transform",
-                                         "KHR_materials_emissive_strength", "KHR_mesh_quantization"};
+                                         "KHR_materials_emissive_strength",
+                                         "KHR_mesh_quantization"};
     return s;
 }
 
@@ -37,7 +38,8 @@ Result<void> checkExtensions(const Context& ctx) {
     for (const auto& ext : ctx.model.extensionsRequired) {
         if (supportedExtensions().contains(ext)) continue;
         missing += (missing.empty() ? "" : ", ") + ext;
-        if (ext == "KHR_draco_mesh_compression") missing += " (Draco compression: tinygltf 2.7 has no decoder)";
+        if (ext == "KHR_draco_mesh_compression")
+            missing += " (Draco compression: tinygltf 2.7 has no decoder)";
     }
     if (!missing.empty())
         return std::unexpected(ctx.error("extensionsRequired", "unsupported extension " + missing));
@@ -47,7 +49,8 @@ Result<void> checkExtensions(const Context& ctx) {
     return {};
 }
 
-Result<glm::dmat4> localTransform(const Context& ctx, const tinygltf::Node& n, const std::string& node) {
+Result<glm::dmat4> localTransform(const Context& ctx, const tinygltf::Node& n,
+                                  const std::string& node) {
     const auto finite = [](const std::vector<double>& v) {
         return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
     };
@@ -70,7 +73,8 @@ Result<glm::dmat4> localTransform(const Context& ctx, const tinygltf::Node& n, c
             return std::unexpected(ctx.error(node + ".rotation", "must be 4 finite numbers"));
         glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);  // (w, x, y, z)
         const double len = glm::length(q);
-        if (!(len > 1e-12)) return std::unexpected(ctx.error(node + ".rotation", "is a zero quaternion"));
+        if (!(len > 1e-12))
+            return std::unexpected(ctx.error(node + ".rotation", "is a zero quaternion"));
         r = glm::mat4_cast(q / len);
     }
     if (!n.scale.empty()) {
@@ -96,24 +100,32 @@ public:
 private:
     Result<std::vector<int>> roots(std::string& scene_name);
     Result<void> visit(int node, const glm::dmat4& world);
-    Result<const std::vector<int>*> sceneMeshes(int mesh, bool mirrored);
+    Result<const std::vector<int>*> sceneMeshes(int mesh);
     void expand(int mesh, const glm::dmat4& world);
 
     static constexpr int kUnvisited = -2;  // parent_ value of a node not reached yet (-1: root)
 
     Context& ctx_;
     std::vector<int> parent_;
-    std::map<std::pair<int, bool>, std::vector<int>> meshes_;  // (glTF mesh, mirrored) -> Scene::meshes
-    std::map<int, MeshBounds> bounds_;                         // Scene::meshes -> local box
+    std::map<int, std::vector<int>> meshes_;  // glTF mesh -> Scene::meshes (one per primitive)
+    std::map<int, MeshBounds> bounds_;  // Scene::meshes -> local box
     std::set<std::string> skipped_modes_;
     std::vector<std::string> skipped_prims_;
     MeshBounds world_bounds_;
     int next_object_ = 0;
     std::size_t first_instance_ = 0;
     bool warned_skin_ = false, warned_morph_ = false;
-    struct CameraNode { int camera; glm::dmat4 world; std::string node; };
+    struct CameraNode {
+        int camera;
+        glm::dmat4 world;
+        std::string node;
+    };
     std::optional<CameraNode> camera_;
-    struct LightNode { const tinygltf::Value* ext; glm::dmat4 world; std::string node; };
+    struct LightNode {
+        const tinygltf::Value* ext;
+        glm::dmat4 world;
+        std::string node;
+    };
     std::vector<LightNode> lights_;
 };
 
@@ -124,7 +136,8 @@ Result<std::vector<int>> Importer::roots(std::string& scene_name) {
         std::vector<char> child(m.nodes.size(), 0);
         for (const auto& n : m.nodes)
             for (int c : n.children)
-                if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) child[static_cast<std::size_t>(c)] = 1;
+                if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size())
+                    child[static_cast<std::size_t>(c)] = 1;
         std::vector<int> out;
         for (std::size_t i = 0; i < m.nodes.size(); ++i)
             if (!child[i]) out.push_back(static_cast<int>(i));
@@ -134,27 +147,20 @@ Result<std::vector<int>> Importer::roots(std::string& scene_name) {
     }
     int s = m.defaultScene;
     if (s >= static_cast<int>(m.scenes.size()))
-        return std::unexpected(ctx_.error("scene", "scene " + std::to_string(s) + " does not exist (the file has " +
+        return std::unexpected(ctx_.error("scene", "scene " + std::to_string(s) +
+                                                       " does not exist (the file has " +
                                                        std::to_string(m.scenes.size()) + ")"));
     if (s < 0) s = 0;
     scene_name = indexed("scenes", static_cast<std::size_t>(s));
     return m.scenes[static_cast<std::size_t>(s)].nodes;
 }
 
-Result<const std::vector<int>*> Importer::sceneMeshes(int mesh, bool mirrored) {
-    const auto key = std::pair{mesh, mirrored};
-    if (const auto it = meshes_.find(key); it != meshes_.end()) return &it->second;
+// Mirroring node transforms need no mesh copy: the renderers flip the front face of every
+// instance whose transform has a negative determinant (glFrontFace / det_sign), as they do for
+// mirrored scene-file objects, so one Scene mesh serves every node that uses the glTF mesh.
+Result<const std::vector<int>*> Importer::sceneMeshes(int mesh) {
+    if (const auto it = meshes_.find(mesh); it != meshes_.end()) return &it->second;
     std::vector<int> out;
-    if (mirrored) {
-        auto plain = sceneMeshes(mesh, false);
-        if (!plain) return std::unexpected(plain.error());
-        for (int i : **plain) {
-            out.push_back(static_cast<int>(ctx_.scene.meshes.size()));
-            bounds_[out.back()] = bounds_[i];
-            ctx_.scene.meshes.push_back(mirroredCopy(ctx_.scene.meshes[static_cast<std::size_t>(i)]));
-        }
-        return &(meshes_[key] = std::move(out));
-    }
     const auto& g = ctx_.model.meshes[static_cast<std::size_t>(mesh)];
     for (std::size_t p = 0; p < g.primitives.size(); ++p) {
         const auto& prim = g.primitives[p];
@@ -169,13 +175,15 @@ Result<const std::vector<int>*> Importer::sceneMeshes(int mesh, bool mirrored) {
         auto built = buildPrimitive(ctx_, mesh, static_cast<int>(p), material, normal_uv);
         if (!built) return std::unexpected(built.error());
         if (!*built) {
-            static constexpr std::array<const char*, 4> kNames{"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
+            static constexpr std::array<const char*, 4> kNames{"POINTS", "LINES", "LINE_LOOP",
+                                                               "LINE_STRIP"};
             skipped_modes_.insert(kNames[static_cast<std::size_t>(prim.mode)]);
             skipped_prims_.push_back(primitiveElement(mesh, static_cast<int>(p)));
             continue;
         }
         if (!prim.targets.empty() && !warned_morph_) {
-            ctx_.warn(primitiveElement(mesh, static_cast<int>(p)), "morph targets are not supported; the base shape is drawn");
+            ctx_.warn(primitiveElement(mesh, static_cast<int>(p)),
+                      "morph targets are not supported; the base shape is drawn");
             warned_morph_ = true;
         }
         MeshBounds b;
@@ -187,12 +195,17 @@ Result<const std::vector<int>*> Importer::sceneMeshes(int mesh, bool mirrored) {
         bounds_[out.back()] = b;
         ctx_.scene.meshes.push_back(std::move(**built));
     }
-    return &(meshes_[key] = std::move(out));
+    return &(meshes_[mesh] = std::move(out));
 }
 
 Result<void> Importer::visit(int root, const glm::dmat4& parent_world) {
     const auto& m = ctx_.model;
-    struct Item { int node; int parent; glm::dmat4 parent_world; std::size_t depth; };
+    struct Item {
+        int node;
+        int parent;
+        glm::dmat4 parent_world;
+        std::size_t depth;
+    };
     std::vector<Item> stack{{root, -1, parent_world, 1}};
     while (!stack.empty()) {
         const Item item = stack.back();
@@ -201,21 +214,26 @@ Result<void> Importer::visit(int root, const glm::dmat4& parent_world) {
         const std::string node = indexed("nodes", static_cast<std::size_t>(std::max(n, 0)));
         if (n < 0 || static_cast<std::size_t>(n) >= m.nodes.size())
             return std::unexpected(ctx_.error(
-                item.parent < 0 ? "scene" : indexed("nodes", static_cast<std::size_t>(item.parent)) + ".children",
-                "node " + std::to_string(n) + " does not exist (the file has " + std::to_string(m.nodes.size()) + ")"));
+                item.parent < 0
+                    ? "scene"
+                    : indexed("nodes", static_cast<std::size_t>(item.parent)) + ".children",
+                "node " + std::to_string(n) + " does not exist (the file has " +
+                    std::to_string(m.nodes.size()) + ")"));
         if (parent_[static_cast<std::size_t>(n)] != kUnvisited) {
             // Either the node is its own ancestor (a cycle) or it has two parents; both break
             // glTF's rule that nodes form a tree, and both could make the walk explode.
             for (int a = item.parent; a >= 0; a = parent_[static_cast<std::size_t>(a)])
                 if (a == n)
-                    return std::unexpected(ctx_.error(node, "node cycle: it is its own ancestor (via " +
-                                                                indexed("nodes", static_cast<std::size_t>(item.parent)) +
-                                                                ".children)"));
+                    return std::unexpected(ctx_.error(
+                        node, "node cycle: it is its own ancestor (via " +
+                                  indexed("nodes", static_cast<std::size_t>(item.parent)) +
+                                  ".children)"));
             return std::unexpected(ctx_.error(node, "is reached twice (nodes must form a tree)"));
         }
         parent_[static_cast<std::size_t>(n)] = item.parent;
         if (item.depth > kMaxNodeDepth)
-            return std::unexpected(ctx_.error(node, "node tree deeper than " + std::to_string(kMaxNodeDepth)));
+            return std::unexpected(
+                ctx_.error(node, "node tree deeper than " + std::to_string(kMaxNodeDepth)));
         const auto& g = m.nodes[static_cast<std::size_t>(n)];
         auto local = localTransform(ctx_, g, node);
         if (!local) return std::unexpected(local.error());
@@ -223,7 +241,8 @@ Result<void> Importer::visit(int root, const glm::dmat4& parent_world) {
 
         if (g.mesh >= 0) {
             if (static_cast<std::size_t>(g.mesh) >= m.meshes.size())
-                return std::unexpected(ctx_.error(node + ".mesh", "mesh " + std::to_string(g.mesh) + " does not exist"));
+                return std::unexpected(ctx_.error(
+                    node + ".mesh", "mesh " + std::to_string(g.mesh) + " does not exist"));
             if (g.skin >= 0 && !warned_skin_) {
                 ctx_.warn(node, "skins are not supported; the mesh is drawn in its bind pose");
                 warned_skin_ = true;
@@ -234,7 +253,7 @@ Result<void> Importer::visit(int root, const glm::dmat4& parent_world) {
             if (std::abs(det) < 1e-300) {
                 ctx_.note(node + ": zero scale, its mesh is not drawn");
             } else {
-                auto list = sceneMeshes(g.mesh, det < 0.0);
+                auto list = sceneMeshes(g.mesh);
                 if (!list) return std::unexpected(list.error());
                 const int object = ctx_.options.object >= 0 ? ctx_.options.object : next_object_++;
                 for (int mesh : **list) {
@@ -274,7 +293,8 @@ Result<void> Importer::run() {
     Scene& scene = ctx_.scene;
     if (scene.materials.empty()) scene.materials.push_back(Material{.name = "default"});
     first_instance_ = scene.instances.size();
-    for (const Instance& inst : scene.instances) next_object_ = std::max(next_object_, inst.object + 1);
+    for (const Instance& inst : scene.instances)
+        next_object_ = std::max(next_object_, inst.object + 1);
     parent_.assign(ctx_.model.nodes.size(), kUnvisited);
 
     std::string scene_name;
@@ -288,18 +308,21 @@ Result<void> Importer::run() {
         for (const auto& mode : skipped_modes_) modes += (modes.empty() ? "" : ", ") + mode;
         for (std::size_t i = 0; i < skipped_prims_.size() && i < 4; ++i)
             prims += (i ? ", " : "") + skipped_prims_[i];
-        if (skipped_prims_.size() > 4) prims += " and " + std::to_string(skipped_prims_.size() - 4) + " more";
+        if (skipped_prims_.size() > 4)
+            prims += " and " + std::to_string(skipped_prims_.size() - 4) + " more";
         const std::string problem = "primitive mode " + modes + " is not supported (" + prims + ")";
         if (scene.instances.size() == first_instance_)
             return std::unexpected(ctx_.error("meshes", "nothing would render: " + problem));
         ctx_.warn("meshes", problem + "; those primitives are skipped");
     }
     if (scene.instances.size() == first_instance_)
-        return std::unexpected(ctx_.error(scene_name, "nothing would render: no node with a triangle mesh"));
+        return std::unexpected(
+            ctx_.error(scene_name, "nothing would render: no node with a triangle mesh"));
     if (!ctx_.options.as_scene) return {};
 
     if (camera_) {
-        if (auto r = importCamera(ctx_, camera_->camera, camera_->world, camera_->node); !r) return r;
+        if (auto r = importCamera(ctx_, camera_->camera, camera_->world, camera_->node); !r)
+            return r;
     } else {
         frameBounds(scene, world_bounds_.lo, world_bounds_.hi);
         ctx_.note("no camera: a 45 degree camera on +Z frames the model's bounds");
@@ -314,9 +337,16 @@ Result<void> Importer::run() {
 // What appendGltf restores when an import fails halfway, so the caller's scene is unchanged.
 struct SceneSizes {
     explicit SceneSizes(const Scene& s)
-        : materials(s.materials.size()), lights(s.lights.size()), meshes(s.meshes.size()),
-          instances(s.instances.size()), textures(s.textures.size()), warnings(s.warnings.size()),
-          notes(s.notes.size()), camera(s.camera), image(s.image), ambient(s.ambient) {}
+        : materials(s.materials.size()),
+          lights(s.lights.size()),
+          meshes(s.meshes.size()),
+          instances(s.instances.size()),
+          textures(s.textures.size()),
+          warnings(s.warnings.size()),
+          notes(s.notes.size()),
+          camera(s.camera),
+          image(s.image),
+          ambient(s.ambient) {}
     void restore(Scene& s) const {
         s.materials.resize(materials);
         s.lights.resize(lights);
@@ -347,11 +377,14 @@ Result<void> appendGltf(Scene& scene, const std::filesystem::path& file,
         std::vector<std::string> warnings;
         result = gltf::readModel(file, model, warnings);
         if (result) {
-            gltf::Context ctx{model, scene, options, file.string(), file.filename().string(), {}, {}};
+            gltf::Context ctx{model, scene, options, file.string(), file.filename().string(),
+                              {},    {}};
             gltf::Importer importer(ctx);
             result = importer.run();
-            if (result) scene.warnings.insert(scene.warnings.begin() + static_cast<std::ptrdiff_t>(before.warnings),
-                                              warnings.begin(), warnings.end());
+            if (result)
+                scene.warnings.insert(
+                    scene.warnings.begin() + static_cast<std::ptrdiff_t>(before.warnings),
+                    warnings.begin(), warnings.end());
         }
     } catch (const std::bad_alloc&) {
         result = runtimeError(file.string() + ": out of memory while importing the glTF file");

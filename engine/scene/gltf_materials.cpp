@@ -17,8 +17,8 @@ Result<glm::dvec4> colorFactor(const Context& ctx, const std::vector<double>& v,
                                glm::dvec4 fallback, const std::string& element) {
     if (v.empty()) return fallback;
     if (v.size() != n)
-        return std::unexpected(ctx.error(element, "must have " + std::to_string(n) + " numbers, has " +
-                                                      std::to_string(v.size())));
+        return std::unexpected(ctx.error(element, "must have " + std::to_string(n) +
+                                                      " numbers, has " + std::to_string(v.size())));
     glm::dvec4 out = fallback;
     bool clamped = false;
     for (std::size_t i = 0; i < n; ++i) {
@@ -72,8 +72,9 @@ std::optional<int> normalMapTexcoord(const Context& ctx, int index) {
     const auto& nt = ctx.model.materials[static_cast<std::size_t>(index)].normalTexture;
     if (nt.index < 0) return std::nullopt;
     int texcoord = nt.texCoord;
-    if (const auto it = nt.extensions.find("KHR_texture_transform"); it != nt.extensions.end() &&
-        it->second.Has("texCoord") && it->second.Get("texCoord").IsNumber())
+    if (const auto it = nt.extensions.find("KHR_texture_transform");
+        it != nt.extensions.end() && it->second.Has("texCoord") &&
+        it->second.Get("texCoord").IsNumber())
         texcoord = it->second.Get("texCoord").GetNumberAsInt();
     return texcoord == 1 ? 1 : 0;
 }
@@ -96,16 +97,19 @@ Result<int> importMaterial(Context& ctx, int index) {
     auto base = colorFactor(ctx, pbr.baseColorFactor, 4, glm::dvec4(1.0),
                             element + ".pbrMetallicRoughness.baseColorFactor");
     if (!base) return std::unexpected(base.error());
-    auto metallic = unitFactor(ctx, pbr.metallicFactor, element + ".pbrMetallicRoughness.metallicFactor");
+    auto metallic =
+        unitFactor(ctx, pbr.metallicFactor, element + ".pbrMetallicRoughness.metallicFactor");
     if (!metallic) return std::unexpected(metallic.error());
-    auto roughness = unitFactor(ctx, pbr.roughnessFactor, element + ".pbrMetallicRoughness.roughnessFactor");
+    auto roughness =
+        unitFactor(ctx, pbr.roughnessFactor, element + ".pbrMetallicRoughness.roughnessFactor");
     if (!roughness) return std::unexpected(roughness.error());
     mat.metallic = *metallic;
     mat.roughness = *roughness;
     if (pbr.metallicRoughnessTexture.index >= 0) {
         // One Phong term set per material: the texture's mean stands in for its pixels.
-        auto mean = meanMetallicRoughness(ctx, slotOf(pbr.metallicRoughnessTexture),
-                                          element + ".pbrMetallicRoughness.metallicRoughnessTexture");
+        auto mean =
+            meanMetallicRoughness(ctx, slotOf(pbr.metallicRoughnessTexture),
+                                  element + ".pbrMetallicRoughness.metallicRoughnessTexture");
         if (!mean) return std::unexpected(mean.error());
         mat.metallic *= mean->x;
         mat.roughness *= mean->y;
@@ -122,7 +126,8 @@ Result<int> importMaterial(Context& ctx, int index) {
     // material: the base texture's mean colour stands in for its texels there.
     glm::dvec3 metal_color = mat.color;
     if (mat.base_texture.valid() && mat.metallic > 0.0)
-        metal_color *= meanLinearColor(ctx.scene.textures[static_cast<std::size_t>(mat.base_texture.texture)]);
+        metal_color *=
+            meanLinearColor(ctx.scene.textures[static_cast<std::size_t>(mat.base_texture.texture)]);
     const PhongTerms terms = phongFromMetallicRoughness(metal_color, mat.metallic, mat.roughness);
     mat.specular_color = terms.specular_color;
     mat.k_ambient = terms.k_ambient;
@@ -145,28 +150,32 @@ Result<int> importMaterial(Context& ctx, int index) {
         // material to the blended pass). A factor of 0 passes only a cutoff of 0.
         mat.alpha_mode = AlphaMode::Mask;
         mat.opacity = 1.0;
-        mat.alpha_cutoff = base->a > 0.0 ? g.alphaCutoff / base->a : (g.alphaCutoff > 0.0 ? 2.0 : 0.0);
+        mat.alpha_cutoff =
+            base->a > 0.0 ? g.alphaCutoff / base->a : (g.alphaCutoff > 0.0 ? 2.0 : 0.0);
     } else {
-        return std::unexpected(ctx.error(element + ".alphaMode", "'" + g.alphaMode +
-                                                                     "' is not OPAQUE, MASK or BLEND"));
+        return std::unexpected(ctx.error(element + ".alphaMode",
+                                         "'" + g.alphaMode + "' is not OPAQUE, MASK or BLEND"));
     }
     mat.double_sided = g.doubleSided;
 
-    auto emissive = colorFactor(ctx, g.emissiveFactor, 3, glm::dvec4(0.0), element + ".emissiveFactor");
+    auto emissive =
+        colorFactor(ctx, g.emissiveFactor, 3, glm::dvec4(0.0), element + ".emissiveFactor");
     if (!emissive) return std::unexpected(emissive.error());
     double strength = 1.0;
-    if (const auto it = g.extensions.find("KHR_materials_emissive_strength"); it != g.extensions.end() &&
-        it->second.Has("emissiveStrength")) {
-        strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
+    if (const auto it = g.extensions.find("KHR_materials_emissive_strength");
+        it != g.extensions.end() && it->second.Has("emissiveStrength")) {
+        const auto& value = it->second.Get("emissiveStrength");
+        strength = value.IsNumber() ? value.GetNumberAsDouble() : -1.0;
         if (!std::isfinite(strength) || strength < 0.0)
-            return std::unexpected(ctx.error(
-                element + ".extensions.KHR_materials_emissive_strength.emissiveStrength",
-                "must be a finite number >= 0"));
+            return std::unexpected(
+                ctx.error(element + ".extensions.KHR_materials_emissive_strength.emissiveStrength",
+                          "must be a finite number >= 0"));
     }
     mat.emission = glm::dvec3(*emissive) * strength;
 
     if (g.emissiveTexture.index >= 0) {
-        auto ref = importTexture(ctx, slotOf(g.emissiveTexture), true, element + ".emissiveTexture");
+        auto ref =
+            importTexture(ctx, slotOf(g.emissiveTexture), true, element + ".emissiveTexture");
         if (!ref) return std::unexpected(ref.error());
         mat.emissive_texture = *ref;
     }

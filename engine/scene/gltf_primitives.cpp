@@ -114,17 +114,18 @@ Result<std::optional<Mesh>> buildPrimitive(const Context& ctx, int mesh_index, i
     for (std::size_t i = 0; i < count; ++i) m.vertices[i].position = glm::vec3(pos->get(i));
 
     // Optional attributes: same count as POSITION, types as glTF 2.0 allows.
-    const auto optional = [&](const char* name, std::initializer_list<int> types)
-        -> Result<std::optional<FloatArray>> {
+    const auto optional =
+        [&](const char* name,
+            std::initializer_list<int> types) -> Result<std::optional<FloatArray>> {
         const int a = attr(name);
         if (a < 0) return std::optional<FloatArray>();
         auto data = readFloats(ctx, a, where, name, types);
         if (!data) return std::unexpected(data.error());
         if (data->count != count)
-            return std::unexpected(ctx.error(
-                where, indexed("accessors", static_cast<std::size_t>(a)) + " (" + name + "): count " +
-                           std::to_string(data->count) + " differs from POSITION's " +
-                           std::to_string(count)));
+            return std::unexpected(
+                ctx.error(where, indexed("accessors", static_cast<std::size_t>(a)) + " (" + name +
+                                     "): count " + std::to_string(data->count) +
+                                     " differs from POSITION's " + std::to_string(count)));
         return std::optional<FloatArray>(std::move(*data));
     };
     auto normal = optional("NORMAL", {TINYGLTF_TYPE_VEC3});
@@ -192,22 +193,13 @@ Result<std::optional<Mesh>> buildPrimitive(const Context& ctx, int mesh_index, i
     } else if (m.has_tangents) {
         // Keep stored tangents perpendicular to the (possibly repaired) normal.
         for (Vertex& v : m.vertices) {
-            glm::vec3 t = glm::vec3(v.tangent) - v.normal * glm::dot(v.normal, glm::vec3(v.tangent));
+            glm::vec3 t =
+                glm::vec3(v.tangent) - v.normal * glm::dot(v.normal, glm::vec3(v.tangent));
             const float len = glm::length(t);
             if (len > 1e-6f) v.tangent = glm::vec4(t / len, v.tangent.w);
         }
     }
     return std::optional<Mesh>(std::move(m));
-}
-
-Mesh mirroredCopy(const Mesh& mesh) {
-    Mesh out = mesh;
-    out.name += " (mirrored)";
-    for (std::size_t t = 0; t + 2 < out.indices.size(); t += 3) std::swap(out.indices[t + 1], out.indices[t + 2]);
-    // A mirroring transform flips cross(normal, tangent) relative to the mirrored bitangent.
-    if (out.has_tangents)
-        for (Vertex& v : out.vertices) v.tangent.w = -v.tangent.w;
-    return out;
 }
 
 }  // namespace gbr::gltf

@@ -14,8 +14,4 @@ namespace gbr::gltf {
 Result<std::optional<Mesh>> buildPrimitive(const Context& ctx, int mesh, int primitive,
                                            int material, std::optional<int> normal_map_uv);
 
-// The same mesh for an instance whose transform mirrors (negative determinant): triangle
-// order reversed so the front face stays front, tangent handedness negated.
-Mesh mirroredCopy(const Mesh& mesh);
-
 }  // namespace gbr::gltf

@@ -20,7 +20,8 @@ void computeTangents(Mesh& mesh, int texcoord) {
         return glm::dvec2(texcoord == 1 ? mesh.vertices[i].uv1 : mesh.vertices[i].uv0);
     };
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+        const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1],
+                            i2 = mesh.indices[t + 2];
         const glm::dvec3 p0 = mesh.vertices[i0].position;
         const glm::dvec3 e1 = glm::dvec3(mesh.vertices[i1].position) - p0;
         const glm::dvec3 e2 = glm::dvec3(mesh.vertices[i2].position) - p0;

@@ -19,30 +19,36 @@ Result<Sampler> importSampler(const Context& ctx, int index, const std::string& 
     Sampler out;
     if (index < 0) return out;  // glTF: "repeat wrapping and auto filtering"
     if (static_cast<std::size_t>(index) >= ctx.model.samplers.size())
-        return std::unexpected(ctx.error(texture_name, "sampler " + std::to_string(index) +
-                                                           " does not exist"));
+        return std::unexpected(
+            ctx.error(texture_name, "sampler " + std::to_string(index) + " does not exist"));
     const auto& s = ctx.model.samplers[static_cast<std::size_t>(index)];
     const std::string name = indexed("samplers", static_cast<std::size_t>(index));
     if (s.magFilter != -1) {
         if (s.magFilter != kNearest && s.magFilter != kLinear)
-            return std::unexpected(ctx.error(name + ".magFilter",
-                                             "invalid value " + std::to_string(s.magFilter)));
+            return std::unexpected(
+                ctx.error(name + ".magFilter", "invalid value " + std::to_string(s.magFilter)));
         out.mag_filter = s.magFilter;
     }
     if (s.minFilter != -1) {
         switch (s.minFilter) {
-            case kNearest: case kLinear: case kNearestMipNearest: case kLinearMipNearest:
-            case kNearestMipLinear: case kLinearMipLinear: out.min_filter = s.minFilter; break;
+            case kNearest:
+            case kLinear:
+            case kNearestMipNearest:
+            case kLinearMipNearest:
+            case kNearestMipLinear:
+            case kLinearMipLinear:
+                out.min_filter = s.minFilter;
+                break;
             default:
-                return std::unexpected(ctx.error(name + ".minFilter",
-                                                 "invalid value " + std::to_string(s.minFilter)));
+                return std::unexpected(
+                    ctx.error(name + ".minFilter", "invalid value " + std::to_string(s.minFilter)));
         }
     }
-    for (auto [value, field, target] : {std::tuple{s.wrapS, "wrapS", &out.wrap_s},
-                                        std::tuple{s.wrapT, "wrapT", &out.wrap_t}}) {
+    for (auto [value, field, target] :
+         {std::tuple{s.wrapS, "wrapS", &out.wrap_s}, std::tuple{s.wrapT, "wrapT", &out.wrap_t}}) {
         if (value != kRepeat && value != kClampToEdge && value != kMirroredRepeat)
-            return std::unexpected(ctx.error(name + "." + field,
-                                             "invalid value " + std::to_string(value)));
+            return std::unexpected(
+                ctx.error(name + "." + field, "invalid value " + std::to_string(value)));
         *target = value;
     }
     return out;
@@ -56,13 +62,13 @@ Result<int> imageOf(const Context& ctx, int texture) {
     if (t.source < 0) {
         std::string via;
         for (const auto& [ext, value] : t.extensions) via += (via.empty() ? "" : ", ") + ext;
-        return std::unexpected(ctx.error(
-            name, via.empty() ? "has no source image"
-                              : "its image comes only through " + via + ", which gbr does not support"));
+        return std::unexpected(ctx.error(name, via.empty() ? "has no source image"
+                                                           : "its image comes only through " + via +
+                                                                 ", which gbr does not support"));
     }
     if (static_cast<std::size_t>(t.source) >= ctx.model.images.size())
-        return std::unexpected(ctx.error(name, "source image " + std::to_string(t.source) +
-                                                   " does not exist"));
+        return std::unexpected(
+            ctx.error(name, "source image " + std::to_string(t.source) + " does not exist"));
     return t.source;
 }
 
@@ -71,23 +77,22 @@ Result<Texture> decodeImage(const Context& ctx, int index, bool srgb) {
     const std::string element = indexed("images", static_cast<std::size_t>(index));
     if (image.image.empty())
         // tinygltf reports success for an external image it could not read (PLATFORM.md).
-        return std::unexpected(ctx.error(element, "image file '" + image.uri +
-                                                      "' is missing or unreadable"));
+        return std::unexpected(
+            ctx.error(element, "image file '" + image.uri + "' is missing or unreadable"));
     auto texture = decodeTextureMemory(image.image.data(), image.image.size(),
                                        ctx.file + ": " + element, srgb);
     if (!texture) return std::unexpected(texture.error());
-    texture->name = ctx.name + ": " + element + (image.uri.empty() || image.uri.starts_with("data:")
-                                                     ? std::string()
-                                                     : " (" + image.uri + ")");
+    texture->name = ctx.name + ": " + element +
+                    (image.uri.empty() || image.uri.starts_with("data:") ? std::string()
+                                                                         : " (" + image.uri + ")");
     return texture;
 }
 
 Result<int> checkSlot(const Context& ctx, const TextureSlot& slot, const std::string& where) {
     if (slot.index < 0 || static_cast<std::size_t>(slot.index) >= ctx.model.textures.size())
-        return std::unexpected(ctx.error(where, "texture " + std::to_string(slot.index) +
-                                                    " does not exist (the file has " +
-                                                    std::to_string(ctx.model.textures.size()) +
-                                                    " textures)"));
+        return std::unexpected(ctx.error(
+            where, "texture " + std::to_string(slot.index) + " does not exist (the file has " +
+                       std::to_string(ctx.model.textures.size()) + " textures)"));
     return slot.index;
 }
 
@@ -149,8 +154,9 @@ Result<TextureRef> importTexture(Context& ctx, const TextureSlot& slot, bool srg
     if (!image) return std::unexpected(image.error());
     auto decoded = decodeImage(ctx, *image, srgb);
     if (!decoded) return std::unexpected(decoded.error());
-    auto sampler = importSampler(ctx, ctx.model.textures[static_cast<std::size_t>(*texture)].sampler,
-                                 indexed("textures", static_cast<std::size_t>(*texture)));
+    auto sampler =
+        importSampler(ctx, ctx.model.textures[static_cast<std::size_t>(*texture)].sampler,
+                      indexed("textures", static_cast<std::size_t>(*texture)));
     if (!sampler) return std::unexpected(sampler.error());
     decoded->sampler = *sampler;
     ref.texture = static_cast<int>(ctx.scene.textures.size());
@@ -181,13 +187,16 @@ glm::dvec3 meanLinearColor(const Texture& texture) {
     std::array<double, 256> to_linear{};
     for (int i = 0; i < 256; ++i) {
         const double c = i / 255.0;
-        to_linear[static_cast<std::size_t>(i)] =
-            !texture.srgb ? c : c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+        to_linear[static_cast<std::size_t>(i)] = !texture.srgb ? c
+                                                 : c <= 0.04045
+                                                     ? c / 12.92
+                                                     : std::pow((c + 0.055) / 1.055, 2.4);
     }
     glm::dvec3 sum(0.0);
     const std::size_t pixels = texture.rgba8.size() / 4;
     for (std::size_t i = 0; i < pixels; ++i)
-        for (int c = 0; c < 3; ++c) sum[c] += to_linear[texture.rgba8[i * 4 + static_cast<std::size_t>(c)]];
+        for (int c = 0; c < 3; ++c)
+            sum[c] += to_linear[texture.rgba8[i * 4 + static_cast<std::size_t>(c)]];
     return pixels ? sum / static_cast<double>(pixels) : glm::dvec3(1.0);
 }
 

@@ -32,7 +32,8 @@ protected:
         EXPECT_EQ(r.error().code, ExitCode::BadInput) << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
         EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << "starts with the file: " << msg;
-        for (const std::string& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' in: " << msg;
+        for (const std::string& p : parts)
+            EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' in: " << msg;
         EXPECT_EQ(scene.materials.size(), 1u);
         EXPECT_EQ(scene.meshes.size(), 1u);
         EXPECT_EQ(scene.instances.size(), 1u);
@@ -95,13 +96,15 @@ TEST_F(GltfBroken, AccessorOutOfRange) {
     GltfWriter w = quadWriter();
     w.doc["accessors"][0]["count"] = 40;  // POSITION: 4 vertices in its view
     const fs::path file = w.writeGlb(dir.path(), "acc");
-    expectError(file, {"meshes[0].primitives[0]", "accessors[0]", "exceeds bufferViews[0].byteLength 48"});
+    expectError(
+        file, {"meshes[0].primitives[0]", "accessors[0]", "exceeds bufferViews[0].byteLength 48"});
 }
 
 TEST_F(GltfBroken, AccessorOffsetBeyondView) {
     GltfWriter w = quadWriter();
     w.doc["accessors"][1]["byteOffset"] = 1000;
-    expectError(w.writeGlb(dir.path(), "off"), {"meshes[0].primitives[0]", "accessors[1] (TEXCOORD_0)"});
+    expectError(w.writeGlb(dir.path(), "off"),
+                {"meshes[0].primitives[0]", "accessors[1] (TEXCOORD_0)"});
 }
 
 TEST_F(GltfBroken, BufferViewBeyondBuffer) {
@@ -115,7 +118,8 @@ TEST_F(GltfBroken, BufferViewBeyondBuffer) {
 TEST_F(GltfBroken, AbsurdAccessorCount) {
     GltfWriter w = quadWriter();
     w.doc["accessors"][0]["count"] = std::uint64_t{1} << 62;
-    expectError(w.writeGlb(dir.path(), "absurd"), {"accessors[0]", "meshes[0].primitives[0]", "exceeds"});
+    expectError(w.writeGlb(dir.path(), "absurd"),
+                {"accessors[0]", "meshes[0].primitives[0]", "exceeds"});
     GltfWriter u = quadWriter();
     u.doc["accessors"][0].erase("bufferView");  // zeros: the count cannot be checked against data
     u.doc["accessors"][0]["count"] = std::uint64_t{1} << 40;
@@ -138,12 +142,14 @@ TEST_F(GltfBroken, NaNInPositions) {
     const int pos = w.floats({0, 0, 0, 1, nan, 0, 1, 1, 0}, "VEC3");
     w.mesh(json{{"POSITION", pos}});
     w.scene({w.node(json{{"mesh", 0}})});
-    expectError(w.writeGlb(dir.path(), "nan"), {"meshes[0].primitives[0]", "accessors[0] (POSITION)", "element 1", "NaN"});
+    expectError(w.writeGlb(dir.path(), "nan"),
+                {"meshes[0].primitives[0]", "accessors[0] (POSITION)", "element 1", "NaN"});
 }
 
 TEST_F(GltfBroken, InfinityInNormals) {
     GltfWriter w = quadWriter();
-    std::vector<float> normals{0, 0, 1, 0, 0, 1, 0, 0, std::numeric_limits<float>::infinity(), 0, 0, 1};
+    std::vector<float> normals{0, 0, 1, 0, 0, 1, 0, 0, std::numeric_limits<float>::infinity(),
+                               0, 0, 1};
     const int n = w.floats(normals, "VEC3");
     w.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = n;
     expectError(w.writeGlb(dir.path(), "inf"), {"NORMAL", "infinite"});
@@ -185,7 +191,8 @@ TEST_F(GltfBroken, DracoRequired) {
     GltfWriter w = quadWriter();
     w.doc["extensionsUsed"] = json::array({"KHR_draco_mesh_compression"});
     w.doc["extensionsRequired"] = json::array({"KHR_draco_mesh_compression"});
-    expectError(w.writeGlb(dir.path(), "draco"), {"extensionsRequired", "KHR_draco_mesh_compression"});
+    expectError(w.writeGlb(dir.path(), "draco"),
+                {"extensionsRequired", "KHR_draco_mesh_compression"});
 }
 
 TEST_F(GltfBroken, OtherRequiredExtension) {
@@ -200,7 +207,8 @@ GltfWriter texturedQuad(const std::string& uri) {
     GltfWriter w = quadWriter();
     w.doc["images"] = json::array({json{{"uri", uri}}});
     w.doc["textures"] = json::array({json{{"source", 0}}});
-    w.doc["materials"] = json::array({json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    w.doc["materials"] =
+        json::array({json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
     w.doc["meshes"][0]["primitives"][0]["material"] = 0;
     return w;
 }
@@ -227,16 +235,18 @@ TEST_F(GltfBroken, ImageBufferViewBeyondBuffer) {
 TEST_F(GltfBroken, MissingTexture) {
     GltfWriter w = texturedQuad("x.png");
     w.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 5;
-    expectError(w.writeGltf(dir.path(), "notex"), {"materials[0].pbrMetallicRoughness.baseColorTexture", "texture 5"});
+    expectError(w.writeGltf(dir.path(), "notex"),
+                {"materials[0].pbrMetallicRoughness.baseColorTexture", "texture 5"});
 }
 
 TEST_F(GltfBroken, SparseIndexOutOfRange) {
     GltfWriter w = quadWriter();
     const int idx = w.view(std::vector<std::uint16_t>{1, 7});
     const int val = w.view(std::vector<float>{0, 0, 1, 0, 0, 2});
-    w.doc["accessors"][0]["sparse"] = json{{"count", 2},
-                                           {"indices", {{"bufferView", idx}, {"componentType", 5123}}},
-                                           {"values", {{"bufferView", val}}}};
+    w.doc["accessors"][0]["sparse"] =
+        json{{"count", 2},
+             {"indices", {{"bufferView", idx}, {"componentType", 5123}}},
+             {"values", {{"bufferView", val}}}};
     expectError(w.writeGlb(dir.path(), "sparse"), {"accessors[0] (POSITION).sparse.indices", "7"});
 }
 
@@ -257,14 +267,17 @@ TEST_F(GltfBroken, BadLights) {
     w.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array(
         {json{{"type", "spot"}, {"spot", {{"innerConeAngle", 1.0}, {"outerConeAngle", 0.5}}}}});
     w.doc["nodes"][0]["extensions"]["KHR_lights_punctual"]["light"] = 0;
-    expectError(w.writeGlb(dir.path(), "spot"), {"KHR_lights_punctual.lights[0].spot.innerConeAngle"});
+    expectError(w.writeGlb(dir.path(), "spot"),
+                {"KHR_lights_punctual.lights[0].spot.innerConeAngle"});
     w.doc["nodes"][0]["extensions"]["KHR_lights_punctual"]["light"] = 3;
-    expectError(w.writeGlb(dir.path(), "nolight"), {"nodes[0].extensions.KHR_lights_punctual.light", "light 3"});
+    expectError(w.writeGlb(dir.path(), "nolight"),
+                {"nodes[0].extensions.KHR_lights_punctual.light", "light 3"});
 }
 
 TEST_F(GltfBroken, BadCamera) {
     GltfWriter w = quadWriter();
-    w.doc["cameras"] = json::array({json{{"type", "perspective"}, {"perspective", {{"yfov", 0.0}, {"znear", 0.1}}}}});
+    w.doc["cameras"] = json::array(
+        {json{{"type", "perspective"}, {"perspective", {{"yfov", 0.0}, {"znear", 0.1}}}}});
     w.doc["nodes"][0]["camera"] = 0;
     expectError(w.writeGlb(dir.path(), "cam"), {"cameras[0]"});
 }
@@ -281,7 +294,8 @@ TEST_F(GltfBroken, BadTransform) {
 TEST_F(GltfBroken, BadAttributeType) {
     GltfWriter w = quadWriter();
     w.doc["accessors"][0]["type"] = "VEC2";
-    expectError(w.writeGlb(dir.path(), "type"), {"accessors[0] (POSITION)", "VEC2", "expected VEC3"});
+    expectError(w.writeGlb(dir.path(), "type"),
+                {"accessors[0] (POSITION)", "VEC2", "expected VEC3"});
 }
 
 TEST_F(GltfBroken, RandomByteFlipsNeverCrash) {
@@ -299,7 +313,8 @@ TEST_F(GltfBroken, RandomByteFlipsNeverCrash) {
         auto r = appendGltf(scene, dir / "flip.glb", options);
         if (!r) {
             EXPECT_EQ(r.error().message.find('\n'), std::string::npos);
-            EXPECT_EQ(r.error().message.rfind((dir / "flip.glb").string(), 0), 0u) << r.error().message;
+            EXPECT_EQ(r.error().message.rfind((dir / "flip.glb").string(), 0), 0u)
+                << r.error().message;
         }
     }
 }

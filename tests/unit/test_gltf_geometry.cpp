@@ -18,11 +18,14 @@ Scene importOk(const fs::path& file, GltfImportOptions options = {}) {
     return s;
 }
 
-// Front faces (counter-clockwise in world space) must agree with the world-space normals.
+// Front faces must agree with the world-space normals, with the renderers' rule (passes'
+// flip_winding, the reference's det_sign): an instance whose transform has a negative
+// determinant has clockwise front faces.
 void expectWindingMatchesNormals(const Scene& s) {
     for (const Instance& inst : s.instances) {
         const Mesh& m = s.meshes[static_cast<std::size_t>(inst.mesh)];
         const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(inst.transform)));
+        const double det_sign = glm::determinant(glm::dmat3(inst.transform)) < 0.0 ? -1.0 : 1.0;
         for (std::size_t t = 0; t < m.indices.size(); t += 3) {
             glm::dvec3 p[3];
             glm::dvec3 n(0.0);
@@ -31,12 +34,13 @@ void expectWindingMatchesNormals(const Scene& s) {
                 p[k] = glm::dvec3(inst.transform * glm::dvec4(glm::dvec3(v.position), 1.0));
                 n += normal_matrix * glm::dvec3(v.normal);
             }
-            EXPECT_GT(glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), n), 0.0) << m.name << " triangle " << t / 3;
+            EXPECT_GT(det_sign * glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), n), 0.0)
+                << m.name << " triangle " << t / 3;
         }
     }
 }
 
-TEST(GltfGeometry, MirroringTransformKeepsFrontFaces) {
+TEST(GltfGeometry, MirroringTransformsShareTheMeshAndKeepFrontFaces) {
     TempDir dir;
     GltfWriter w = quadWriter();
     w.node(json{{"mesh", 0}, {"scale", {-1.0, 1.0, 1.0}}});
@@ -44,9 +48,9 @@ TEST(GltfGeometry, MirroringTransformKeepsFrontFaces) {
     w.scene({0, 1, 2});
     const Scene s = importOk(w.writeGlb(dir.path(), "mirror"));
     ASSERT_EQ(s.instances.size(), 3u);
-    EXPECT_EQ(s.meshes.size(), 2u) << "one plain mesh and one mirrored copy, shared by both mirrors";
-    EXPECT_EQ(s.instances[1].mesh, s.instances[2].mesh);
-    EXPECT_NE(s.instances[0].mesh, s.instances[1].mesh);
+    EXPECT_EQ(s.meshes.size(), 1u) << "mirrors share the mesh; the renderers flip the front face";
+    EXPECT_EQ(s.instances[1].mesh, s.instances[0].mesh);
+    EXPECT_LT(glm::determinant(glm::dmat3(s.instances[1].transform)), 0.0);
     expectWindingMatchesNormals(s);
 }
 
@@ -83,17 +87,21 @@ TEST(GltfGeometry, MissingNormalsAreFlat) {
     ASSERT_EQ(m.vertices.size(), 6u) << "unwelded: three vertices per triangle";
     for (std::size_t t = 0; t < 2; ++t) {
         const glm::vec3 p0 = m.vertices[m.indices[t * 3]].position;
-        const glm::vec3 face = glm::normalize(glm::cross(m.vertices[m.indices[t * 3 + 1]].position - p0,
-                                                         m.vertices[m.indices[t * 3 + 2]].position - p0));
+        const glm::vec3 face =
+            glm::normalize(glm::cross(m.vertices[m.indices[t * 3 + 1]].position - p0,
+                                      m.vertices[m.indices[t * 3 + 2]].position - p0));
         for (int k = 0; k < 3; ++k)
-            EXPECT_NEAR(glm::dot(m.vertices[m.indices[t * 3 + static_cast<std::size_t>(k)]].normal, face), 1.0f, 1e-6f);
+            EXPECT_NEAR(
+                glm::dot(m.vertices[m.indices[t * 3 + static_cast<std::size_t>(k)]].normal, face),
+                1.0f, 1e-6f);
     }
 }
 
 TEST(GltfGeometry, ZeroNormalsAreRepaired) {
     TempDir dir;
     GltfWriter w = quadWriter(false);
-    w.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = w.floats({0, 0, 1, 0, 0, 0, 0, 0, 2, 0, 0, 1}, "VEC3");
+    w.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
+        w.floats({0, 0, 1, 0, 0, 0, 0, 0, 2, 0, 0, 1}, "VEC3");
     const Scene s = importOk(w.writeGlb(dir.path(), "zero"));
     for (const Vertex& v : s.meshes[0].vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
 }
@@ -123,7 +131,12 @@ TEST(GltfGeometry, QuantizedInterleavedAttributes) {
     GltfWriter w;
     // One interleaved view: position float3 (12) | normal byte4 normalized (4) | uv ushort2
     // normalized (4) | colour ubyte4 normalized (4) = 24 bytes per vertex.
-    struct V { float p[3]; std::int8_t n[4]; std::uint16_t uv[2]; std::uint8_t c[4]; };
+    struct V {
+        float p[3];
+        std::int8_t n[4];
+        std::uint16_t uv[2];
+        std::uint8_t c[4];
+    };
     static_assert(sizeof(V) == 24);
     std::vector<V> verts{{{0, 0, 0}, {0, 0, 127, 0}, {0, 65535}, {255, 0, 0, 255}},
                          {{1, 0, 0}, {0, 0, 127, 0}, {65535, 65535}, {0, 255, 0, 128}},
@@ -165,9 +178,10 @@ TEST(GltfGeometry, SparseAccessorWithoutBufferView) {
     const int val = w.view(std::vector<float>{5, 6, 7});
     w.doc["accessors"][0].erase("bufferView");
     w.doc["accessors"][0].erase("byteOffset");
-    w.doc["accessors"][0]["sparse"] = json{{"count", 1},
-                                           {"indices", {{"bufferView", idx}, {"componentType", 5121}}},
-                                           {"values", {{"bufferView", val}}}};
+    w.doc["accessors"][0]["sparse"] =
+        json{{"count", 1},
+             {"indices", {{"bufferView", idx}, {"componentType", 5121}}},
+             {"values", {{"bufferView", val}}}};
     const Scene s = importOk(w.writeGlb(dir.path(), "sparse0"));
     EXPECT_EQ(s.meshes[0].vertices[0].position, glm::vec3(0));
     EXPECT_EQ(s.meshes[0].vertices[2].position, glm::vec3(5, 6, 7));
@@ -177,7 +191,8 @@ TEST(GltfGeometry, TransformsComposeParentFirst) {
     TempDir dir;
     GltfWriter w = quadWriter();
     w.doc["nodes"][0]["translation"] = {1, 2, 3};
-    w.doc["nodes"][0]["rotation"] = {0, std::sin(std::numbers::pi / 4), 0, std::cos(std::numbers::pi / 4)};
+    w.doc["nodes"][0]["rotation"] = {0, std::sin(std::numbers::pi / 4), 0,
+                                     std::cos(std::numbers::pi / 4)};
     w.doc["nodes"][0]["scale"] = {2, 2, 2};
     const int parent = w.node(json{{"translation", {10, 0, 0}}, {"children", {0}}});
     w.scene({parent});
@@ -185,12 +200,14 @@ TEST(GltfGeometry, TransformsComposeParentFirst) {
     options.parent_transform = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 100, 0));
     const Scene s = importOk(w.writeGlb(dir.path(), "trs"), options);
     ASSERT_EQ(s.instances.size(), 1u);
-    const glm::dmat4 expected = glm::translate(glm::dmat4(1.0), glm::dvec3(10, 100, 0)) *
-                                glm::translate(glm::dmat4(1.0), glm::dvec3(1, 2, 3)) *
-                                glm::rotate(glm::dmat4(1.0), std::numbers::pi / 2, glm::dvec3(0, 1, 0)) *
-                                glm::scale(glm::dmat4(1.0), glm::dvec3(2));
+    const glm::dmat4 expected =
+        glm::translate(glm::dmat4(1.0), glm::dvec3(10, 100, 0)) *
+        glm::translate(glm::dmat4(1.0), glm::dvec3(1, 2, 3)) *
+        glm::rotate(glm::dmat4(1.0), std::numbers::pi / 2, glm::dvec3(0, 1, 0)) *
+        glm::scale(glm::dmat4(1.0), glm::dvec3(2));
     for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.instances[0].transform[c][r], expected[c][r], 1e-12);
+        for (int r = 0; r < 4; ++r)
+            EXPECT_NEAR(s.instances[0].transform[c][r], expected[c][r], 1e-12);
 }
 
 TEST(GltfGeometry, SharedMeshesAreInstancedAndObjectsNumberedPerNode) {
@@ -203,8 +220,8 @@ TEST(GltfGeometry, SharedMeshesAreInstancedAndObjectsNumberedPerNode) {
     s.instances.push_back(Instance{.object = 4});
     s.meshes.push_back(Mesh{});
     ASSERT_TRUE(appendGltf(s, w.writeGlb(dir.path(), "shared"), {}));
-    ASSERT_EQ(s.instances.size(), 5u);   // the existing one + 2 nodes x 2 primitives
-    EXPECT_EQ(s.meshes.size(), 3u);      // the existing one + 2 primitives
+    ASSERT_EQ(s.instances.size(), 5u);  // the existing one + 2 nodes x 2 primitives
+    EXPECT_EQ(s.meshes.size(), 3u);     // the existing one + 2 primitives
     EXPECT_EQ(s.instances[1].object, 5);
     EXPECT_EQ(s.instances[2].object, 5);  // same node, same object
     EXPECT_EQ(s.instances[3].object, 6);

@@ -12,8 +12,8 @@ namespace {
 TEST(GltfPhongRule, ConservesEnergyEverywhere) {
     for (double m = 0.0; m <= 1.0 + 1e-9; m += 0.05)
         for (double r = 0.0; r <= 1.0 + 1e-9; r += 0.05)
-            for (const glm::dvec3 base : {glm::dvec3(0.0), glm::dvec3(1.0), glm::dvec3(1.0, 0.8, 0.3),
-                                          glm::dvec3(0.02, 0.5, 0.0)}) {
+            for (const glm::dvec3 base : {glm::dvec3(0.0), glm::dvec3(1.0),
+                                          glm::dvec3(1.0, 0.8, 0.3), glm::dvec3(0.02, 0.5, 0.0)}) {
                 const auto t = gltf::phongFromMetallicRoughness(base, m, r);
                 SCOPED_TRACE(testing::Message() << "m " << m << " r " << r);
                 EXPECT_LE(t.k_ambient + t.k_diffuse + t.k_specular, 1.0 + 1e-12);
@@ -52,7 +52,7 @@ TEST(GltfPhongRule, SpecularGrowsWithMetallicAndShrinksWithRoughness) {
 TEST(GltfPhongRule, KnownPoints) {
     // Values worked out by hand from the formulas in docs/gltf.md.
     const auto plastic = gltf::phongFromMetallicRoughness(glm::dvec3(0.5), 0.0, 0.5);
-    EXPECT_DOUBLE_EQ(plastic.shininess, 7.5);             // (2/0.25^2 - 2) / 4
+    EXPECT_DOUBLE_EQ(plastic.shininess, 7.5);  // (2/0.25^2 - 2) / 4
     EXPECT_NEAR(plastic.k_specular, 0.04 * 9.5 / 2.0, 1e-12);
     EXPECT_NEAR(plastic.k_diffuse, 0.9 - 0.19, 1e-12);
     EXPECT_EQ(plastic.specular_color, glm::dvec3(1.0));  // dielectric highlights are white
@@ -80,13 +80,15 @@ const Material& materialOf(const Scene& s) {
 TEST(GltfMaterials, FactorsAlphaModesAndFlags) {
     TempDir dir;
     {
-        const Scene s = *importFile(quadWith(json{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.3}},
-                                                                           {"metallicFactor", 0.0}}},
-                                                  {"alphaMode", "BLEND"},
-                                                  {"doubleSided", true},
-                                                  {"emissiveFactor", {1.0, 0.5, 0.0}},
-                                                  {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}})
-                                         .writeGlb(dir.path(), "blend"));
+        const Scene s = *importFile(
+            quadWith(json{{"pbrMetallicRoughness",
+                           {{"baseColorFactor", {0.2, 0.4, 0.6, 0.3}}, {"metallicFactor", 0.0}}},
+                          {"alphaMode", "BLEND"},
+                          {"doubleSided", true},
+                          {"emissiveFactor", {1.0, 0.5, 0.0}},
+                          {"extensions",
+                           {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}})
+                .writeGlb(dir.path(), "blend"));
         const Material& m = materialOf(s);
         EXPECT_EQ(m.color, glm::dvec3(0.2, 0.4, 0.6));
         EXPECT_EQ(m.alpha_mode, AlphaMode::Blend);
@@ -96,9 +98,11 @@ TEST(GltfMaterials, FactorsAlphaModesAndFlags) {
         EXPECT_EQ(m.emission, glm::dvec3(4.0, 2.0, 0.0));
     }
     {
-        const Scene s = *importFile(quadWith(json{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.5}}}},
-                                                  {"alphaMode", "MASK"}, {"alphaCutoff", 0.25}})
-                                         .writeGlb(dir.path(), "mask"));
+        const Scene s = *importFile(
+            quadWith(json{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.5}}}},
+                          {"alphaMode", "MASK"},
+                          {"alphaCutoff", 0.25}})
+                .writeGlb(dir.path(), "mask"));
         const Material& m = materialOf(s);
         EXPECT_EQ(m.alpha_mode, AlphaMode::Mask);
         EXPECT_DOUBLE_EQ(m.opacity, 1.0);       // masked surfaces stay in the opaque passes
@@ -106,8 +110,9 @@ TEST(GltfMaterials, FactorsAlphaModesAndFlags) {
         EXPECT_FALSE(m.transparent());
     }
     {
-        const Scene s = *importFile(quadWith(json{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.1}}}}})
-                                         .writeGlb(dir.path(), "opaque"));
+        const Scene s = *importFile(
+            quadWith(json{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.1}}}}})
+                .writeGlb(dir.path(), "opaque"));
         EXPECT_DOUBLE_EQ(materialOf(s).opacity, 1.0);  // OPAQUE ignores alpha
         EXPECT_FALSE(materialOf(s).double_sided);
         EXPECT_DOUBLE_EQ(materialOf(s).metallic, 1.0);  // glTF defaults
@@ -137,11 +142,15 @@ TEST(GltfTextures, SamplerTransformAndGreyscaleExpansion) {
     GltfWriter w = quadWith(json{{"pbrMetallicRoughness",
                                   {{"baseColorTexture",
                                     {{"index", 0},
-                                     {"extensions", {{"KHR_texture_transform",
-                                                      {{"offset", {0.5, 0.25}}, {"rotation", std::numbers::pi / 2},
-                                                       {"scale", {2.0, 3.0}}, {"texCoord", 1}}}}}}}}}});
+                                     {"extensions",
+                                      {{"KHR_texture_transform",
+                                        {{"offset", {0.5, 0.25}},
+                                         {"rotation", std::numbers::pi / 2},
+                                         {"scale", {2.0, 3.0}},
+                                         {"texCoord", 1}}}}}}}}}});
     w.doc["images"] = json::array({json{{"uri", "grey.png"}}});
-    w.doc["samplers"] = json::array({json{{"magFilter", 9728}, {"minFilter", 9986}, {"wrapS", 33071}, {"wrapT", 33648}}});
+    w.doc["samplers"] = json::array(
+        {json{{"magFilter", 9728}, {"minFilter", 9986}, {"wrapS", 33071}, {"wrapT", 33648}}});
     w.doc["textures"] = json::array({json{{"source", 0}, {"sampler", 0}}});
     w.doc["extensionsUsed"] = json::array({"KHR_texture_transform"});
     auto s = importFile(w.writeGltf(dir.path(), "tex"));
@@ -161,7 +170,8 @@ TEST(GltfTextures, SamplerTransformAndGreyscaleExpansion) {
     const glm::dvec2 uv(0.3, 0.7);
     const double c = std::cos(std::numbers::pi / 2), sn = std::sin(std::numbers::pi / 2);
     const glm::dvec2 scaled(2.0 * uv.x, 3.0 * uv.y);
-    const glm::dvec2 expected(c * scaled.x + sn * scaled.y + 0.5, -sn * scaled.x + c * scaled.y + 0.25);
+    const glm::dvec2 expected(c * scaled.x + sn * scaled.y + 0.5,
+                              -sn * scaled.x + c * scaled.y + 0.25);
     const glm::dvec3 got = m.base_texture.uv_transform() * glm::dvec3(uv, 1.0);
     EXPECT_NEAR(got.x, expected.x, 1e-12);
     EXPECT_NEAR(got.y, expected.y, 1e-12);
@@ -193,7 +203,8 @@ TEST(GltfTextures, MetallicRoughnessTextureMeanScalesTheFactors) {
     // G (roughness) averages 0.5, B (metallic) averages 0.25 over the four pixels.
     writeFile(dir / "mr.png", pngBytes(2, 2, 3, {0, 0, 0, 0, 255, 255, 0, 255, 0, 0, 0, 0}));
     GltfWriter w = quadWith(json{{"pbrMetallicRoughness",
-                                  {{"metallicFactor", 0.8}, {"roughnessFactor", 0.6},
+                                  {{"metallicFactor", 0.8},
+                                   {"roughnessFactor", 0.6},
                                    {"metallicRoughnessTexture", {{"index", 0}}}}}});
     w.doc["images"] = json::array({json{{"uri", "mr.png"}}});
     w.doc["textures"] = json::array({json{{"source", 0}}});
@@ -211,7 +222,8 @@ TEST(GltfTextures, MetallicRoughnessTextureMeanScalesTheFactors) {
 TEST(GltfExtensions, UnsupportedUsedExtensionsWarnOnceEach) {
     TempDir dir;
     GltfWriter w = quadWriter();
-    w.doc["extensionsUsed"] = json::array({"KHR_materials_clearcoat", "KHR_lights_punctual", "EXT_foo"});
+    w.doc["extensionsUsed"] =
+        json::array({"KHR_materials_clearcoat", "KHR_lights_punctual", "EXT_foo"});
     auto s = importFile(w.writeGlb(dir.path(), "used"));
     ASSERT_TRUE(s) << s.error().message;
     ASSERT_EQ(s->warnings.size(), 2u);
@@ -227,17 +239,22 @@ TEST(GltfLights, PunctualLightsMapToGbrLights) {
     w.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({
         json{{"type", "directional"}, {"color", {1.0, 0.5, 0.25}}, {"intensity", 2.0}},
         json{{"type", "point"}, {"color", {0.0, 1.0, 0.0}}, {"intensity", 10.0}, {"range", 5.0}},
-        json{{"type", "spot"}, {"intensity", 3.0},
-             {"spot", {{"innerConeAngle", std::numbers::pi / 8}, {"outerConeAngle", std::numbers::pi / 4}}}},
+        json{
+            {"type", "spot"},
+            {"intensity", 3.0},
+            {"spot",
+             {{"innerConeAngle", std::numbers::pi / 8}, {"outerConeAngle", std::numbers::pi / 4}}}},
         json{{"type", "point"}},
     });
     const double h = std::sqrt(0.5);
     // Directional rotated -90 degrees about X: local -Z becomes world -Y.
     const int sun = w.node(json{{"rotation", {-h, 0, 0, h}},
                                 {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
-    const int lamp = w.node(json{{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+    const int lamp = w.node(json{{"translation", {1, 2, 3}},
+                                 {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
     // The spot hangs under a translated parent and points along its default -Z.
-    const int spot = w.node(json{{"translation", {0, 0, 1}}, {"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}});
+    const int spot = w.node(json{{"translation", {0, 0, 1}},
+                                 {"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}});
     const int parent = w.node(json{{"translation", {0, 4, 0}}, {"children", {spot}}});
     const int plain = w.node(json{{"extensions", {{"KHR_lights_punctual", {{"light", 3}}}}}});
     w.scene({0, sun, lamp, parent, plain});
@@ -278,9 +295,10 @@ TEST(GltfLights, PunctualLightsMapToGbrLights) {
 TEST(GltfCameras, OrthographicAndInfiniteFar) {
     TempDir dir;
     GltfWriter w = quadWriter();
-    w.doc["cameras"] = json::array({json{{"type", "orthographic"},
-                                         {"orthographic", {{"xmag", 4.0}, {"ymag", 2.0}, {"znear", 0.0}, {"zfar", 50.0}}}},
-                                    json{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.5}}}}});
+    w.doc["cameras"] = json::array(
+        {json{{"type", "orthographic"},
+              {"orthographic", {{"xmag", 4.0}, {"ymag", 2.0}, {"znear", 0.0}, {"zfar", 50.0}}}},
+         json{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.5}}}}});
     // cameras[1] sits on an earlier node, cameras[0] on a later one: the first camera wins.
     w.node(json{{"camera", 1}});
     w.node(json{{"camera", 0}, {"translation", {0, 0, 5}}});
@@ -293,7 +311,8 @@ TEST(GltfCameras, OrthographicAndInfiniteFar) {
     EXPECT_EQ(s->image.width, 2 * s->image.height);  // xmag / ymag
 
     GltfWriter p = quadWriter();
-    p.doc["cameras"] = json::array({json{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.5}}}}});
+    p.doc["cameras"] = json::array(
+        {json{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.5}}}}});
     p.node(json{{"camera", 0}});
     p.scene({0, 1});
     auto q = importFile(p.writeGlb(dir.path(), "persp"), true);

@@ -26,7 +26,8 @@ const SampleCase kSamples[] = {
     {"BoxVertexColors", "BoxVertexColors.glb", 12, 12},
     {"Cameras", "Cameras.gltf", 2, 2},
     {"CesiumMilkTruck", "CesiumMilkTruck.glb", 1000, 10000},
-    {"DamagedHelmet", "DamagedHelmet.glb", 15452, 15452},  // the README says 46k; the file has 15452
+    {"DamagedHelmet", "DamagedHelmet.glb", 15452,
+     15452},  // the README says 46k; the file has 15452
     {"Duck", "Duck.glb", 4000, 4300},
     {"MeshPrimitiveModes", "MeshPrimitiveModes.gltf", 3, 100},
     {"MetalRoughSpheresNoTextures", "MetalRoughSpheresNoTextures.glb", 1000000, 1100000},
@@ -42,7 +43,8 @@ const SampleCase kSamples[] = {
 
 std::size_t instancedTriangles(const Scene& s) {
     std::size_t n = 0;
-    for (const Instance& i : s.instances) n += s.meshes[static_cast<std::size_t>(i.mesh)].triangle_count();
+    for (const Instance& i : s.instances)
+        n += s.meshes[static_cast<std::size_t>(i.mesh)].triangle_count();
     return n;
 }
 
@@ -69,10 +71,11 @@ TEST(GltfSamples, EveryModelLoadsWithValidData) {
 TEST(GltfSamples, MeshPrimitiveModesNamesTheSkippedModesOnce) {
     GBR_REQUIRE_SAMPLES();
     const Scene s = load("MeshPrimitiveModes", "MeshPrimitiveModes.gltf");
-    const auto named = std::count_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
-        return w.find("POINTS") != std::string::npos && w.find("LINES") != std::string::npos &&
-               w.find("MeshPrimitiveModes.gltf") != std::string::npos;
-    });
+    const auto named =
+        std::count_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+            return w.find("POINTS") != std::string::npos && w.find("LINES") != std::string::npos &&
+                   w.find("MeshPrimitiveModes.gltf") != std::string::npos;
+        });
     EXPECT_EQ(named, 1);
 }
 
@@ -104,7 +107,8 @@ TEST(GltfSamples, BoxTexturedHasDecodedBaseTexture) {
     EXPECT_GT(t.width, 1);
     EXPECT_GT(t.height, 1);
     ASSERT_EQ(t.rgba8.size(), std::size_t(t.width) * t.height * 4);
-    const bool varied = std::any_of(t.rgba8.begin(), t.rgba8.end(), [&](std::uint8_t b) { return b != t.rgba8[0]; });
+    const bool varied = std::any_of(t.rgba8.begin(), t.rgba8.end(),
+                                    [&](std::uint8_t b) { return b != t.rgba8[0]; });
     EXPECT_TRUE(varied) << "decoded pixels should not be one flat value";
 }
 
@@ -157,7 +161,8 @@ TEST(GltfSamples, CamerasTakesTheFirstCameraFromTheFile) {
 TEST(GltfSamples, SimpleSparseAccessorAppliesTheSparseValues) {
     GBR_REQUIRE_SAMPLES();
     // Read the sparse substitution straight from the JSON and the .bin.
-    const json doc = json::parse(readFile(sample("SimpleSparseAccessor", "SimpleSparseAccessor.gltf")));
+    const json doc =
+        json::parse(readFile(sample("SimpleSparseAccessor", "SimpleSparseAccessor.gltf")));
     const std::string bin = readFile(sample("SimpleSparseAccessor", "SimpleSparseAccessor.bin"));
     const int pos_acc = doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
     const json& acc = doc["accessors"][pos_acc];
@@ -183,7 +188,8 @@ TEST(GltfSamples, SimpleSparseAccessorAppliesTheSparseValues) {
         glm::vec3 replaced, original;
         std::memcpy(&replaced, bin.data() + val0 + 12 * k, 12);
         std::memcpy(&original, bin.data() + base + 12 * target, 12);
-        ASSERT_GT(glm::length(replaced - original), 1e-3f) << "the sample should displace vertex " << target;
+        ASSERT_GT(glm::length(replaced - original), 1e-3f)
+            << "the sample should displace vertex " << target;
         EXPECT_TRUE(has(replaced)) << "sparse value for vertex " << target << " missing";
         EXPECT_FALSE(has(original)) << "vertex " << target << " kept its dense position";
     }
@@ -227,7 +233,8 @@ TEST(GltfSamples, TextureTransformTestIsSupported) {
     int transformed = 0;
     for (const Material& m : s.materials) transformed += m.base_texture.has_uv_transform();
     EXPECT_GE(transformed, 4);
-    for (const std::string& w : s.warnings) EXPECT_EQ(w.find("KHR_texture_transform"), std::string::npos) << w;
+    for (const std::string& w : s.warnings)
+        EXPECT_EQ(w.find("KHR_texture_transform"), std::string::npos) << w;
 }
 
 TEST(GltfSamples, NormalMappedMeshesHaveTangents) {

@@ -28,10 +28,10 @@ inline fs::path sample(const std::string& model, const std::string& file) {
 }
 
 // Skips (not passes) a test when the Khronos samples are not beside the checkout.
-#define GBR_REQUIRE_SAMPLES()                                                               \
-    do {                                                                                    \
-        if (!std::filesystem::is_directory(gbr::test::samplesDir()))                        \
-            GTEST_SKIP() << "glTF sample models not found at " << gbr::test::samplesDir()   \
+#define GBR_REQUIRE_SAMPLES()                                                                \
+    do {                                                                                     \
+        if (!std::filesystem::is_directory(gbr::test::samplesDir()))                         \
+            GTEST_SKIP() << "glTF sample models not found at " << gbr::test::samplesDir()    \
                          << "; these tests need ../shared/gltf-samples beside the checkout"; \
     } while (0)
 
@@ -73,7 +73,8 @@ inline std::string pngBytes(int w, int h, int channels, const std::vector<std::u
     std::string out;
     stbi_write_png_to_func(
         [](void* ctx, void* data, int size) {
-            static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+            static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
+                                                   static_cast<std::size_t>(size));
         },
         &out, w, h, channels, pixels.data(), w * channels);
     return out;
@@ -96,8 +97,11 @@ struct GltfWriter {
     }
     int accessor(int view, int component_type, std::size_t count, const std::string& type,
                  bool normalized = false, std::size_t offset = 0) {
-        json a{{"bufferView", view}, {"componentType", component_type}, {"count", count},
-               {"type", type}, {"byteOffset", offset}};
+        json a{{"bufferView", view},
+               {"componentType", component_type},
+               {"count", count},
+               {"type", type},
+               {"byteOffset", offset}};
         if (normalized) a["normalized"] = true;
         doc["accessors"].push_back(a);
         return static_cast<int>(doc["accessors"].size()) - 1;

@@ -1,0 +1,99 @@
+// gbr dump SCENE -o OUT.exr: every G-buffer layer and lighting term in one EXR (SPEC 7).
+#include "cli/cli_common.h"
+#include "cli/stats_json.h"
+#include "cli/subcommands.h"
+#include "image/image.h"
+#include "render/gbuffer_dump.h"
+#include "render/renderer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace gbr::cli {
+
+namespace {
+
+std::vector<std::string> splitCommas(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream stream(text);
+    std::string item;
+    while (std::getline(stream, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+class DumpCommand final : public Subcommand {
+public:
+    void attach(CLI::App& app) override {
+        command_ = app.add_subcommand("dump", "render SCENE and write every G-buffer layer and lighting term into one EXR");
+        command_->add_option("SCENE", scene_path_, "scene file; omitted: the built-in showcase scene");
+        command_->add_option("-o,--output", output_, "output .exr")->required();
+        command_->add_flag("--half", half_, "half floats (Z, P, ids and counts stay float)");
+        command_->add_option("--layers", layers_, "comma-separated subset of: RGBA, albedo, N, P, Z, ambient, "
+                                                  "diffuse, specular, emission, material, object, primitive, lights");
+        addCommonOptions(*command_, options_, true);
+    }
+
+    int run() override {
+        auto ok = execute();
+        if (!ok) {
+            printError(ok.error());
+            return exitCode(ok.error());
+        }
+        return 0;
+    }
+
+private:
+    Result<void> execute() {
+        const std::string ext = std::filesystem::path(output_).extension().string();
+        if (ext != ".exr" && ext != ".EXR") return badInput(output_ + ": a dump is an EXR file");
+        const std::vector<std::string> layers = splitCommas(layers_);
+        auto scene = loadSceneForCommand(scene_path_, options_);
+        if (!scene) return std::unexpected(scene.error());
+        auto render_options = renderOptionsFrom(options_);
+        if (!render_options) return std::unexpected(render_options.error());
+        if (render_options->strategy == LightingStrategy::Forward)
+            return badInput("--lighting forward: a dump reads the G-buffer, which forward does not have");
+        render_options->dump = true;
+        render_options->png_output = false;
+        if (options_.explain) std::fputs(Renderer::plan(*scene, *render_options).explain().c_str(), stdout);
+        auto context = openContext(options_);
+        if (!context) return std::unexpected(context.error());
+        Renderer renderer;
+        auto frame = renderer.render(*scene, *render_options);
+        if (!frame) return std::unexpected(frame.error());
+        for (const std::string& w : frame->plan.warnings) printWarning(options_, w);
+        const ViewSetup view = makeViewSetup(scene->camera, scene->image.width, scene->image.height);
+        auto image = buildGBufferDump(*frame, view, layers);
+        if (!image) return std::unexpected(image.error());
+        image->string_attributes["gbr.version"] = GBR_VERSION;
+        image->string_attributes["gbr.scene"] = scene->source.empty() ? "(built-in showcase)" : scene->source;
+        image->string_attributes["gbr.gbufferLayout"] = options_.gbuffer;
+        image->string_attributes["gbr.lighting"] = strategyName(frame->plan.strategy);
+        image->string_attributes["gbr.cutoff"] = std::to_string(render_options->cutoff);
+        auto report = writeExrChannels(output_, *image, half_);
+        if (!report) return std::unexpected(report.error());
+        if (!report->clean())
+            printWarning(options_, output_ + ": " + std::to_string(report->saturated_values) +
+                                       " values beyond the half-float range saturated at 65504");
+        printNote(options_, "wrote " + output_ + " (" + std::to_string(image->channels.size()) + " channels)");
+        if (!options_.stats_path.empty()) {
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo((*context)->backendName()), *frame);
+            if (!ok) return ok;
+        }
+        return {};
+    }
+
+    std::string scene_path_;
+    std::string output_;
+    std::string layers_;
+    bool half_ = false;
+    CommonOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Subcommand> makeDumpCommand() { return std::make_unique<DumpCommand>(); }
+
+}  // namespace gbr::cli

@@ -1,0 +1,118 @@
+#include "render/gbuffer_dump.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace gbr {
+
+const std::vector<std::string>& dumpLayerNames() {
+    static const std::vector<std::string> kNames = {
+        "RGBA", "albedo", "N", "P", "Z", "ambient", "diffuse", "specular", "emission",
+        "material", "object", "primitive", "lights"};
+    return kNames;
+}
+
+namespace {
+
+// Appends channels `names` taken from components [0, names.size()) of a 4-float buffer,
+// with `background` where the pixel holds no surface.
+void addFromRgba(ChannelImage& out, const std::vector<float>& rgba, const std::vector<bool>& surface,
+                 std::initializer_list<const char*> names, float background) {
+    int c = 0;
+    for (const char* name : names) {
+        ImageChannel channel{name, std::vector<float>(surface.size())};
+        for (std::size_t i = 0; i < surface.size(); ++i)
+            channel.values[i] = surface[i] ? rgba[4 * i + c] : background;
+        out.channels.push_back(std::move(channel));
+        ++c;
+    }
+}
+
+bool wanted(const std::vector<std::string>& layers, const char* name) {
+    return layers.empty() || std::find(layers.begin(), layers.end(), name) != layers.end();
+}
+
+}  // namespace
+
+Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup& view,
+                                      const std::vector<std::string>& layers) {
+    for (const std::string& l : layers)
+        if (std::find(dumpLayerNames().begin(), dumpLayerNames().end(), l) == dumpLayerNames().end())
+            return badInput("--layers: unknown layer '" + l + "' (known: RGBA, albedo, N, P, Z, ambient, "
+                            "diffuse, specular, emission, material, object, primitive, lights)");
+    if (!frame.dump) return runtimeError("internal: the frame was not rendered for a dump");
+    const DumpBuffers& d = *frame.dump;
+    const std::size_t n = std::size_t(frame.radiance.width) * frame.radiance.height;
+    std::vector<bool> surface(n);
+    for (std::size_t i = 0; i < n; ++i) surface[i] = d.position[4 * i + 3] != 0.0f;
+
+    ChannelImage out;
+    out.width = frame.radiance.width;
+    out.height = frame.radiance.height;
+    if (wanted(layers, "RGBA")) {
+        std::vector<bool> all(n, true);
+        addFromRgba(out, frame.radiance.pixels, all, {"R", "G", "B", "A"}, 0.0f);
+    }
+    if (wanted(layers, "albedo")) addFromRgba(out, d.albedo, surface, {"albedo.R", "albedo.G", "albedo.B"}, 0.0f);
+
+    // N and P back to world space, in double, from the view-space values the lighting used.
+    const glm::dmat4 view_to_world = glm::inverse(view.view);
+    const glm::dmat3 rotation_to_world(view_to_world);
+    if (wanted(layers, "N") || wanted(layers, "P") || wanted(layers, "Z")) {
+        std::vector<float> world_n(4 * n, 0.0f), world_p(4 * n, 0.0f), depth(4 * n, 0.0f);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!surface[i]) continue;
+            const glm::dvec3 vn(d.normal[4 * i], d.normal[4 * i + 1], d.normal[4 * i + 2]);
+            const glm::dvec3 vp(d.position[4 * i], d.position[4 * i + 1], d.position[4 * i + 2]);
+            const glm::dvec3 wn = glm::normalize(rotation_to_world * vn);
+            const glm::dvec3 wp = glm::dvec3(view_to_world * glm::dvec4(vp, 1.0));
+            for (int c = 0; c < 3; ++c) {
+                world_n[4 * i + c] = float(wn[c]);
+                world_p[4 * i + c] = float(wp[c]);
+            }
+            depth[4 * i] = float(-vp.z);  // distance along the view axis
+        }
+        if (wanted(layers, "N")) addFromRgba(out, world_n, surface, {"N.X", "N.Y", "N.Z"}, 0.0f);
+        if (wanted(layers, "P")) addFromRgba(out, world_p, surface, {"P.X", "P.Y", "P.Z"}, 0.0f);
+        if (wanted(layers, "Z"))
+            addFromRgba(out, depth, surface, {"Z"}, std::numeric_limits<float>::infinity());
+    }
+    const struct {
+        const char* layer;
+        const std::vector<float>* data;
+    } terms[] = {{"ambient", &d.ambient}, {"diffuse", &d.diffuse}, {"specular", &d.specular},
+                 {"emission", &d.emission}};
+    for (const auto& t : terms) {
+        if (!wanted(layers, t.layer)) continue;
+        const std::string l = t.layer;
+        const std::string names[3] = {l + ".R", l + ".G", l + ".B"};
+        for (int c = 0; c < 3; ++c) {
+            ImageChannel channel{names[c], std::vector<float>(n, 0.0f)};
+            for (std::size_t i = 0; i < n; ++i)
+                if (surface[i]) channel.values[i] = (*t.data)[4 * i + c];
+            out.channels.push_back(std::move(channel));
+        }
+    }
+    if (wanted(layers, "material")) {
+        std::vector<float> material(4 * n);
+        for (std::size_t i = 0; i < n; ++i) material[4 * i] = d.normal[4 * i + 3];
+        addFromRgba(out, material, surface, {"material"}, -1.0f);
+    }
+    if (wanted(layers, "object")) out.channels.push_back({"object", frame.object_ids});
+    if (wanted(layers, "primitive")) out.channels.push_back({"primitive", frame.primitive_ids});
+    if (wanted(layers, "lights")) addFromRgba(out, d.light_count, surface, {"lights"}, 0.0f);
+
+    const glm::mat4 view_f(view.view);
+    const glm::mat4 projection_f(view.projection);
+    const glm::mat4 world_to_ndc = projection_f * view_f;
+    out.matrix_attributes["worldToCamera"].assign(glm::value_ptr(view_f), glm::value_ptr(view_f) + 16);
+    out.matrix_attributes["worldToNDC"].assign(glm::value_ptr(world_to_ndc), glm::value_ptr(world_to_ndc) + 16);
+    out.matrix_attributes["gbr.projection"].assign(glm::value_ptr(projection_f), glm::value_ptr(projection_f) + 16);
+    out.string_attributes["gbr.cameraPosition"] = std::to_string(view.eye.x) + " " +
+                                                  std::to_string(view.eye.y) + " " + std::to_string(view.eye.z);
+    return out;
+}
+
+}  // namespace gbr

@@ -1,0 +1,444 @@
+// The accuracy suite (issue 5): the GL renderer, with both `forward` and `deferred-naive`,
+// measured against the CPU double-precision reference (SPEC 8) with `--cutoff 0` on both
+// sides, so the only differences left are float arithmetic, rasterisation versus ray coverage
+// at edges, and (for textured scenes) mipmapping, which the reference does not model by design.
+//
+// Every scene prints one line per strategy, "[accuracy] ...", whose numbers are the tables of
+// docs/accuracy.md. The bounds, and why each is what it is, are next to their definitions
+// below; docs/accuracy.md repeats them with the measured values.
+//
+// Coverage: the G-buffer's object/primitive ids (deferred-naive, write_ids) are compared with
+// the reference's. Both strategies rasterise the same triangles with the same depth test
+// (tests/gl/test_strategies_agree.cpp), so the deferred ids stand for forward too.
+#include "support/gl_test_support.h"
+
+#include "image/metrics.h"
+#include "reference/reference_renderer.h"
+#include "scene/scene_loader.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <stb/stb_image_write.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <unistd.h>
+
+namespace gbr::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ----------------------------------------------------------------------------------------
+// Bounds. All three are checked over the pixels where GL and reference see the same triangle
+// (compareImages excludes the others and counts them as coverage mismatch).
+struct Bounds {
+    double relative_rmse;      // rmse / rms(reference)
+    double max_abs_over_peak;  // max |GL - ref| / max over compared pixels of max(R,G,B) of ref
+    double coverage_share;     // share of surface pixels whose visible triangle differs
+};
+
+// Untextured opaque scenes. The GL path evaluates exactly the reference's equations, in
+// float instead of double, on the same float vertex data; the unit roundoff of float is
+// 2^-24 = 6e-8. A pixel goes through ~50 dependent operations (interpolation, normalize,
+// per-light falloff, cone and pow), and pow(x, shininess) multiplies the relative error of
+// its base by the shininess (256 at most here): a few 1e-7 relative on typical pixels and up
+// to ~1e-5 on a highlight of shininess 256, which is why RMSE (an average) gets 1e-5 and the
+// worst pixel 1e-4 of the peak. Both are the issue's numbers; what we measure is 5-50x
+// below them (docs/accuracy.md). Coverage: rasterisation (top-left fill rule, float edge
+// functions) and Möller–Trumbore in double disagree only on pixels whose centre lies within
+// float rounding of a triangle edge; 0.5% is the issue's bound, measured values are < 0.1%.
+constexpr Bounds kUntexturedBounds{1e-5, 1e-4, 0.005};
+
+// Toon materials (materials.json): ceil(f N) / N and s >= 0.5 are discontinuous, so a pixel
+// whose f N lies within float rounding (~1e-7) of an integer may fall in the neighbouring
+// band in float. The probability per pixel is ~1e-7 / |d(fN)/dpixel| ~ 1e-5 at 160x90 and no
+// such pixel occurs in these scenes: the untextured bounds hold unchanged. If a scene change
+// ever produces one, the max error jumps to a whole band (k_d I C / N) and this test says so.
+
+// Magnified textures (accuracy-smooth.png on the cube of textured.json: 4x4 texels over
+// ~70x70 pixels). GL picks the base level with GL_LINEAR there, as the reference does, but
+// hardware and llvmpipe filter with fixed-point weights (8 bits of sub-texel position on
+// llvmpipe: 1/256 of a texel) and decode sRGB8 through a table; the reference blends in
+// double. The error is bounded by (texel contrast) / 512 per filtered value, ~1e-3 relative
+// on this texture's gradients: bounds 5e-3 RMSE and 2e-2 worst pixel, ~4x the measured.
+constexpr Bounds kMagnifiedTextureBounds{5e-3, 2e-2, 0.005};
+
+// Minified textures (the checker plane of textured.json and the glTF samples with base
+// colour textures). GL averages a mip level (trilinear), the reference takes the bilinear
+// value of the base level at the pixel centre (SPEC 8, by design): where several texels fall
+// in one pixel the two disagree by up to the full texel contrast. These bounds are not
+// accuracy statements, they are regression guards set at ~2x what we measure (per scene, in
+// docs/accuracy.md): a wrong texture orientation, sRGB decoding or UV set would give a
+// relative RMSE of order 1 and fail them.
+constexpr Bounds kMinifiedCheckerBounds{0.25, 1.0, 0.005};
+constexpr Bounds kGltfTexturedBounds{0.15, 1.0, 0.005};
+
+// ----------------------------------------------------------------------------------------
+
+struct StrategyRun {
+    const char* name;
+    LightingStrategy strategy;
+};
+constexpr StrategyRun kStrategies[] = {{"forward", LightingStrategy::Forward},
+                                       {"deferred-naive", LightingStrategy::DeferredNaive}};
+
+ChannelImage toChannelImage(const FrameResult& gl, const FrameResult& ids) {
+    ChannelImage out;
+    out.width = gl.radiance.width;
+    out.height = gl.radiance.height;
+    const std::size_t n = std::size_t(out.width) * out.height;
+    for (const char* c : {"R", "G", "B", "A"}) out.channels.push_back({c, std::vector<float>(n)});
+    for (std::size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 4; ++c) out.channels[c].values[p] = gl.radiance.pixels[p * 4 + c];
+    if (ids.object_ids.size() == n && ids.primitive_ids.size() == n) {
+        out.channels.push_back({"object", ids.object_ids});
+        out.channels.push_back({"primitive", ids.primitive_ids});
+    }
+    return out;
+}
+
+std::vector<float>& channel(ChannelImage& image, const std::string& name) {
+    for (ImageChannel& c : image.channels)
+        if (c.name == name) return c.values;
+    ADD_FAILURE() << "no channel " << name;
+    static std::vector<float> none;
+    return none;
+}
+
+// Marks every pixel whose object (in either image) the filter rejects as background in both,
+// so compareImages measures only the objects kept.
+void keepObjects(ChannelImage& a, ChannelImage& b, const std::function<bool(int)>& keep) {
+    std::vector<float>& oa = channel(a, "object");
+    std::vector<float>& ob = channel(b, "object");
+    for (std::size_t p = 0; p < oa.size(); ++p) {
+        if (keep(int(oa[p])) && keep(int(ob[p]))) continue;
+        oa[p] = ob[p] = -1.0f;
+    }
+}
+
+double seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+struct Measurement {
+    std::string scene;
+    double reference_s = 0.0;
+    struct PerStrategy {
+        const char* strategy;
+        ImageMetrics metrics;
+        double gl_ms;
+    };
+    std::vector<PerStrategy> runs;
+};
+
+void print(const Measurement& m, const char* part) {
+    for (const auto& r : m.runs) {
+        const ImageMetrics& x = r.metrics;
+        const double ratio = x.peak_radiance_b > 0 ? x.max_abs / x.peak_radiance_b : 0.0;
+        std::printf("[accuracy] %-26s %-7s %-14s rel_rmse %.3e  max_abs %.3e  peak %.4g  "
+                    "max/peak %.3e  coverage %.3f%% (%zu of %zu)  compared %zu  ref %.3f s  "
+                    "gl %.1f ms\n",
+                    (m.scene + part).c_str(), backendUnderTestName().c_str(), r.strategy,
+                    x.relative_rmse, x.max_abs, x.peak_radiance_b, ratio,
+                    100.0 * x.coverage_mismatch_share,
+                    x.one_sided_pixels + x.triangle_mismatch_pixels,
+                    x.surface_pixels + x.one_sided_pixels, x.compared_pixels, m.reference_s,
+                    r.gl_ms);
+    }
+    std::fflush(stdout);
+}
+
+void expectWithin(const Measurement& m, const Bounds& bounds, const char* part = "") {
+    for (const auto& r : m.runs) {
+        SCOPED_TRACE(m.scene + part + " with " + r.strategy);
+        const ImageMetrics& x = r.metrics;
+        EXPECT_EQ(x.nonfinite_a.nan_pixels + x.nonfinite_a.inf_pixels, 0u) << "GL image";
+        EXPECT_EQ(x.nonfinite_b.nan_pixels + x.nonfinite_b.inf_pixels, 0u) << "reference";
+        EXPECT_EQ(x.nonfinite_excluded_pixels, 0u);
+        EXPECT_TRUE(x.has_triangle_ids);
+        ASSERT_GT(x.compared_pixels, 0u) << "nothing to compare";
+        EXPECT_LE(x.relative_rmse, bounds.relative_rmse);
+        EXPECT_LE(x.max_abs, bounds.max_abs_over_peak * x.peak_radiance_b)
+            << "max_abs / peak = " << x.max_abs / x.peak_radiance_b;
+        EXPECT_LE(x.coverage_mismatch_share, bounds.coverage_share);
+    }
+}
+
+// The images of one scene: the reference and, per strategy, the GL image with the deferred
+// ids. `restrict_to` optionally limits every comparison to some objects.
+struct Rendered {
+    ChannelImage reference;
+    double reference_s = 0.0;
+    std::vector<std::pair<const char*, ChannelImage>> gl;
+    std::vector<double> gl_ms;
+};
+
+std::optional<Rendered> renderAll(const Scene& scene) {
+    Rendered out;
+    const auto start = std::chrono::steady_clock::now();
+    auto reference = renderReference(scene, {.cutoff = 0.0, .progress = false, .terms = false});
+    out.reference_s = seconds(start);
+    if (!reference) {
+        ADD_FAILURE() << reference.error().message;
+        return std::nullopt;
+    }
+    out.reference = std::move(*reference);
+    const FrameResult deferred = renderOrFail(
+        scene, {.strategy = LightingStrategy::DeferredNaive, .cutoff = 0.0, .write_ids = true});
+    if (deferred.radiance.pixels.empty()) return std::nullopt;
+    for (const StrategyRun& s : kStrategies) {
+        const FrameResult frame = s.strategy == LightingStrategy::DeferredNaive
+                                      ? FrameResult{}
+                                      : renderOrFail(scene, {.strategy = s.strategy, .cutoff = 0.0});
+        const FrameResult& used = s.strategy == LightingStrategy::DeferredNaive ? deferred : frame;
+        if (used.radiance.pixels.size() != deferred.radiance.pixels.size()) return std::nullopt;
+        out.gl.emplace_back(s.name, toChannelImage(used, deferred));
+        out.gl_ms.push_back(used.total_ms);
+    }
+    return out;
+}
+
+Measurement compare(const std::string& name, const Rendered& r,
+                    const std::function<bool(int)>& keep = {}) {
+    Measurement m;
+    m.scene = name;
+    m.reference_s = r.reference_s;
+    for (std::size_t k = 0; k < r.gl.size(); ++k) {
+        ChannelImage a = r.gl[k].second;
+        ChannelImage b = r.reference;
+        if (keep) keepObjects(a, b, keep);
+        auto metrics = compareImages(a, b, {.label_a = "gl", .label_b = "reference"});
+        if (!metrics) {
+            ADD_FAILURE() << metrics.error().message;
+            continue;
+        }
+        m.runs.push_back({r.gl[k].first, *metrics, r.gl_ms[k]});
+    }
+    return m;
+}
+
+void measureAndCheck(const std::string& name, const Scene& scene, const Bounds& bounds) {
+    const auto rendered = renderAll(scene);
+    ASSERT_TRUE(rendered.has_value());
+    const Measurement m = compare(name, *rendered);
+    print(m, "");
+    expectWithin(m, bounds);
+}
+
+Scene loadOrFail(const fs::path& path) {
+    auto scene = loadScene(path, {});
+    if (!scene) {
+        ADD_FAILURE() << scene.error().message;
+        return {};
+    }
+    return std::move(*scene);
+}
+
+Scene accuracyScene(const std::string& file) {
+    return loadOrFail(fs::path(GBR_SOURCE_DIR) / "scenes" / "accuracy" / file);
+}
+
+// A glTF sample at 160x90, or nullopt (and the test skips) when the samples are absent.
+std::optional<Scene> gltfSample(const std::string& relative) {
+    const fs::path path = fs::path(GBR_GLTF_SAMPLES) / relative;
+    if (!fs::exists(path)) return std::nullopt;
+    Scene scene = loadOrFail(path);
+    scene.image.width = 160;
+    scene.image.height = 90;
+    return scene;
+}
+
+// The glTF samples come with no lights (the loader adds one directional light and a small
+// ambient). A point and a spot light near the camera add the other light types and a
+// highlight, placed relative to the framed camera so they suit every model's size.
+void addCameraLights(Scene& scene) {
+    const Camera& c = scene.camera;
+    const glm::dvec3 right = glm::normalize(glm::cross(c.forward, c.up));
+    const glm::dvec3 up = glm::cross(right, c.forward);
+    Light point;
+    point.type = LightType::Point;
+    point.position = c.position + 0.4 * right + 0.3 * up;
+    const double d = glm::length(point.position - c.position) + 1.0;
+    point.attenuation = {1.0, 0.0, 1.0 / (d * d)};
+    point.intensity = {0.8, 0.7, 0.6};
+    scene.lights.push_back(point);
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = c.position - 0.3 * right + 0.2 * up;
+    spot.direction = c.forward;
+    spot.intensity = {0.3, 0.4, 0.6};
+    spot.cutoff_deg = 12.0;
+    spot.inner_deg = 6.0;
+    scene.lights.push_back(spot);
+}
+
+// ---------------------------------------------------------------- lights
+
+TEST(Accuracy, DirectionalLights) {
+    measureAndCheck("directional.json", accuracyScene("directional.json"), kUntexturedBounds);
+}
+
+TEST(Accuracy, PointLightsWithAttenuationAndRangeWindows) {
+    measureAndCheck("point.json", accuracyScene("point.json"), kUntexturedBounds);
+}
+
+TEST(Accuracy, SpotLightsWithExponentSmoothConeAndRange) {
+    measureAndCheck("spot.json", accuracyScene("spot.json"), kUntexturedBounds);
+}
+
+// 4096 generated point lights: every pixel sums 4096 float contributions in the same order
+// as the reference (SPEC 4 light order), so the summation error grows ~sqrt(N) ulp on
+// average; the intensities keep the sum O(1). Same bounds: the measured relative RMSE stays
+// well below 1e-5 (docs/accuracy.md).
+TEST(Accuracy, ManyGeneratedPointLights) {
+    const Scene scene = accuracyScene("many-lights.json");
+    ASSERT_GE(scene.lights.size(), 4096u);
+    measureAndCheck("many-lights.json", scene, kUntexturedBounds);
+}
+
+TEST(Accuracy, ShowcaseScene) {
+    Scene scene = builtinShowcaseScene();
+    scene.image.width = 160;
+    scene.image.height = 90;
+    measureAndCheck("showcase (built-in)", scene, kUntexturedBounds);
+}
+
+// ---------------------------------------------------------------- materials
+
+// Matte (k_specular 0), shininess 256, shininess 0 (x^0 = 1), emission, toon with 3 and 5
+// bands, and two double-sided planes seen from their back and front.
+TEST(Accuracy, MaterialKinds) {
+    measureAndCheck("materials.json", accuracyScene("materials.json"), kUntexturedBounds);
+}
+
+// An alpha-masked material (Material::alpha_mode Mask, not reachable from a scene file
+// without a texture): a subdivided plane whose vertex-colour alpha alternates, so the mask
+// boundary (interpolated alpha = cutoff) runs through the triangles, over a floor that shows
+// through. Pixels on the boundary may be kept by one renderer and discarded by the other
+// (float versus double interpolation of alpha): they are coverage mismatches, counted apart.
+TEST(Accuracy, AlphaMaskedVertexColours) {
+    Scene s = emptyScene(160, 90);
+    s.ambient = {0.2, 0.2, 0.2};
+    Material masked;
+    masked.name = "masked";
+    masked.alpha_mode = AlphaMode::Mask;
+    masked.alpha_cutoff = 0.5;
+    masked.double_sided = true;
+    const int mat = addMaterial(s, masked);
+    const int floor_mesh = addMesh(s, PrimitiveKind::Plane);
+    addInstance(s, floor_mesh, glm::scale(glm::dmat4(1.0), glm::dvec3(8, 1, 8)), 0);
+    Mesh grid = makePrimitive(PrimitiveKind::Plane, 6);
+    grid.has_vertex_colors = true;
+    for (Vertex& v : grid.vertices) {
+        const int cx = int(std::floor((v.position.x + 0.5f) * 6.0f + 0.5f));
+        const int cz = int(std::floor((v.position.z + 0.5f) * 6.0f + 0.5f));
+        v.color = {0.3f + 0.1f * float(cx), 0.9f - 0.1f * float(cz), 0.5f, (cx + cz) % 2 ? 0.1f : 0.95f};
+    }
+    s.meshes.push_back(grid);
+    addInstance(s, int(s.meshes.size()) - 1,
+                glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0, 1.0, 0)),
+                            glm::radians(70.0), glm::dvec3(1, 0, 0)) *
+                    glm::scale(glm::dmat4(1.0), glm::dvec3(2.5, 1, 2.0)),
+                mat);
+    lookAt(s, {0.3, 1.8, 3.5}, {0, 0.6, 0});
+    Light key;
+    key.type = LightType::Directional;
+    key.direction = glm::normalize(glm::dvec3(-0.3, -1, -0.6));
+    key.intensity = {0.9, 0.9, 0.9};
+    s.lights.push_back(key);
+    Light fill;
+    fill.type = LightType::Point;
+    fill.position = {0.5, 1.2, 1.5};
+    fill.intensity = {0.6, 0.5, 0.4};
+    s.lights.push_back(fill);
+    measureAndCheck("alpha-mask (in code)", s, kUntexturedBounds);
+}
+
+// Transparency is not measured yet: the GL path renders transparent materials opaque (with a
+// warning) until the forward transparency pass exists, while the reference composites them.
+TEST(Accuracy, TransparentMaterials) {
+    GTEST_SKIP() << "the forward transparency pass is not implemented: the GL path renders "
+                    "transparent materials opaque, so there is nothing to measure yet";
+}
+
+// ---------------------------------------------------------------- textures
+
+// Writes the two textures textured.json names into `dir`.
+void writeTextures(const fs::path& dir) {
+    // 256x256: a checker of 8-texel cells tinted by smooth gradients (minified far away).
+    {
+        const int n = 256;
+        std::vector<std::uint8_t> rgb(std::size_t(n) * n * 3);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const bool on = ((x / 8) + (y / 8)) % 2 == 0;
+                std::uint8_t* p = &rgb[(std::size_t(y) * n + x) * 3];
+                p[0] = std::uint8_t(on ? 230 : 40 + x / 4);
+                p[1] = std::uint8_t(on ? 200 - y / 2 : 60);
+                p[2] = std::uint8_t(on ? 90 + (x + y) / 8 : 140);
+            }
+        ASSERT_NE(stbi_write_png((dir / "accuracy-checker.png").c_str(), n, n, 3, rgb.data(), n * 3), 0);
+    }
+    // 4x4 smooth colours (magnified on the cube: the base level with GL_LINEAR, like the reference).
+    {
+        const int n = 4;
+        std::vector<std::uint8_t> rgb(std::size_t(n) * n * 3);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                std::uint8_t* p = &rgb[(std::size_t(y) * n + x) * 3];
+                p[0] = std::uint8_t(120 + 40 * x);
+                p[1] = std::uint8_t(200 - 30 * y);
+                p[2] = std::uint8_t(100 + 20 * (x + y));
+            }
+        ASSERT_NE(stbi_write_png((dir / "accuracy-smooth.png").c_str(), n, n, 3, rgb.data(), n * 3), 0);
+    }
+}
+
+// textured.json with its textures, made by the test into a temporary folder (the scene file
+// is parsed with that folder as the base of its relative texture paths).
+TEST(Accuracy, TexturedSceneFile) {
+    const fs::path dir = fs::temp_directory_path() / ("gbr-accuracy-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    writeTextures(dir);
+    std::ifstream in(fs::path(GBR_SOURCE_DIR) / "scenes" / "accuracy" / "textured.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    auto scene = parseSceneJson(text.str(), "scenes/accuracy/textured.json", dir, {});
+    ASSERT_TRUE(scene.has_value()) << scene.error().message;
+    const auto rendered = renderAll(*scene);
+    fs::remove_all(dir);
+    ASSERT_TRUE(rendered.has_value());
+    // Objects: 0 the checker plane (minified towards the horizon), 1 the cube (magnified).
+    const Measurement plane = compare("textured.json", *rendered, [](int o) { return o == 0; });
+    const Measurement cube = compare("textured.json", *rendered, [](int o) { return o == 1; });
+    print(plane, " plane");
+    print(cube, " cube");
+    expectWithin(plane, kMinifiedCheckerBounds, " plane");
+    expectWithin(cube, kMagnifiedTextureBounds, " cube");
+}
+
+// ---------------------------------------------------------------- glTF samples
+
+void measureGltf(const std::string& relative, const Bounds& bounds) {
+    auto scene = gltfSample(relative);
+    if (!scene) GTEST_SKIP() << "glTF sample " << relative << " not found in " GBR_GLTF_SAMPLES;
+    addCameraLights(*scene);
+    measureAndCheck(relative, *scene, bounds);
+}
+
+TEST(Accuracy, GltfBox) { measureGltf("Box/Box.glb", kUntexturedBounds); }
+
+TEST(Accuracy, GltfMetalRoughSpheresNoTextures) {
+    measureGltf("MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb", kUntexturedBounds);
+}
+
+TEST(Accuracy, GltfBoxTextured) { measureGltf("BoxTextured/BoxTextured.glb", kGltfTexturedBounds); }
+
+TEST(Accuracy, GltfDuck) { measureGltf("Duck/Duck.glb", kGltfTexturedBounds); }
+
+}  // namespace
+}  // namespace gbr::test
