@@ -11,4 +11,6 @@ inline constexpr unsigned kUnitGBufferAlbedo = 2;
 inline constexpr unsigned kUnitBaseTexture = 3;
 inline constexpr unsigned kUnitGBufferDepth = 4;
 inline constexpr unsigned kUnitHdr = 5;
+inline constexpr unsigned kUnitEmissiveTexture = 6;
+inline constexpr unsigned kUnitGBufferEmission = 7;
 }  // namespace gbr::binding

@@ -8,12 +8,21 @@
 
 namespace gbr {
 
-// All: transparent surfaces drawn as opaque, while no transparency pass exists.
+// Opaque: the G-buffer and forward-opaque passes (alpha-masked surfaces included);
+// Transparent: the transparency pass; All: every draw regardless (debugging, tools).
 enum class SurfaceSet { Opaque, Transparent, All };
 
 // Sets per-draw uniforms (model-view composed in double, material, culling) and draws every
 // draw of `set`. Returns the number of triangles submitted.
 std::size_t drawSurfaces(const SceneResources& scene, const ViewSetup& view,
                          const gl::Program& program, SurfaceSet set);
+
+// One draw: its uniforms, culling and winding, then its triangles, from `indices` instead of
+// the mesh's own index buffer when given (same count, e.g. sorted back to front). Expects
+// `program` in use; call resetSurfaceState() after the last draw. Returns the triangles drawn.
+std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
+                        const gl::Program& program, const SurfaceDraw& draw,
+                        const gl::Buffer* indices = nullptr);
+void resetSurfaceState();
 
 }  // namespace gbr

@@ -17,7 +17,7 @@ Result<void> runForwardOpaquePass(const SceneResources& scene, const ViewSetup& 
     glViewport(0, 0, view.width, view.height);
     setReversedZDepth(true);
     glDisable(GL_BLEND);
-    drawSurfaces(scene, view, **program, SurfaceSet::All);
+    drawSurfaces(scene, view, **program, SurfaceSet::Opaque);  // transparency: its own pass
     return {};
 }
 

@@ -1,5 +1,5 @@
 // Strategy forward (the baseline): no G-buffer; every opaque fragment loops over all lights.
-// Reads: scene surfaces, lights, materials. Writes: HDR radiance and its own depth.
+// Reads: opaque scene surfaces, lights, materials. Writes: HDR radiance and its own depth.
 #pragma once
 
 #include "passes/gbuffer.h"

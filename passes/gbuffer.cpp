@@ -7,6 +7,7 @@ constexpr GLenum kPositionFormat = GL_RGBA32F;
 constexpr GLenum kNormalFormat = GL_RGBA32F;
 constexpr GLenum kAlbedoFormat = GL_RGBA32F;
 constexpr GLenum kIdsFormat = GL_RG32UI;
+constexpr GLenum kEmissionFormat = GL_RGBA32F;
 constexpr GLenum kDepthFormat = GL_DEPTH_COMPONENT32F;
 
 AttachmentInfo describe(const char* name, GLenum format) {
@@ -14,11 +15,12 @@ AttachmentInfo describe(const char* name, GLenum format) {
 }
 }  // namespace
 
-std::vector<AttachmentInfo> fullLayoutAttachments(bool with_ids) {
+std::vector<AttachmentInfo> fullLayoutAttachments(bool with_ids, bool with_emission) {
     std::vector<AttachmentInfo> out = {describe("position", kPositionFormat),
                                        describe("normal+material", kNormalFormat),
                                        describe("albedo", kAlbedoFormat)};
     if (with_ids) out.push_back(describe("ids", kIdsFormat));
+    if (with_emission) out.push_back(describe("emission", kEmissionFormat));
     out.push_back(describe("depth", kDepthFormat));
     return out;
 }
@@ -29,7 +31,7 @@ int totalBytesPerPixel(const std::vector<AttachmentInfo>& attachments) {
     return total;
 }
 
-Result<GBuffer> createGBuffer(int width, int height, bool with_ids) {
+Result<GBuffer> createGBuffer(int width, int height, bool with_ids, bool with_emission) {
     GBuffer g;
     g.width = width;
     g.height = height;
@@ -43,8 +45,13 @@ Result<GBuffer> createGBuffer(int width, int height, bool with_ids) {
     g.framebuffer.attachColor(1, g.normal);
     g.framebuffer.attachColor(2, g.albedo);
     if (with_ids) g.framebuffer.attachColor(3, g.ids);
+    if (with_emission) {
+        g.emission = gl::Texture2D::create("gbuffer emission", kEmissionFormat, width, height);
+        g.framebuffer.attachColor(4, g.emission);
+    }
     g.framebuffer.attachDepth(g.depth);
-    g.framebuffer.setDrawBuffers(with_ids ? 4 : 3);
+    // Fragment outputs keep fixed locations (ids 3, emission 4) whatever is allocated.
+    g.framebuffer.setDrawBuffers({true, true, true, with_ids, with_emission});
     if (auto ok = g.framebuffer.checkComplete("gbuffer"); !ok) return std::unexpected(ok.error());
     return g;
 }

@@ -3,6 +3,7 @@
 //   normal    RGBA32F  unit view-space normal, w = material index
 //   albedo    RGBA32F  C_dif
 //   ids       RG32UI   object + 1, triangle + 1 (only when something reads them: dumps)
+//   emission  RGBA32F  emission x emissive texture (only when a material has one)
 //   depth     DEPTH32F reversed-Z
 #pragma once
 
@@ -22,7 +23,7 @@ struct AttachmentInfo {
 };
 
 // The attachments of the full layout, as allocated by createGBuffer (pure data, for plans).
-std::vector<AttachmentInfo> fullLayoutAttachments(bool with_ids);
+std::vector<AttachmentInfo> fullLayoutAttachments(bool with_ids, bool with_emission);
 int totalBytesPerPixel(const std::vector<AttachmentInfo>& attachments);
 
 struct GBuffer {
@@ -32,11 +33,12 @@ struct GBuffer {
     gl::Texture2D normal;
     gl::Texture2D albedo;
     gl::Texture2D ids;  // empty unless requested
+    gl::Texture2D emission;  // RGBA32F, only when some material has an emissive texture
     gl::Texture2D depth;
     gl::Framebuffer framebuffer;
 };
 
-Result<GBuffer> createGBuffer(int width, int height, bool with_ids);
+Result<GBuffer> createGBuffer(int width, int height, bool with_ids, bool with_emission);
 
 // The linear HDR colour target the lighting and forward passes write, with the depth it tests
 // against (the G-buffer's for deferred strategies, its own for forward).

@@ -26,8 +26,9 @@ Result<void> runGeometryPass(const GeometryPassInput& in, GBuffer& target, Progr
     glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 1, zero);
     glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 2, zero);
     if (target.ids) glClearNamedFramebufferuiv(target.framebuffer.id(), GL_COLOR, 3, zero_ids);
+    if (target.emission) glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 4, zero);
     glClearNamedFramebufferfv(target.framebuffer.id(), GL_DEPTH, 0, zero);
-    drawSurfaces(in.scene, in.view, **program, SurfaceSet::All);
+    drawSurfaces(in.scene, in.view, **program, SurfaceSet::Opaque);  // transparency: its own pass
     return {};
 }
 

@@ -33,6 +33,7 @@ Result<void> runDeferredLightingPass(const GBuffer& gbuffer, const ShaderFeature
     gbuffer.position.bind(binding::kUnitGBufferPosition);
     gbuffer.normal.bind(binding::kUnitGBufferNormal);
     gbuffer.albedo.bind(binding::kUnitGBufferAlbedo);
+    if (gbuffer.emission) gbuffer.emission.bind(binding::kUnitGBufferEmission);
     (*program)->use();
     fullscreen.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -80,7 +80,14 @@ Result<SceneResources> SceneResources::upload(const Scene& scene) {
         if (m.base_texture.valid()) {
             d.base_texture = m.base_texture.texture;
             d.base_texture_uv = m.base_texture.texcoord;
+            d.base_uv_transform = glm::mat3(m.base_texture.uv_transform());
         }
+        if (m.emissive_texture.valid()) {
+            d.emissive_texture = m.emissive_texture.texture;
+            d.emissive_texture_uv = m.emissive_texture.texcoord;
+            d.emissive_uv_transform = glm::mat3(m.emissive_texture.uv_transform());
+        }
+        r.any_emissive_texture |= d.emissive_texture >= 0;
         r.any_transparent |= d.transparent;
         r.any_texture |= d.base_texture >= 0;
         r.any_alpha_mask |= d.alpha_cutoff >= 0.0f;

@@ -35,6 +35,10 @@ struct SurfaceDraw {
     float alpha_cutoff = -1.0f;  // >= 0 for alpha-masked materials
     int base_texture = -1;       // index into SceneResources::textures
     int base_texture_uv = -1;
+    glm::mat3 base_uv_transform{1.0f};  // KHR_texture_transform
+    int emissive_texture = -1;
+    int emissive_texture_uv = -1;
+    glm::mat3 emissive_uv_transform{1.0f};
 };
 
 class SceneResources {
@@ -47,6 +51,7 @@ public:
     std::vector<SurfaceDraw> draws;
     bool any_transparent = false;
     bool any_texture = false;
+    bool any_emissive_texture = false;
     bool any_alpha_mask = false;
 };
 

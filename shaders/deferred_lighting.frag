@@ -6,6 +6,9 @@
 layout(binding = GBR_UNIT_GBUFFER_POSITION) uniform sampler2D u_gbuffer_position;
 layout(binding = GBR_UNIT_GBUFFER_NORMAL) uniform sampler2D u_gbuffer_normal;
 layout(binding = GBR_UNIT_GBUFFER_ALBEDO) uniform sampler2D u_gbuffer_albedo;
+#ifdef GBR_HAS_EMISSIVE_TEXTURE
+layout(binding = GBR_UNIT_GBUFFER_EMISSION) uniform sampler2D u_gbuffer_emission;
+#endif
 
 layout(location = 0) out vec4 o_radiance;
 #ifdef GBR_WRITE_TERMS
@@ -29,6 +32,11 @@ void main() {
     s.to_eye = directionToEye(s.position);
     s.diffuse_color = texelFetch(u_gbuffer_albedo, pixel, 0).rgb;
     s.material = uint(normal_material.w);
+#ifdef GBR_HAS_EMISSIVE_TEXTURE
+    s.emission = texelFetch(u_gbuffer_emission, pixel, 0).rgb;
+#else
+    s.emission = u_materials[s.material].emission_toon_bands.rgb;
+#endif
     LightingTerms terms = shadeAllLights(s);
     o_radiance = vec4(finiteRadiance(totalRadiance(terms)), 1.0);
 #ifdef GBR_WRITE_TERMS

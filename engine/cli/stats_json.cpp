@@ -11,7 +11,8 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
     const FramePlan& plan = frame.plan;
     json passes = json::array();
     for (const PlannedPass& p : plan.passes) {
-        json entry = {{"name", p.name}, {"runs", p.runs}, {"reason", p.reason}};
+        json entry = {{"name", p.name}, {"runs", p.runs}, {"reason", p.reason},
+                      {"reads", p.reads}, {"writes", p.writes}};
         for (const PassTiming& t : frame.timings)
             if (t.pass == p.name) entry["ms"] = t.ms;
         passes.push_back(entry);
@@ -21,6 +22,13 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
     json attachments = json::array();
     for (const AttachmentInfo& a : plan.attachments)
         attachments.push_back({{"name", a.name}, {"format", a.format}, {"bytes_per_pixel", a.bytes_per_pixel}});
+    json targets = json::array();
+    for (const AttachmentInfo& t : plan.targets)
+        targets.push_back({{"name", t.name}, {"format", t.format}, {"bytes_per_pixel", t.bytes_per_pixel}});
+    // Every shader path of the variant, compiled in or out, with the reason (SPEC 5's skips).
+    json shader_paths = json::array();
+    for (const ShaderPathDecision& d : plan.shader_paths)
+        shader_paths.push_back({{"name", d.name}, {"compiled", d.compiled}, {"reason", d.reason}});
     const auto& n = plan.lights.per_type;
     json stats = {
         {"backend", gl.backend},
@@ -32,6 +40,9 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
         {"frame_ms", frame.total_ms},
         {"passes", passes},
         {"shader_variant", plan.features.defines()},
+        {"shader_paths", shader_paths},
+        {"live_resources", plan.live_resources},
+        {"targets", targets},
         {"gbuffer", {{"bytes_per_pixel", plan.gbuffer_bytes_per_pixel}, {"attachments", attachments}}},
         {"lights", {{"total", plan.lights.total},
                     {"after_culling", plan.lights.lights.size()},

@@ -26,6 +26,13 @@ void Framebuffer::setDrawBuffers(int count) const {
     glNamedFramebufferDrawBuffers(id(), GLsizei(buffers.size()), buffers.data());
 }
 
+void Framebuffer::setDrawBuffers(std::initializer_list<bool> used) const {
+    std::vector<GLenum> buffers;
+    GLenum i = 0;
+    for (bool u : used) buffers.push_back(u ? GL_COLOR_ATTACHMENT0 + i++ : (++i, GL_NONE));
+    glNamedFramebufferDrawBuffers(id(), GLsizei(buffers.size()), buffers.data());
+}
+
 static const char* statusName(GLenum status) {
     switch (status) {
         case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED";

@@ -23,6 +23,8 @@ public:
     void attachDepth(const Texture2D& texture) const;
     // Sets draw buffers 0..count-1 to the colour attachments of the same index.
     void setDrawBuffers(int count) const;
+    // Draw buffer i goes to colour attachment i where used[i], to nothing elsewhere.
+    void setDrawBuffers(std::initializer_list<bool> used) const;
     // A readable error naming the framebuffer when it is not complete.
     Result<void> checkComplete(std::string_view label) const;
     void bind() const { glBindFramebuffer(GL_FRAMEBUFFER, id()); }

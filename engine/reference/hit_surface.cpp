@@ -50,6 +50,24 @@ glm::dvec4 materialColor(const Scene& scene, const Material& m, const Corners& c
     return color;
 }
 
+// The UV a texture reference samples at, with its KHR_texture_transform, as the fragment
+// shader computes it.
+glm::dvec2 textureUv(const TextureRef& ref, const Corners& c) {
+    const bool second = ref.texcoord == 1;
+    glm::dvec2 uv = interpolate(c, [second](const Vertex& v) { return glm::dvec2(second ? v.uv1 : v.uv0); });
+    if (ref.has_uv_transform()) uv = glm::dvec2(ref.uv_transform() * glm::dvec3(uv, 1.0));
+    return uv;
+}
+
+// Emission x emissive texture (surface.glsl: surfaceEmission).
+glm::dvec3 surfaceEmission(const Scene& scene, const Material& m, const Corners& c) {
+    glm::dvec3 emission = m.emission;
+    if (m.emissive_texture.valid())
+        emission *= glm::dvec3(sampleBilinear(scene.textures[m.emissive_texture.texture],
+                                              textureUv(m.emissive_texture, c)));
+    return emission;
+}
+
 // C_dif in rgb, alpha in a.
 glm::dvec4 surfaceColor(const SceneGeometry& geometry, const InstanceFrame& frame,
                         const Corners& c) {
@@ -107,6 +125,7 @@ SurfacePoint surfaceAt(const SceneGeometry& geometry, const CameraRays& camera,
 
     const glm::dvec4 color = surfaceColor(geometry, frame, c);
     s.diffuse_color = glm::dvec3(color);
+    s.emission = surfaceEmission(*geometry.scene, *frame.material, c);
     out.alpha = std::clamp(color.a, 0.0, 1.0);
     return out;
 }

@@ -117,7 +117,8 @@ LightingTerms unlitTerms(const Surface& s, const Material& m, const glm::dvec3& 
     terms.ambient = ambient * m.k_ambient * s.diffuse_color;
     terms.diffuse = glm::dvec3(0.0);
     terms.specular = glm::dvec3(0.0);
-    terms.emission = m.emission;
+    (void)m;
+    terms.emission = s.emission;
     return terms;
 }
 

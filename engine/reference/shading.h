@@ -50,6 +50,7 @@ struct Surface {
     glm::dvec3 normal{0.0, 1.0, 0.0};
     glm::dvec3 to_eye{0.0, 1.0, 0.0};
     glm::dvec3 diffuse_color{1.0};  // C_dif = colour x texture x vertex colour
+    glm::dvec3 emission{0.0};       // material emission x emissive texture
     const Material* material = nullptr;
 };
 

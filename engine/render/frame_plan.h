@@ -23,20 +23,38 @@ struct RenderOptions {
     bool write_ids = false;  // object/primitive ids (dumps, coverage comparison)
     bool dump = false;       // keep every G-buffer layer and lighting term (gbr dump)
     bool png_output = true;  // the tonemap/encode step runs for PNG outputs only
+    // For tests and measurements only: turns off every skip that cannot change the image
+    // (the transparency pass with nothing to draw, every light type, specular, toon and
+    // texture code compiled in, the ids attachment allocated, zero-intensity and out-of-view
+    // lights kept), so a test can check that skipping changes no pixel and a benchmark can
+    // measure what the skips save. Passes that would change the image (outline) stay as asked.
+    bool disable_skips = false;
 };
 
 struct PlannedPass {
     std::string name;
     bool runs = false;
     std::string reason;  // why it runs or why it is skipped
+    std::vector<std::string> reads;   // resource names of passes/pass_graph.h
+    std::vector<std::string> writes;
+};
+
+// One shader path of the variant (a ShaderFeatures flag): compiled in or out, and why.
+struct ShaderPathDecision {
+    std::string name;  // as in ShaderFeatures::describe()
+    bool compiled = false;
+    std::string reason;
 };
 
 struct FramePlan {
     LightingStrategy strategy = LightingStrategy::DeferredNaive;  // resolved, never Auto
     std::vector<PlannedPass> passes;
     ShaderFeatures features;
-    std::vector<AttachmentInfo> attachments;  // empty for forward
+    std::vector<ShaderPathDecision> shader_paths;  // one per ShaderFeatures flag
+    std::vector<AttachmentInfo> attachments;  // G-buffer, only the live ones; empty for forward
     int gbuffer_bytes_per_pixel = 0;
+    std::vector<AttachmentInfo> targets;  // the other render targets the frame allocates
+    std::vector<std::string> live_resources;  // of the pass graph, in the order they appear
     LightList lights;  // the culled list, in view space
     std::size_t triangles = 0;
     std::size_t transparent_draws = 0;

@@ -6,11 +6,15 @@
 #include "passes/gbuffer.h"
 #include "passes/geometry_pass.h"
 #include "passes/lighting_pass.h"
+#include "passes/outline_pass.h"
 #include "passes/scene_resources.h"
+#include "passes/transparency_pass.h"
 #include "render/view.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <functional>
 
 namespace gbr {
 
@@ -53,6 +57,35 @@ std::vector<T> readRowsTopDown(GLuint framebuffer, GLenum attachment, int width,
     return top_down;
 }
 
+// `kept` plus the scene's zero-intensity lights (for RenderOptions::disable_skips), merged
+// into the by-type order the shaders rely on (directional, point, spot).
+LightList withZeroIntensityLights(const std::vector<Light>& all, const ViewSetup& view, const LightList& kept) {
+    std::vector<Light> zero;
+    for (const Light& l : all)
+        if (l.intensity.r <= 0.0 && l.intensity.g <= 0.0 && l.intensity.b <= 0.0) {
+            zero.push_back(l);
+            zero.back().intensity = glm::dvec3(1.0);
+        }
+    LightList extra = buildLightList(zero, view.view, ViewFrustum{}, 0.0);
+    for (GpuLight& g : extra.lights) g.intensity_exponent = glm::vec4(glm::vec3(0.0f), g.intensity_exponent.w);
+    LightList merged = kept;
+    merged.lights.clear();
+    const std::uint32_t kept_ends[4] = {0, kept.directional_end, kept.point_end, kept.spot_end};
+    const std::uint32_t extra_ends[4] = {0, extra.directional_end, extra.point_end, extra.spot_end};
+    for (std::size_t t = 0; t < 3; ++t) {
+        merged.lights.insert(merged.lights.end(), kept.lights.begin() + kept_ends[t],
+                             kept.lights.begin() + kept_ends[t + 1]);
+        merged.lights.insert(merged.lights.end(), extra.lights.begin() + extra_ends[t],
+                             extra.lights.begin() + extra_ends[t + 1]);
+        merged.per_type[t] = kept.per_type[t] + extra.per_type[t];
+    }
+    merged.directional_end = std::uint32_t(merged.per_type[0]);
+    merged.point_end = merged.directional_end + std::uint32_t(merged.per_type[1]);
+    merged.spot_end = merged.point_end + std::uint32_t(merged.per_type[2]);
+    merged.dropped_zero = 0;
+    return merged;
+}
+
 }  // namespace
 
 GlInfo queryGlInfo(const std::string& backend) {
@@ -67,8 +100,12 @@ Renderer::Renderer() : fullscreen_(gl::VertexArray::create("fullscreen (no attri
 
 FramePlan Renderer::plan(const Scene& scene, const RenderOptions& options) {
     const ViewSetup view = makeViewSetup(scene.camera, scene.image.width, scene.image.height);
-    LightList lights = buildLightList(scene.lights, view.view,
-                                      frustumFromProjection(view.projection), options.cutoff);
+    // disable_skips keeps out-of-view lights (a frustum without planes culls nothing) and
+    // zero-intensity ones (listed with intensity 1, then zeroed), so tests can show that
+    // dropping them changes no pixel.
+    const ViewFrustum frustum = options.disable_skips ? ViewFrustum{} : frustumFromProjection(view.projection);
+    LightList lights = buildLightList(scene.lights, view.view, frustum, options.cutoff);
+    if (options.disable_skips && lights.dropped_zero > 0) lights = withZeroIntensityLights(scene.lights, view, lights);
     return planFrame(scene, options, std::move(lights));
 }
 
@@ -90,7 +127,8 @@ Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& op
     PassTimer timer(result.timings);
     GBuffer gbuffer;
     if (deferred) {
-        auto created = createGBuffer(width, height, plan.features.write_ids);
+        auto created = createGBuffer(width, height, plan.features.write_ids,
+                                     plan.features.emissive_textures);
         if (!created) return std::unexpected(created.error());
         gbuffer = std::move(*created);
     }
@@ -100,20 +138,37 @@ Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& op
     if (!hdr) return std::unexpected(hdr.error());
     const glm::vec3 background(scene.image.background);
 
+    // The chain is the plan's: every pass the graph kept, in order. Each entry binds a
+    // pass to its inputs; a pass the plan skipped is never called.
+    struct PassExecution {
+        const char* name;
+        std::function<Result<void>()> run;
+    };
+    const PassExecution executions[] = {
+        {"geometry", [&] { return runGeometryPass({*resources, view, plan.features}, gbuffer, programs_); }},
+        {"lighting", [&] {
+             clearHdrTarget(*hdr, background, false);
+             return runDeferredLightingPass(gbuffer, plan.features, fullscreen_, *hdr, programs_);
+         }},
+        {"forward-opaque", [&] {
+             clearHdrTarget(*hdr, background, true);
+             return runForwardOpaquePass(*resources, view, plan.features, *hdr, programs_);
+         }},
+        {"transparency", [&]() -> Result<void> {
+             auto drawn = runTransparencyPass({scene, *resources, view, plan.features}, *hdr, programs_);
+             if (!drawn) return std::unexpected(drawn.error());
+             return {};
+         }},
+        {"outline", [&] { return runOutlinePass({gbuffer, *scene.image.outline, fullscreen_}, *hdr, programs_); }},
+    };
     Result<void> ok;
-    if (deferred) {
-        ok = timer.run("geometry", [&] {
-            return runGeometryPass({*resources, view, plan.features}, gbuffer, programs_);
-        });
-        if (ok) ok = timer.run("lighting", [&] {
-            clearHdrTarget(*hdr, background, false);
-            return runDeferredLightingPass(gbuffer, plan.features, fullscreen_, *hdr, programs_);
-        });
-    } else {
-        ok = timer.run("forward-opaque", [&] {
-            clearHdrTarget(*hdr, background, true);
-            return runForwardOpaquePass(*resources, view, plan.features, *hdr, programs_);
-        });
+    for (const PlannedPass& pass : plan.passes) {
+        if (!pass.runs || !ok) continue;
+        const auto it = std::find_if(std::begin(executions), std::end(executions),
+                                     [&](const PassExecution& e) { return pass.name == e.name; });
+        // The tonemap runs on the CPU when the PNG is written, not here.
+        if (it == std::end(executions)) continue;
+        ok = timer.run(it->name, it->run);
     }
     if (!ok) return std::unexpected(ok.error());
 
@@ -138,7 +193,7 @@ Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& op
         d.light_count = read4(hdr->framebuffer.id(), 5);
         result.dump = std::move(d);
     }
-    if (plan.features.write_ids && deferred) {
+    if ((options.write_ids || options.dump) && deferred) {  // disable_skips writes ids unread
         const auto ids = readRowsTopDown<std::uint32_t>(gbuffer.framebuffer.id(),
                                                         GL_COLOR_ATTACHMENT3, width, height,
                                                         GL_RG_INTEGER, GL_UNSIGNED_INT, 2);

@@ -14,8 +14,8 @@ void applyAspect(Context& ctx, double aspect, const std::string& camera) {
     if (!finitePositive(aspect)) return;
     const double width = std::round(ctx.scene.image.height * aspect);
     ctx.scene.image.width = static_cast<int>(std::clamp(width, 1.0, double(kMaxImageSide)));
-    ctx.note("image width " + std::to_string(ctx.scene.image.width) + " follows the aspect ratio of " +
-             camera + " (--size overrides it)");
+    ctx.note("image width " + std::to_string(ctx.scene.image.width) +
+             " follows the aspect ratio of " + camera + " (--size overrides it)");
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ private:
     Context& ctx_;
     std::vector<int> parent_;
     std::map<int, std::vector<int>> meshes_;  // glTF mesh -> Scene::meshes (one per primitive)
-    std::map<int, MeshBounds> bounds_;  // Scene::meshes -> local box
+    std::map<int, MeshBounds> bounds_;        // Scene::meshes -> local box
     std::set<std::string> skipped_modes_;
     std::vector<std::string> skipped_prims_;
     MeshBounds world_bounds_;

@@ -19,6 +19,7 @@ struct Surface {
     vec3 normal;
     vec3 to_eye;
     vec3 diffuse_color;  // C_dif = colour x texture x vertex colour
+    vec3 emission;       // material emission x emissive texture
     uint material;
 };
 
@@ -130,7 +131,7 @@ LightingTerms unlitTerms(Surface s, GpuMaterial m) {
     terms.ambient = u_ambient.rgb * m.specular_color_k_ambient.w * s.diffuse_color;
     terms.diffuse = vec3(0.0);
     terms.specular = vec3(0.0);
-    terms.emission = m.emission_toon_bands.rgb;
+    terms.emission = s.emission;
     return terms;
 }
 

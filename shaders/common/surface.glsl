@@ -14,9 +14,16 @@ uniform vec4 u_base_color;     // rgb material colour, a opacity
 uniform int u_double_sided;    // 1: flip the normal to face the viewer
 uniform float u_alpha_cutoff;  // alpha-masked materials: discard below; < 0: no mask
 uniform int u_base_texture_uv; // -1: no base texture; else the UV set it uses
+uniform mat3 u_base_uv_transform; // KHR_texture_transform of the base texture (else identity)
+
+uniform int u_emissive_texture_uv; // -1: no emissive texture; else the UV set it uses
+uniform mat3 u_emissive_uv_transform;
 
 #ifdef GBR_HAS_TEXTURES
 layout(binding = GBR_UNIT_BASE_TEXTURE) uniform sampler2D u_base_texture;
+#endif
+#ifdef GBR_HAS_EMISSIVE_TEXTURE
+layout(binding = GBR_UNIT_EMISSIVE_TEXTURE) uniform sampler2D u_emissive_texture;
 #endif
 
 // The unit shading normal of 4.3: the interpolated normal, else the geometric normal, else
@@ -38,9 +45,24 @@ vec3 shadingNormal(vec3 to_eye) {
 vec4 diffuseColorAndAlpha() {
     vec4 c = u_base_color * v_color;
 #ifdef GBR_HAS_TEXTURES
-    if (u_base_texture_uv >= 0) c *= texture(u_base_texture, u_base_texture_uv == 0 ? v_uv0 : v_uv1);
+    if (u_base_texture_uv >= 0) {
+        vec2 uv = u_base_texture_uv == 0 ? v_uv0 : v_uv1;
+        c *= texture(u_base_texture, (u_base_uv_transform * vec3(uv, 1.0)).xy);
+    }
 #endif
     return c;
+}
+
+// Emission x emissive texture.
+vec3 surfaceEmission() {
+    vec3 e = u_materials[u_material].emission_toon_bands.rgb;
+#ifdef GBR_HAS_EMISSIVE_TEXTURE
+    if (u_emissive_texture_uv >= 0) {
+        vec2 uv = u_emissive_texture_uv == 0 ? v_uv0 : v_uv1;
+        e *= texture(u_emissive_texture, (u_emissive_uv_transform * vec3(uv, 1.0)).xy).rgb;
+    }
+#endif
+    return e;
 }
 
 // The surface at this fragment; discards fragments an alpha mask removes.
@@ -52,6 +74,7 @@ Surface rasterSurface() {
     s.to_eye = directionToEye(v_position);
     s.normal = shadingNormal(s.to_eye);
     s.diffuse_color = color.rgb;
+    s.emission = surfaceEmission();
     s.material = u_material;
     return s;
 }

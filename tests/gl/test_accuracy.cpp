@@ -39,6 +39,9 @@ struct Bounds {
     double relative_rmse;      // rmse / rms(reference)
     double max_abs_over_peak;  // max |GL - ref| / max over compared pixels of max(R,G,B) of ref
     double coverage_share;     // share of surface pixels whose visible triangle differs
+    // share of surface pixels whose visible object differs (a pixel where only the triangle
+    // within one object differs counts in coverage_share only)
+    double object_coverage_share = 0.005;
 };
 
 // Untextured opaque scenes. The GL path evaluates exactly the reference's equations, in
@@ -53,29 +56,41 @@ struct Bounds {
 // float rounding of a triangle edge; 0.5% is the bound, measured values are < 0.1%.
 constexpr Bounds kUntexturedBounds{1e-5, 1e-4, 0.005};
 
+// MetalRoughSpheresNoTextures has 1.04 million triangles and at 160x90 covers ~2000 pixels:
+// hundreds of triangles per pixel, so nearly every pixel centre lies within a rasteriser
+// sub-pixel step (vertices snap to a 1/256-pixel grid on llvmpipe, 1/256 or finer on GPUs)
+// of some interior edge, and which of two adjacent triangles of the same sphere is "visible"
+// there is decided by that snapping, not by shading. Measured: 3.5% of the pixels, all within
+// one object. Bound: 8% (about 2x) for the triangle, the usual 0.5% for the object; the
+// shading error of the remaining pixels keeps the untextured bounds.
+constexpr Bounds kSubPixelTriangleBounds{1e-5, 1e-4, 0.08, 0.005};
+
 // Toon materials (materials.json): ceil(f N) / N and s >= 0.5 are discontinuous, so a pixel
 // whose f N lies within float rounding (~1e-7) of an integer may fall in the neighbouring
 // band in float. The probability per pixel is ~1e-7 / |d(fN)/dpixel| ~ 1e-5 at 160x90 and no
 // such pixel occurs in these scenes: the untextured bounds hold unchanged. If a scene change
 // ever produces one, the max error jumps to a whole band (k_d I C / N) and this test says so.
 
-// Magnified textures (accuracy-smooth.png on the cube of textured.json: 4x4 texels over
-// ~70x70 pixels). GL picks the base level with GL_LINEAR there, as the reference does, but
-// hardware and llvmpipe filter with fixed-point weights (8 bits of sub-texel position on
-// llvmpipe: 1/256 of a texel) and decode sRGB8 through a table; the reference blends in
-// double. The error is bounded by (texel contrast) / 512 per filtered value, ~1e-3 relative
-// on this texture's gradients: bounds 5e-3 RMSE and 2e-2 worst pixel, ~4x the measured.
-constexpr Bounds kMagnifiedTextureBounds{5e-3, 2e-2, 0.005};
+// Base-level bilinear textures: every texture's sampler switched to GL_LINEAR for both
+// filters (no mipmaps), which is the reference's definition (SPEC 8). GL then computes the
+// same bilinear blend of sRGB-decoded texels, but in fixed point: llvmpipe filters with 8-bit
+// sub-texel weights (1/256 of the texel contrast) and a reduced-precision sRGB decode, GPUs
+// similarly (GL asks for no more), while the reference decodes and blends in double. That is
+// an error of the order of one 8-bit step (1/255 = 3.9e-3) of the texel value, times the
+// lighting; measured: relative RMSE up to 1.8e-3 and worst pixel up to 1.4e-3 of the peak
+// (textured.json, BoxTextured, Duck). Bounds: 5e-3 for both (~3x).
+constexpr Bounds kBaseLevelTextureBounds{5e-3, 5e-3, 0.005};
 
-// Minified textures (the checker plane of textured.json and the glTF samples with base
-// colour textures). GL averages a mip level (trilinear), the reference takes the bilinear
-// value of the base level at the pixel centre (SPEC 8, by design): where several texels fall
-// in one pixel the two disagree by up to the full texel contrast. These bounds are not
-// accuracy statements, they are regression guards set at ~2x what we measure (per scene, in
-// docs/accuracy.md): a wrong texture orientation, sRGB decoding or UV set would give a
-// relative RMSE of order 1 and fail them.
-constexpr Bounds kMinifiedCheckerBounds{0.25, 1.0, 0.005};
-constexpr Bounds kGltfTexturedBounds{0.15, 1.0, 0.005};
+// Textures with their own samplers (trilinear mipmaps: the scene-file default and the glTF
+// samples'). GL averages a mip level where the texture is minified, the reference takes the
+// bilinear value of the base level at the pixel centre (SPEC 8, by design): where several
+// texels fall in one pixel the two disagree by up to the full texel contrast, and faces at
+// grazing angles minify even a 4x4 texture. These bounds are not accuracy statements but
+// regression guards at about 2x what we measure (docs/accuracy.md); the base-level runs above
+// show that the texture lookup itself (orientation, sRGB, UV set) is right. A wrong
+// orientation or colour space would give relative RMSE of order 1.
+constexpr Bounds kMipmappedCheckerBounds{0.5, 1.0, 0.005};
+constexpr Bounds kMipmappedGltfBounds{0.2, 1.0, 0.005};
 
 // ----------------------------------------------------------------------------------------
 
@@ -131,6 +146,8 @@ struct Measurement {
         const char* strategy;
         ImageMetrics metrics;
         double gl_ms;
+        std::string mismatches;  // the first pixels whose visible triangle differs
+        double object_mismatch_share;
     };
     std::vector<PerStrategy> runs;
 };
@@ -140,16 +157,50 @@ void print(const Measurement& m, const char* part) {
         const ImageMetrics& x = r.metrics;
         const double ratio = x.peak_radiance_b > 0 ? x.max_abs / x.peak_radiance_b : 0.0;
         std::printf("[accuracy] %-26s %-7s %-14s rel_rmse %.3e  max_abs %.3e  peak %.4g  "
-                    "max/peak %.3e  coverage %.3f%% (%zu of %zu)  compared %zu  ref %.3f s  "
-                    "gl %.1f ms\n",
+                    "max/peak %.3e  coverage %.3f%% (%zu of %zu, objects %.3f%%)  compared %zu  "
+                    "ref %.3f s  gl %.1f ms\n",
                     (m.scene + part).c_str(), backendUnderTestName().c_str(), r.strategy,
                     x.relative_rmse, x.max_abs, x.peak_radiance_b, ratio,
                     100.0 * x.coverage_mismatch_share,
                     x.one_sided_pixels + x.triangle_mismatch_pixels,
-                    x.surface_pixels + x.one_sided_pixels, x.compared_pixels, m.reference_s,
+                    x.surface_pixels + x.one_sided_pixels, 100.0 * r.object_mismatch_share,
+                    x.compared_pixels, m.reference_s,
                     r.gl_ms);
     }
     std::fflush(stdout);
+}
+
+// The first pixels whose visible triangle differs, for the failure message.
+std::string coverageMismatches(const ChannelImage& a, const ChannelImage& b, int limit = 12) {
+    const ImageChannel* oa = a.find("object");
+    const ImageChannel* pa = a.find("primitive");
+    const ImageChannel* ob = b.find("object");
+    const ImageChannel* pb = b.find("primitive");
+    if (!oa || !pa || !ob || !pb) return "no ids";
+    std::ostringstream out;
+    int shown = 0;
+    for (std::size_t p = 0; p < oa->values.size() && shown < limit; ++p) {
+        if (oa->values[p] == ob->values[p] && pa->values[p] == pb->values[p]) continue;
+        out << " (" << p % a.width << ", " << p / a.width << "): gl " << oa->values[p] << "/"
+            << pa->values[p] << " ref " << ob->values[p] << "/" << pb->values[p] << ";";
+        ++shown;
+    }
+    return out.str();
+}
+
+// Pixels where either image sees a surface and the visible object differs, over the pixels
+// where either sees a surface.
+double objectMismatchShare(const ChannelImage& a, const ChannelImage& b) {
+    const ImageChannel* oa = a.find("object");
+    const ImageChannel* ob = b.find("object");
+    if (!oa || !ob) return 1.0;
+    std::size_t surface = 0, differ = 0;
+    for (std::size_t p = 0; p < oa->values.size(); ++p) {
+        if (oa->values[p] < 0 && ob->values[p] < 0) continue;
+        ++surface;
+        differ += oa->values[p] != ob->values[p];
+    }
+    return surface ? double(differ) / double(surface) : 0.0;
 }
 
 void expectWithin(const Measurement& m, const Bounds& bounds, const char* part = "") {
@@ -164,7 +215,8 @@ void expectWithin(const Measurement& m, const Bounds& bounds, const char* part =
         EXPECT_LE(x.relative_rmse, bounds.relative_rmse);
         EXPECT_LE(x.max_abs, bounds.max_abs_over_peak * x.peak_radiance_b)
             << "max_abs / peak = " << x.max_abs / x.peak_radiance_b;
-        EXPECT_LE(x.coverage_mismatch_share, bounds.coverage_share);
+        EXPECT_LE(x.coverage_mismatch_share, bounds.coverage_share) << r.mismatches;
+        EXPECT_LE(r.object_mismatch_share, bounds.object_coverage_share) << r.mismatches;
     }
 }
 
@@ -216,7 +268,8 @@ Measurement compare(const std::string& name, const Rendered& r,
             ADD_FAILURE() << metrics.error().message;
             continue;
         }
-        m.runs.push_back({r.gl[k].first, *metrics, r.gl_ms[k]});
+        m.runs.push_back({r.gl[k].first, *metrics, r.gl_ms[k], coverageMismatches(a, b),
+                          objectMismatchShare(a, b)});
     }
     return m;
 }
@@ -355,6 +408,20 @@ TEST(Accuracy, AlphaMaskedVertexColours) {
     fill.position = {0.5, 1.2, 1.5};
     fill.intensity = {0.6, 0.5, 0.4};
     s.lights.push_back(fill);
+    // The mask must remove part of the grid: the reference sees the grid on fewer pixels than
+    // it would unmasked (otherwise this test would measure nothing about masks).
+    auto countGrid = [](const Scene& scene) {
+        auto ref = renderReference(scene, {.progress = false, .terms = false});
+        if (!ref) return std::size_t(0);
+        std::size_t n = 0;
+        for (float o : ref->find("object")->values) n += o == 1.0f;
+        return n;
+    };
+    Scene unmasked = s;
+    unmasked.materials[std::size_t(mat)].alpha_mode = AlphaMode::Opaque;
+    const std::size_t masked_pixels = countGrid(s), opaque_pixels = countGrid(unmasked);
+    EXPECT_GT(masked_pixels, opaque_pixels / 5);
+    EXPECT_LT(masked_pixels, opaque_pixels * 4 / 5);
     measureAndCheck("alpha-mask (in code)", s, kUntexturedBounds);
 }
 
@@ -398,8 +465,16 @@ void writeTextures(const fs::path& dir) {
     }
 }
 
+// Every texture sampled bilinearly at the base level (GL_LINEAR for both filters): what the
+// reference does (SPEC 8), so GL must then match it to the fixed-point filtering bound.
+void withoutMipmaps(Scene& scene) {
+    constexpr int kGlLinear = 0x2601;
+    for (Texture& t : scene.textures) t.sampler.min_filter = t.sampler.mag_filter = kGlLinear;
+}
+
 // textured.json with its textures, made by the test into a temporary folder (the scene file
-// is parsed with that folder as the base of its relative texture paths).
+// is parsed with that folder as the base of its relative texture paths). Once with the scene
+// file's sampler (trilinear mipmaps) and once with base-level bilinear sampling.
 TEST(Accuracy, TexturedSceneFile) {
     const fs::path dir = fs::temp_directory_path() / ("gbr-accuracy-" + std::to_string(::getpid()));
     fs::create_directories(dir);
@@ -409,36 +484,71 @@ TEST(Accuracy, TexturedSceneFile) {
     text << in.rdbuf();
     auto scene = parseSceneJson(text.str(), "scenes/accuracy/textured.json", dir, {});
     ASSERT_TRUE(scene.has_value()) << scene.error().message;
+    fs::remove_all(dir);  // the textures are decoded into the scene by now
+    ASSERT_EQ(scene->textures.size(), 2u);
     const auto rendered = renderAll(*scene);
-    fs::remove_all(dir);
     ASSERT_TRUE(rendered.has_value());
-    // Objects: 0 the checker plane (minified towards the horizon), 1 the cube (magnified).
-    const Measurement plane = compare("textured.json", *rendered, [](int o) { return o == 0; });
-    const Measurement cube = compare("textured.json", *rendered, [](int o) { return o == 1; });
-    print(plane, " plane");
-    print(cube, " cube");
-    expectWithin(plane, kMinifiedCheckerBounds, " plane");
-    expectWithin(cube, kMagnifiedTextureBounds, " cube");
+    // The whole image, then (printed for the docs) object 0, the checker plane, minified
+    // towards the horizon, and object 1, the cube with the 4x4 texture, mostly magnified.
+    const Measurement all = compare("textured.json", *rendered);
+    print(all, "");
+    print(compare("textured.json", *rendered, [](int o) { return o == 0; }), " plane");
+    print(compare("textured.json", *rendered, [](int o) { return o == 1; }), " cube");
+    expectWithin(all, kMipmappedCheckerBounds);
+
+    withoutMipmaps(*scene);
+    const auto base_level = renderAll(*scene);
+    ASSERT_TRUE(base_level.has_value());
+    const Measurement no_mip = compare("textured.json", *base_level);
+    print(no_mip, " no-mip");
+    expectWithin(no_mip, kBaseLevelTextureBounds, " no-mip");
 }
 
 // ---------------------------------------------------------------- glTF samples
 
-void measureGltf(const std::string& relative, const Bounds& bounds) {
+enum class Sampling { AsInFile, BaseLevel };
+
+void measureGltf(const std::string& relative, const Bounds& bounds,
+                 Sampling sampling = Sampling::AsInFile) {
     auto scene = gltfSample(relative);
     if (!scene) GTEST_SKIP() << "glTF sample " << relative << " not found in " GBR_GLTF_SAMPLES;
     addCameraLights(*scene);
-    measureAndCheck(relative, *scene, bounds);
+    if (sampling == Sampling::BaseLevel) {
+        ASSERT_FALSE(scene->textures.empty());
+        withoutMipmaps(*scene);
+    }
+    measureAndCheck(relative + (sampling == Sampling::BaseLevel ? " no-mip" : ""), *scene, bounds);
 }
 
 TEST(Accuracy, GltfBox) { measureGltf("Box/Box.glb", kUntexturedBounds); }
 
 TEST(Accuracy, GltfMetalRoughSpheresNoTextures) {
-    measureGltf("MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb", kUntexturedBounds);
+    measureGltf("MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb",
+                kSubPixelTriangleBounds);
 }
 
-TEST(Accuracy, GltfBoxTextured) { measureGltf("BoxTextured/BoxTextured.glb", kGltfTexturedBounds); }
+TEST(Accuracy, GltfBoxTextured) { measureGltf("BoxTextured/BoxTextured.glb", kMipmappedGltfBounds); }
 
-TEST(Accuracy, GltfDuck) { measureGltf("Duck/Duck.glb", kGltfTexturedBounds); }
+TEST(Accuracy, GltfDuck) { measureGltf("Duck/Duck.glb", kMipmappedGltfBounds); }
+
+// Base colour, emissive and metallic-roughness textures of 2048^2 on a model a hundred pixels
+// high: minified by ~20x, so mipmapping dominates the difference (normal maps are applied by
+// neither renderer).
+TEST(Accuracy, GltfDamagedHelmet) {
+    measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedGltfBounds);
+}
+
+TEST(Accuracy, GltfDamagedHelmetBaseLevel) {
+    measureGltf("DamagedHelmet/DamagedHelmet.glb", kBaseLevelTextureBounds, Sampling::BaseLevel);
+}
+
+TEST(Accuracy, GltfBoxTexturedBaseLevel) {
+    measureGltf("BoxTextured/BoxTextured.glb", kBaseLevelTextureBounds, Sampling::BaseLevel);
+}
+
+TEST(Accuracy, GltfDuckBaseLevel) {
+    measureGltf("Duck/Duck.glb", kBaseLevelTextureBounds, Sampling::BaseLevel);
+}
 
 }  // namespace
 }  // namespace gbr::test

@@ -29,6 +29,7 @@ struct Stage {
 constexpr Stage kStages[] = {
     {"geometry.vert", "vert"}, {"geometry.frag", "frag"}, {"fullscreen.vert", "vert"},
     {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
+    {"transparent.frag", "frag"}, {"outline.frag", "frag"},
 };
 
 TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
@@ -89,6 +90,8 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
         {"GBR_UNIT_BASE_TEXTURE", binding::kUnitBaseTexture},
         {"GBR_UNIT_GBUFFER_DEPTH", binding::kUnitGBufferDepth},
         {"GBR_UNIT_HDR", binding::kUnitHdr},
+        {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
+        {"GBR_UNIT_GBUFFER_EMISSION", binding::kUnitGBufferEmission},
     };
     EXPECT_EQ(glsl, cpp);
 }

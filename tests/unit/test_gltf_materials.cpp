@@ -59,6 +59,7 @@ TEST(GltfPhongRule, KnownPoints) {
     const auto gold = gltf::phongFromMetallicRoughness(glm::dvec3(1.0, 0.8, 0.4), 1.0, 0.2);
     EXPECT_DOUBLE_EQ(gold.k_diffuse, 0.0);
     EXPECT_DOUBLE_EQ(gold.k_specular, 0.9);
+    EXPECT_DOUBLE_EQ(gold.shininess, 312.0);  // (2/0.04^2 - 2) / 4
     EXPECT_NEAR(gold.specular_color.g, 0.8, 1e-12);
     EXPECT_NEAR(gold.specular_color.b, 0.4, 1e-12);
     const auto mirror = gltf::phongFromMetallicRoughness(glm::dvec3(1.0), 1.0, 0.0);
