@@ -13,4 +13,5 @@ inline constexpr unsigned kUnitGBufferDepth = 4;
 inline constexpr unsigned kUnitHdr = 5;
 inline constexpr unsigned kUnitEmissiveTexture = 6;
 inline constexpr unsigned kUnitGBufferEmission = 7;
+inline constexpr unsigned kUnitNormalTexture = 8;
 }  // namespace gbr::binding

@@ -17,6 +17,12 @@ std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
     program.set("u_alpha_cutoff", d.alpha_cutoff);
     program.set("u_base_texture_uv", d.base_texture >= 0 ? d.base_texture_uv : -1);
     program.set("u_base_uv_transform", d.base_uv_transform);
+    program.set("u_det_sign", d.flip_winding ? -1.0f : 1.0f);
+    program.set("u_normal_texture_uv", d.normal_texture >= 0 ? d.normal_texture_uv : -1);
+    program.set("u_normal_uv_transform", d.normal_uv_transform);
+    program.set("u_normal_scale", d.normal_scale);
+    if (d.normal_texture >= 0)
+        scene.textures[std::size_t(d.normal_texture)].bind(binding::kUnitNormalTexture);
     program.set("u_emissive_texture_uv", d.emissive_texture >= 0 ? d.emissive_texture_uv : -1);
     program.set("u_emissive_uv_transform", d.emissive_uv_transform);
     if (d.emissive_texture >= 0)

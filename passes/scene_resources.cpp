@@ -82,6 +82,12 @@ Result<SceneResources> SceneResources::upload(const Scene& scene) {
             d.base_texture_uv = m.base_texture.texcoord;
             d.base_uv_transform = glm::mat3(m.base_texture.uv_transform());
         }
+        if (m.normal_texture.valid()) {
+            d.normal_texture = m.normal_texture.texture;
+            d.normal_texture_uv = m.normal_texture.texcoord;
+            d.normal_uv_transform = glm::mat3(m.normal_texture.uv_transform());
+            d.normal_scale = float(m.normal_scale);
+        }
         if (m.emissive_texture.valid()) {
             d.emissive_texture = m.emissive_texture.texture;
             d.emissive_texture_uv = m.emissive_texture.texcoord;

@@ -36,6 +36,10 @@ struct SurfaceDraw {
     int base_texture = -1;       // index into SceneResources::textures
     int base_texture_uv = -1;
     glm::mat3 base_uv_transform{1.0f};  // KHR_texture_transform
+    int normal_texture = -1;
+    int normal_texture_uv = -1;
+    glm::mat3 normal_uv_transform{1.0f};
+    float normal_scale = 1.0f;
     int emissive_texture = -1;
     int emissive_texture_uv = -1;
     glm::mat3 emissive_uv_transform{1.0f};

@@ -15,6 +15,7 @@ constexpr Flag kFlags[] = {
     {&ShaderFeatures::specular, "GBR_HAS_SPECULAR", "specular"},
     {&ShaderFeatures::toon, "GBR_HAS_TOON", "toon"},
     {&ShaderFeatures::textures, "GBR_HAS_TEXTURES", "textures"},
+    {&ShaderFeatures::normal_maps, "GBR_HAS_NORMAL_MAP", "normal-maps"},
     {&ShaderFeatures::emissive_textures, "GBR_HAS_EMISSIVE_TEXTURE", "emissive-textures"},
     {&ShaderFeatures::write_ids, "GBR_WRITE_IDS", "ids"},
     {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},

@@ -14,6 +14,7 @@ struct ShaderFeatures {
     bool specular = false;     // GBR_HAS_SPECULAR: some material has k_specular > 0
     bool toon = false;         // GBR_HAS_TOON: some material uses the toon model
     bool textures = false;     // GBR_HAS_TEXTURES: some material samples a base texture
+    bool normal_maps = false;  // GBR_HAS_NORMAL_MAP: some material has a normal texture
     bool emissive_textures = false;  // GBR_HAS_EMISSIVE_TEXTURE: per-pixel emission (G-buffer layer)
     bool write_ids = false;    // GBR_WRITE_IDS: the geometry pass writes object/primitive ids
     bool write_terms = false;  // GBR_WRITE_TERMS: lighting also writes its four terms (dumps)

@@ -68,6 +68,27 @@ glm::dvec3 surfaceEmission(const Scene& scene, const Material& m, const Corners&
     return emission;
 }
 
+// The tangent-space normal map applied to unit normal n (surface.glsl: applyNormalMap).
+glm::dvec3 applyNormalMap(const Scene& scene, const InstanceFrame& frame, const Corners& c,
+                          const glm::dvec3& n) {
+    const Material& m = *frame.material;
+    if (!m.normal_texture.valid()) return n;
+    const glm::dmat3 model(frame.transform);  // tangents follow the surface
+    const glm::dvec4 tangent = interpolate(c, [](const Vertex& v) { return glm::dvec4(v.tangent); });
+    glm::dvec3 t = model * glm::dvec3(tangent);
+    t -= glm::dot(t, n) * n;  // Gram-Schmidt against n
+    if (glm::dot(t, t) < kMinSquaredLength) return n;
+    t = glm::normalize(t);
+    const glm::dvec3 b = (tangent.w * frame.det_sign < 0.0 ? -1.0 : 1.0) * glm::cross(n, t);
+    glm::dvec3 mapped = glm::dvec3(sampleBilinear(scene.textures[m.normal_texture.texture],
+                                                  textureUv(m.normal_texture, c))) * 2.0 - 1.0;
+    mapped.x *= m.normal_scale;
+    mapped.y *= m.normal_scale;
+    const glm::dvec3 perturbed = t * mapped.x + b * mapped.y + n * mapped.z;
+    const double p2 = glm::dot(perturbed, perturbed);
+    return p2 < kMinSquaredLength ? n : perturbed / std::sqrt(p2);
+}
+
 // C_dif in rgb, alpha in a.
 glm::dvec4 surfaceColor(const SceneGeometry& geometry, const InstanceFrame& frame,
                         const Corners& c) {
@@ -121,6 +142,7 @@ SurfacePoint surfaceAt(const SceneGeometry& geometry, const CameraRays& camera,
         n2 = glm::dot(n, n);
     }
     s.normal = n2 >= kMinSquaredLength && std::isfinite(n2) ? n / std::sqrt(n2) : s.to_eye;
+    s.normal = applyNormalMap(*geometry.scene, frame, c, s.normal);
     if (frame.material->double_sided && glm::dot(s.normal, s.to_eye) < 0.0) s.normal = -s.normal;
 
     const glm::dvec4 color = surfaceColor(geometry, frame, c);

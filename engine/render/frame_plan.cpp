@@ -58,6 +58,7 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
     const Material* toon = nullptr;
     const Material* textured = nullptr;
     const Material* emissive_textured = nullptr;
+    const Material* normal_mapped = nullptr;
     for (std::size_t m = 0; m < scene.materials.size(); ++m) {
         if (!used[m]) continue;
         const Material& mat = scene.materials[m];
@@ -66,6 +67,7 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
         if (!toon && mat.model == ShadingModel::Toon) toon = &mat;
         if (!textured && mat.base_texture.valid()) textured = &mat;
         if (!emissive_textured && mat.emissive_texture.valid()) emissive_textured = &mat;
+        if (!normal_mapped && mat.normal_texture.valid()) normal_mapped = &mat;
     }
     auto named = [](const Material* m, const char* what) {
         return "material '" + (m ? m->name : std::string()) + "' " + what;
@@ -80,6 +82,8 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
     decide(f.emissive_textures, "emissive-textures", emissive_textured,
            named(emissive_textured, "samples an emissive texture"),
            "no material samples an emissive texture");
+    decide(f.normal_maps, "normal-maps", normal_mapped, named(normal_mapped, "has a normal map"),
+           "no material has a normal map");
     decide(f.write_ids, "ids", write_ids, "object/primitive ids are read back",
            "nothing reads object/primitive ids");
     // Terms change only the extra attachments a dump reads, never the radiance; they stay

@@ -5,6 +5,7 @@
 
 in vec3 v_position;  // view space
 in vec3 v_normal;    // view space, not normalised
+in vec4 v_tangent;   // view space tangent, w = handedness x sign(det)
 in vec2 v_uv0;
 in vec2 v_uv1;
 in vec4 v_color;
@@ -16,6 +17,9 @@ uniform float u_alpha_cutoff;  // alpha-masked materials: discard below; < 0: no
 uniform int u_base_texture_uv; // -1: no base texture; else the UV set it uses
 uniform mat3 u_base_uv_transform; // KHR_texture_transform of the base texture (else identity)
 
+uniform int u_normal_texture_uv;   // -1: no normal map; else the UV set it uses
+uniform mat3 u_normal_uv_transform;
+uniform float u_normal_scale;
 uniform int u_emissive_texture_uv; // -1: no emissive texture; else the UV set it uses
 uniform mat3 u_emissive_uv_transform;
 
@@ -24,6 +28,24 @@ layout(binding = GBR_UNIT_BASE_TEXTURE) uniform sampler2D u_base_texture;
 #endif
 #ifdef GBR_HAS_EMISSIVE_TEXTURE
 layout(binding = GBR_UNIT_EMISSIVE_TEXTURE) uniform sampler2D u_emissive_texture;
+#endif
+#ifdef GBR_HAS_NORMAL_MAP
+layout(binding = GBR_UNIT_NORMAL_TEXTURE) uniform sampler2D u_normal_texture;
+
+// The tangent-space normal map applied to unit normal n (glTF: scaled xy, bitangent
+// w * cross(n, t)); a surface without usable tangents keeps n.
+vec3 applyNormalMap(vec3 n) {
+    if (u_normal_texture_uv < 0) return n;
+    vec3 t = v_tangent.xyz - dot(v_tangent.xyz, n) * n;  // Gram-Schmidt against n
+    if (dot(t, t) < GBR_MIN_SQUARED_LENGTH) return n;
+    t = normalize(t);
+    vec3 b = (v_tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t);
+    vec2 uv = u_normal_texture_uv == 0 ? v_uv0 : v_uv1;
+    vec3 m = texture(u_normal_texture, (u_normal_uv_transform * vec3(uv, 1.0)).xy).rgb * 2.0 - 1.0;
+    m.xy *= u_normal_scale;
+    vec3 perturbed = t * m.x + b * m.y + n * m.z;
+    return dot(perturbed, perturbed) < GBR_MIN_SQUARED_LENGTH ? n : normalize(perturbed);
+}
 #endif
 
 // The unit shading normal of 4.3: the interpolated normal, else the geometric normal, else
@@ -37,6 +59,9 @@ vec3 shadingNormal(vec3 to_eye) {
         if (dot(n, n) < GBR_MIN_SQUARED_LENGTH) n = to_eye;
     }
     n = normalize(n);
+#ifdef GBR_HAS_NORMAL_MAP
+    n = applyNormalMap(n);
+#endif
     if (u_double_sided == 1 && dot(n, to_eye) < 0.0) n = -n;
     return n;
 }

@@ -50,26 +50,30 @@ struct Bounds {
 // per-light falloff, cone and pow), and pow(x, shininess) multiplies the relative error of
 // its base by the shininess (256 at most here): a few 1e-7 relative on typical pixels and up
 // to ~1e-5 on a highlight of shininess 256, which is why RMSE (an average) gets 1e-5 and the
-// worst pixel 1e-4 of the peak. Both are the numbers; what we measure is 5-50x
-// below them (docs/accuracy.md). Coverage: rasterisation (top-left fill rule, float edge
-// functions) and Möller–Trumbore in double disagree only on pixels whose centre lies within
-// float rounding of a triangle edge; 0.5% is the bound, measured values are < 0.1%.
+// worst pixel 1e-4 of the peak. Both are the numbers; we measure relative RMSE
+// 9e-8..3e-6 and worst pixels 6e-7..2e-5 of the peak, 4x to 100x below (docs/accuracy.md).
+// Coverage: the rasteriser (vertices snapped to a sub-pixel grid, top-left fill rule) and
+// Möller–Trumbore in double disagree only on pixels whose centre lies within a snapping step
+// (1/256 pixel on llvmpipe) of an edge, and on shared edges either triangle is right. 0.5% is
+// the bound; measured: at most 0.09% on the scene files, 0.35% on the Duck, whose
+// 4212 triangles over ~1450 pixels put an edge near most pixel centres.
 constexpr Bounds kUntexturedBounds{1e-5, 1e-4, 0.005};
 
-// MetalRoughSpheresNoTextures has 1.04 million triangles and at 160x90 covers ~2000 pixels:
-// hundreds of triangles per pixel, so nearly every pixel centre lies within a rasteriser
-// sub-pixel step (vertices snap to a 1/256-pixel grid on llvmpipe, 1/256 or finer on GPUs)
-// of some interior edge, and which of two adjacent triangles of the same sphere is "visible"
-// there is decided by that snapping, not by shading. Measured: 3.5% of the pixels, all within
-// one object. Bound: 8% (about 2x) for the triangle, the usual 0.5% for the object; the
-// shading error of the remaining pixels keeps the untextured bounds.
-constexpr Bounds kSubPixelTriangleBounds{1e-5, 1e-4, 0.08, 0.005};
+// MetalRoughSpheresNoTextures has 1.04 million triangles and at 160x90 covers ~6000 pixels:
+// over a hundred triangles per pixel, so many pixel centres lie within a rasteriser snapping
+// step of some interior edge, and which of two adjacent triangles of the same sphere is
+// "visible" there is decided by that snapping, not by shading. Measured: 1.6% of the pixels,
+// of which 0.1% differ in the object (sphere silhouettes). Bound: 4% (2.5x) for the triangle,
+// the usual 0.5% for the object; the shading error of the other pixels keeps the untextured
+// bounds.
+constexpr Bounds kSubPixelTriangleBounds{1e-5, 1e-4, 0.04, 0.005};
 
 // Toon materials (materials.json): ceil(f N) / N and s >= 0.5 are discontinuous, so a pixel
-// whose f N lies within float rounding (~1e-7) of an integer may fall in the neighbouring
-// band in float. The probability per pixel is ~1e-7 / |d(fN)/dpixel| ~ 1e-5 at 160x90 and no
-// such pixel occurs in these scenes: the untextured bounds hold unchanged. If a scene change
-// ever produces one, the max error jumps to a whole band (k_d I C / N) and this test says so.
+// whose f N lies within float rounding (~1e-7) of an integer may fall in the neighbouring band
+// in float. fN changes by ~0.05 from one pixel to the next across a band edge here, so the
+// chance per edge pixel is ~1e-7 / 0.05 = 2e-6, and none of the ~300 edge pixels of
+// materials.json is affected: the untextured bounds hold unchanged. Should a scene change
+// ever produce one, the max error jumps to a whole band (k_d I C / N) and this test says so.
 
 // Base-level bilinear textures: every texture's sampler switched to GL_LINEAR for both
 // filters (no mipmaps), which is the reference's definition (SPEC 8). GL then computes the
@@ -81,16 +85,26 @@ constexpr Bounds kSubPixelTriangleBounds{1e-5, 1e-4, 0.08, 0.005};
 // (textured.json, BoxTextured, Duck). Bounds: 5e-3 for both (~3x).
 constexpr Bounds kBaseLevelTextureBounds{5e-3, 5e-3, 0.005};
 
+// Base-level sampling of a normal-mapped model (DamagedHelmet). The normal texture goes
+// through the same fixed-point filter: each component of the perturbed normal is off by up
+// to ~1/255, ~4e-3 rad, and the highlight pow(max(dot(r, v), 0), shininess) turns that into a
+// relative error of shininess x angle x tan(angle to the peak), percent-level at the edge of
+// a highlight. Measured without the normal map: 1.3e-3 RMSE, 8e-4 of the peak; with it but
+// without specular: 1.9e-3 and 1.3e-3; with both: 6.5e-3 and 1.0e-2. Bounds: 2e-2 and 3e-2 (3x).
+constexpr Bounds kNormalMappedBaseLevelBounds{2e-2, 3e-2, 0.005};
+
 // Textures with their own samplers (trilinear mipmaps: the scene-file default and the glTF
 // samples'). GL averages a mip level where the texture is minified, the reference takes the
 // bilinear value of the base level at the pixel centre (SPEC 8, by design): where several
 // texels fall in one pixel the two disagree by up to the full texel contrast, and faces at
 // grazing angles minify even a 4x4 texture. These bounds are not accuracy statements but
-// regression guards at about 2x what we measure (docs/accuracy.md); the base-level runs above
+// regression guards at 2x to 3x what we measure (docs/accuracy.md); the base-level runs above
 // show that the texture lookup itself (orientation, sRGB, UV set) is right. A wrong
 // orientation or colour space would give relative RMSE of order 1.
 constexpr Bounds kMipmappedCheckerBounds{0.5, 1.0, 0.005};
 constexpr Bounds kMipmappedGltfBounds{0.2, 1.0, 0.005};
+// DamagedHelmet: 2048^2 textures on ~5000 pixels, minified ~20x; measured 0.36.
+constexpr Bounds kMipmappedHelmetBounds{0.75, 1.0, 0.005};
 
 // ----------------------------------------------------------------------------------------
 
@@ -302,6 +316,10 @@ std::optional<Scene> gltfSample(const std::string& relative) {
     Scene scene = loadOrFail(path);
     scene.image.width = 160;
     scene.image.height = 90;
+    // The loader frames the model's bounding sphere in 45 degrees, which leaves a small model
+    // on ~600 pixels at 160x90, where one edge pixel is 0.17% of the coverage; 25 degrees
+    // from the same eye crops to the middle of the model and gives it ~3x the pixels.
+    scene.camera.fov_y_deg = 25.0;
     return scene;
 }
 
@@ -531,15 +549,15 @@ TEST(Accuracy, GltfBoxTextured) { measureGltf("BoxTextured/BoxTextured.glb", kMi
 
 TEST(Accuracy, GltfDuck) { measureGltf("Duck/Duck.glb", kMipmappedGltfBounds); }
 
-// Base colour, emissive and metallic-roughness textures of 2048^2 on a model a hundred pixels
-// high: minified by ~20x, so mipmapping dominates the difference (normal maps are applied by
-// neither renderer).
+// Base colour, emissive and normal textures of 2048^2 on a model ~90 pixels high: minified
+// ~20x, so mipmapping dominates the difference (the metallic-roughness texture enters only
+// through its mean, at load time).
 TEST(Accuracy, GltfDamagedHelmet) {
-    measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedGltfBounds);
+    measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedHelmetBounds);
 }
 
 TEST(Accuracy, GltfDamagedHelmetBaseLevel) {
-    measureGltf("DamagedHelmet/DamagedHelmet.glb", kBaseLevelTextureBounds, Sampling::BaseLevel);
+    measureGltf("DamagedHelmet/DamagedHelmet.glb", kNormalMappedBaseLevelBounds, Sampling::BaseLevel);
 }
 
 TEST(Accuracy, GltfBoxTexturedBaseLevel) {

@@ -92,6 +92,7 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
         {"GBR_UNIT_HDR", binding::kUnitHdr},
         {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
         {"GBR_UNIT_GBUFFER_EMISSION", binding::kUnitGBufferEmission},
+        {"GBR_UNIT_NORMAL_TEXTURE", binding::kUnitNormalTexture},
     };
     EXPECT_EQ(glsl, cpp);
 }

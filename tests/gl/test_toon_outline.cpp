@@ -80,7 +80,7 @@ struct OutlineScene {
 OutlineScene outlineScene(double width_px) {
     OutlineScene o;
     Scene& s = o.scene;
-    s = emptyScene(120, 90);
+    s = emptyScene(160, 120);
     s.image.background = glm::dvec3(0.3, 0.4, 0.5);
     s.ambient = glm::dvec3(0.2);
     Material floor = toon({0.6, 0.6, 0.6}, 3);
@@ -91,7 +91,7 @@ OutlineScene outlineScene(double width_px) {
                 addMaterial(s, floor), o.floor_object);
     addInstance(s, addMesh(s, PrimitiveKind::Sphere, 48), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 1.2, 0)),
                 addMaterial(s, ball), o.sphere_object);
-    lookAt(s, {0, 1.6, 3.0}, {0, 1.0, 0});
+    lookAt(s, {0, 1.5, 2.0}, {0, 1.0, 0});
     Light light;
     light.type = LightType::Directional;
     light.direction = glm::normalize(glm::dvec3(-0.4, -1, -0.5));
@@ -133,8 +133,9 @@ void expectOutlineAtSilhouettesOnly(double width_px) {
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             const std::string where = "pixel " + std::to_string(i) + "," + std::to_string(j);
-            if (outlined(i, j))
+            if (outlined(i, j)) {
                 ASSERT_EQ(pixel(with.radiance, i, j), glm::vec4(1.0f, 0.0f, 1.0f, 1.0f)) << where;
+            }
             if (id(i, j) < 0) {
                 ASSERT_FALSE(outlined(i, j)) << where << ": the background is never outlined";
             } else if (id(i, j) == o.floor_object) {
@@ -166,8 +167,10 @@ TEST(ToonOutline, ThreePixelOutlineIsThreePixelsWide) { expectOutlineAtSilhouett
 
 TEST(ToonOutline, CubeCreasesAreOutlined) {
     Scene s = emptyScene(96, 96);
+    Material grey = toon({0.8, 0.8, 0.8}, 3);
+    grey.k_ambient = 0.2;  // ambient only: every face the same non-black colour
     addInstance(s, addMesh(s, PrimitiveKind::Cube), glm::rotate(glm::rotate(glm::dmat4(1.0), 0.6, glm::dvec3(0, 1, 0)), 0.4, glm::dvec3(1, 0, 0)),
-                addMaterial(s, toon({0.8, 0.8, 0.8}, 3)));
+                addMaterial(s, grey));
     lookAt(s, {0, 0, 3}, {0, 0, 0});
     s.ambient = glm::dvec3(0.5);
     s.image.outline = Outline{1.0, glm::dvec3(0.0)};

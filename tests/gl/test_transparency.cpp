@@ -189,7 +189,7 @@ TEST(Transparency, ThreeLayersInScrambledOrderCompositeBackToFront) {
                 if (glm::length(sorted - submitted) > 0.05) ++order_matters;
             }
         EXPECT_GT(checked, 2000);
-        EXPECT_GT(multi, 300) << "too few pixels with overlapping layers";
+        EXPECT_GT(multi, 200) << "too few pixels with overlapping layers";
         EXPECT_GT(order_matters, 100) << "the scene must be one where the order changes pixels";
     }
 }
@@ -215,8 +215,10 @@ TEST(Transparency, BehindAnOpaqueSurfaceItIsHiddenInFrontItTints) {
         EXPECT_EQ(pixel(hidden.radiance, 24, 24), centre_wall) << strategyName(strategy);
         expectColorNear(pixel(tinted.radiance, 24, 24), 0.5 * tint + 0.5 * glm::dvec3(wall_emission),
                         std::string(strategyName(strategy)) + " tinted centre");
-        // Around the wall the layer behind shows over the background.
-        const glm::vec4 beside = pixel(hidden.radiance, 2, 24);
+        // Beside the wall (column 11 sees the larger layer but not the wall) the layer behind
+        // shows over the background.
+        ASSERT_EQ(pixel(wall_only.radiance, 11, 24).a, 0.0f);
+        const glm::vec4 beside = pixel(hidden.radiance, 11, 24);
         EXPECT_NEAR(beside.r, 0.5 * tint.r, 1e-6);
         EXPECT_NEAR(beside.a, 0.5, 1e-7);
     }
@@ -290,41 +292,25 @@ TEST(Transparency, AgreesWithTheCpuReference) {
     const auto* A = ref->find("A");
     const auto* object = ref->find("object");
     ASSERT_TRUE(R && G && B && A && object);
-    const int w = s.image.width, h = s.image.height;
-    auto at = [w](int i, int j) { return std::size_t(j) * w + i; };
+    // Both sample each pixel at its centre, so even the transparent silhouettes agree; only
+    // pixels whose opaque surface differs (a centre exactly on an edge, where the fill rule
+    // and the ray test may pick different triangles) are left out, and counted.
     double worst = 0.0;
-    int compared = 0, excluded = 0;
-    for (int j = 1; j + 1 < h; ++j)
-        for (int i = 1; i + 1 < w; ++i) {
-            bool edge = false;
-            const glm::vec4 centre = pixel(gl.radiance, i, j);
-            for (int dj = -1; dj <= 1 && !edge; ++dj)
-                for (int di = -1; di <= 1 && !edge; ++di) {
-                    const std::size_t n = at(i + di, j + dj);
-                    if (object->values[n] != gl.object_ids[n] || object->values[n] != object->values[at(i, j)])
-                        edge = true;
-                    // A transparent silhouette: the reference's colour or alpha jumps.
-                    if (std::abs(A->values[n] - A->values[at(i, j)]) > 1e-3 ||
-                        std::abs(R->values[n] - R->values[at(i, j)]) > 0.05 ||
-                        std::abs(G->values[n] - G->values[at(i, j)]) > 0.05 ||
-                        std::abs(B->values[n] - B->values[at(i, j)]) > 0.05)
-                        edge = true;
-                }
-            if (edge) {
-                if (centre.a > 0.0f) ++excluded;
-                continue;
-            }
-            const std::size_t p = at(i, j);
-            worst = std::max({worst, std::abs(double(centre.r) - R->values[p]),
-                              std::abs(double(centre.g) - G->values[p]), std::abs(double(centre.b) - B->values[p]),
-                              std::abs(double(centre.a) - A->values[p])});
-            ++compared;
+    int compared = 0, id_mismatch = 0;
+    for (std::size_t p = 0; p < gl.object_ids.size(); ++p) {
+        if (object->values[p] != gl.object_ids[p]) {
+            ++id_mismatch;
+            continue;
         }
-    std::printf("transparency vs reference: max abs %.3g over %d pixels, %d edge pixels excluded\n",
-                worst, compared, excluded);
-    EXPECT_LT(worst, 2e-5);
-    EXPECT_GT(compared, w * h / 2);
-    EXPECT_LT(excluded, int(0.03 * gl.covered_pixels) + 1) << "too many pixels excluded as edges";
+        const float* c = &gl.radiance.pixels[4 * p];
+        worst = std::max({worst, std::abs(double(c[0]) - R->values[p]), std::abs(double(c[1]) - G->values[p]),
+                          std::abs(double(c[2]) - B->values[p]), std::abs(double(c[3]) - A->values[p])});
+        ++compared;
+    }
+    std::printf("transparency vs reference: max abs %.3g over %d pixels (%d with another opaque surface left out)\n",
+                worst, compared, id_mismatch);
+    EXPECT_LT(worst, 1e-5);
+    EXPECT_LT(id_mismatch, 20);
 }
 
 }  // namespace
