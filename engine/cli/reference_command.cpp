@@ -21,9 +21,10 @@ public:
             ->capture_default_str();
         command_->add_option("--threads", threads_, "worker threads (0 = all cores)")->capture_default_str();
         command_->add_flag("--half", half_, "half-float colour channels");
-        addCommonOptions(*command_, options_, false);
-        // The reference is exact unless asked otherwise (SPEC 8).
+        // The reference is exact unless asked otherwise (SPEC 8); set before the option is
+        // declared so that --help shows this default.
         options_.cutoff = 0.0;
+        addCommonOptions(*command_, options_, false);
     }
 
     int run() override {

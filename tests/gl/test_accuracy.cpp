@@ -108,13 +108,6 @@ constexpr Bounds kMipmappedHelmetBounds{0.75, 1.0, 0.005};
 
 // ----------------------------------------------------------------------------------------
 
-struct StrategyRun {
-    const char* name;
-    LightingStrategy strategy;
-};
-constexpr StrategyRun kStrategies[] = {{"forward", LightingStrategy::Forward},
-                                       {"deferred-naive", LightingStrategy::DeferredNaive}};
-
 ChannelImage toChannelImage(const FrameResult& gl, const FrameResult& ids) {
     ChannelImage out;
     out.width = gl.radiance.width;
@@ -234,13 +227,13 @@ void expectWithin(const Measurement& m, const Bounds& bounds, const char* part =
     }
 }
 
-// The images of one scene: the reference and, per strategy, the GL image with the deferred
-// ids. `restrict_to` optionally limits every comparison to some objects.
+// The images of one scene: the reference and, per strategy, the GL image carrying the ids of
+// the deferred-naive G-buffer.
 struct Rendered {
     ChannelImage reference;
     double reference_s = 0.0;
     std::vector<std::pair<const char*, ChannelImage>> gl;
-    std::vector<double> gl_ms;
+    std::vector<double> gl_ms;  // FrameResult::total_ms (includes first-use shader compiles)
 };
 
 std::optional<Rendered> renderAll(const Scene& scene) {
@@ -255,15 +248,15 @@ std::optional<Rendered> renderAll(const Scene& scene) {
     out.reference = std::move(*reference);
     const FrameResult deferred = renderOrFail(
         scene, {.strategy = LightingStrategy::DeferredNaive, .cutoff = 0.0, .write_ids = true});
-    if (deferred.radiance.pixels.empty()) return std::nullopt;
-    for (const StrategyRun& s : kStrategies) {
-        const FrameResult frame = s.strategy == LightingStrategy::DeferredNaive
-                                      ? FrameResult{}
-                                      : renderOrFail(scene, {.strategy = s.strategy, .cutoff = 0.0});
-        const FrameResult& used = s.strategy == LightingStrategy::DeferredNaive ? deferred : frame;
-        if (used.radiance.pixels.size() != deferred.radiance.pixels.size()) return std::nullopt;
-        out.gl.emplace_back(s.name, toChannelImage(used, deferred));
-        out.gl_ms.push_back(used.total_ms);
+    const FrameResult forward =
+        renderOrFail(scene, {.strategy = LightingStrategy::Forward, .cutoff = 0.0});
+    if (deferred.radiance.pixels.empty() ||
+        forward.radiance.pixels.size() != deferred.radiance.pixels.size())
+        return std::nullopt;
+    for (const auto& [name, frame] : {std::pair<const char*, const FrameResult*>{"forward", &forward},
+                                      {"deferred-naive", &deferred}}) {
+        out.gl.emplace_back(name, toChannelImage(*frame, deferred));
+        out.gl_ms.push_back(frame->total_ms);
     }
     return out;
 }
@@ -524,18 +517,18 @@ TEST(Accuracy, TexturedSceneFile) {
 
 // ---------------------------------------------------------------- glTF samples
 
-enum class Sampling { AsInFile, BaseLevel };
-
+// Measures a sample as the file samples its textures and, with `base_level` bounds, once more
+// with every texture sampled bilinearly at the base level (one load for both).
 void measureGltf(const std::string& relative, const Bounds& bounds,
-                 Sampling sampling = Sampling::AsInFile) {
+                 std::optional<Bounds> base_level = std::nullopt) {
     auto scene = gltfSample(relative);
     if (!scene) GTEST_SKIP() << "glTF sample " << relative << " not found in " GBR_GLTF_SAMPLES;
     addCameraLights(*scene);
-    if (sampling == Sampling::BaseLevel) {
-        ASSERT_FALSE(scene->textures.empty());
-        withoutMipmaps(*scene);
-    }
-    measureAndCheck(relative + (sampling == Sampling::BaseLevel ? " no-mip" : ""), *scene, bounds);
+    measureAndCheck(relative, *scene, bounds);
+    if (!base_level) return;
+    ASSERT_FALSE(scene->textures.empty());
+    withoutMipmaps(*scene);
+    measureAndCheck(relative + " no-mip", *scene, *base_level);
 }
 
 TEST(Accuracy, GltfBox) { measureGltf("Box/Box.glb", kUntexturedBounds); }
@@ -545,27 +538,20 @@ TEST(Accuracy, GltfMetalRoughSpheresNoTextures) {
                 kSubPixelTriangleBounds);
 }
 
-TEST(Accuracy, GltfBoxTextured) { measureGltf("BoxTextured/BoxTextured.glb", kMipmappedGltfBounds); }
+TEST(Accuracy, GltfBoxTextured) {
+    measureGltf("BoxTextured/BoxTextured.glb", kMipmappedGltfBounds, kBaseLevelTextureBounds);
+}
 
-TEST(Accuracy, GltfDuck) { measureGltf("Duck/Duck.glb", kMipmappedGltfBounds); }
+TEST(Accuracy, GltfDuck) {
+    measureGltf("Duck/Duck.glb", kMipmappedGltfBounds, kBaseLevelTextureBounds);
+}
 
 // Base colour, emissive and normal textures of 2048^2 on a model ~90 pixels high: minified
 // ~20x, so mipmapping dominates the difference (the metallic-roughness texture enters only
 // through its mean, at load time).
 TEST(Accuracy, GltfDamagedHelmet) {
-    measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedHelmetBounds);
-}
-
-TEST(Accuracy, GltfDamagedHelmetBaseLevel) {
-    measureGltf("DamagedHelmet/DamagedHelmet.glb", kNormalMappedBaseLevelBounds, Sampling::BaseLevel);
-}
-
-TEST(Accuracy, GltfBoxTexturedBaseLevel) {
-    measureGltf("BoxTextured/BoxTextured.glb", kBaseLevelTextureBounds, Sampling::BaseLevel);
-}
-
-TEST(Accuracy, GltfDuckBaseLevel) {
-    measureGltf("Duck/Duck.glb", kBaseLevelTextureBounds, Sampling::BaseLevel);
+    measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedHelmetBounds,
+                kNormalMappedBaseLevelBounds);
 }
 
 }  // namespace

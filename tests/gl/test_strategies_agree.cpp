@@ -68,5 +68,23 @@ TEST(StrategiesAgree, OnManyGeneratedLightsOfEveryType) {
     expectStrategiesAgree(s);
 }
 
+// Lights live in a buffer sized from the scene: tens of thousands work with both strategies
+// (slowly: every pixel loops over all of them), at a size that keeps the test quick.
+TEST(StrategiesAgree, WithTwentyThousandPointLights) {
+    Scene s = emptyScene(32, 18);
+    addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(20, 1, 20)), 0);
+    lookAt(s, {0, 4, 6}, {0, 0, 0});
+    for (int k = 0; k < 20000; ++k) {
+        Light l;
+        l.type = LightType::Point;
+        l.position = glm::dvec3((k % 200) * 0.1 - 10.0, 0.5, (k / 200) * 0.2 - 10.0);
+        l.intensity = glm::dvec3(1e-4);
+        s.lights.push_back(l);
+    }
+    const FrameResult frame = renderOrFail(s, {.strategy = LightingStrategy::DeferredNaive, .cutoff = 0.0});
+    EXPECT_EQ(frame.plan.lights.lights.size(), 20000u);
+    expectStrategiesAgree(s);
+}
+
 }  // namespace
 }  // namespace gbr::test
