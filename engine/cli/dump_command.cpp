@@ -49,6 +49,7 @@ private:
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR") return badInput(output_ + ": a dump is an EXR file");
         const std::vector<std::string> layers = splitCommas(layers_);
+        if (auto ok = validateDumpLayers(layers); !ok) return ok;
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);

@@ -1,5 +1,6 @@
 #include "render/gbuffer_dump.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -36,12 +37,17 @@ bool wanted(const std::vector<std::string>& layers, const char* name) {
 
 }  // namespace
 
-Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup& view,
-                                      const std::vector<std::string>& layers) {
+Result<void> validateDumpLayers(const std::vector<std::string>& layers) {
     for (const std::string& l : layers)
         if (std::find(dumpLayerNames().begin(), dumpLayerNames().end(), l) == dumpLayerNames().end())
             return badInput("--layers: unknown layer '" + l + "' (known: RGBA, albedo, N, P, Z, ambient, "
                             "diffuse, specular, emission, material, object, primitive, lights)");
+    return {};
+}
+
+Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup& view,
+                                      const std::vector<std::string>& layers) {
+    if (auto ok = validateDumpLayers(layers); !ok) return std::unexpected(ok.error());
     if (!frame.dump) return runtimeError("internal: the frame was not rendered for a dump");
     const DumpBuffers& d = *frame.dump;
     const std::size_t n = std::size_t(frame.radiance.width) * frame.radiance.height;
@@ -104,12 +110,23 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
     if (wanted(layers, "primitive")) out.channels.push_back({"primitive", frame.primitive_ids});
     if (wanted(layers, "lights")) addFromRgba(out, d.light_count, surface, {"lights"}, 0.0f);
 
-    const glm::mat4 view_f(view.view);
-    const glm::mat4 projection_f(view.projection);
-    const glm::mat4 world_to_ndc = projection_f * view_f;
-    out.matrix_attributes["worldToCamera"].assign(glm::value_ptr(view_f), glm::value_ptr(view_f) + 16);
-    out.matrix_attributes["worldToNDC"].assign(glm::value_ptr(world_to_ndc), glm::value_ptr(world_to_ndc) + 16);
-    out.matrix_attributes["gbr.projection"].assign(glm::value_ptr(projection_f), glm::value_ptr(projection_f) + 16);
+    // OpenEXR's standard attributes (ImfStandardAttributes.h) use RenderMan conventions:
+    // worldToCamera maps into a camera space looking along +z, worldToNDC maps the visible
+    // image to [0,1]^2 with (0,0) at the top-left. gbr's own GL matrices travel as gbr.* too.
+    const glm::dmat4 flip_z = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 1.0, -1.0));
+    glm::dmat4 clip_to_ndc(1.0);  // x' = (x + w) / 2, y' = (w - y) / 2 before the divide by w
+    clip_to_ndc[0][0] = 0.5;
+    clip_to_ndc[1][1] = -0.5;
+    clip_to_ndc[3][0] = 0.5;
+    clip_to_ndc[3][1] = 0.5;
+    auto put = [&out](const char* name, const glm::dmat4& m) {
+        const glm::mat4 f(m);  // glm's column-major memory order is Imath's row-vector M44f
+        out.matrix_attributes[name].assign(glm::value_ptr(f), glm::value_ptr(f) + 16);
+    };
+    put("worldToCamera", flip_z * view.view);
+    put("worldToNDC", clip_to_ndc * view.projection * view.view);
+    put("gbr.worldToView", view.view);
+    put("gbr.projection", view.projection);
     out.string_attributes["gbr.cameraPosition"] = std::to_string(view.eye.x) + " " +
                                                   std::to_string(view.eye.y) + " " + std::to_string(view.eye.z);
     return out;

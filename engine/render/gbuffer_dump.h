@@ -17,6 +17,9 @@ namespace gbr {
 // diffuse, specular, emission, material, object, primitive, lights.
 const std::vector<std::string>& dumpLayerNames();
 
+// BadInput naming the first unknown layer, so a command can refuse before any GL work.
+Result<void> validateDumpLayers(const std::vector<std::string>& layers);
+
 // `layers` empty = all. Unknown names are BadInput. The frame must come from a dump render.
 Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup& view,
                                       const std::vector<std::string>& layers);

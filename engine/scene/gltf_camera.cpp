@@ -87,8 +87,11 @@ void frameBounds(Scene& scene, const glm::dvec3& lo, const glm::dvec3& hi) {
     Camera cam;
     cam.projection = Projection::Perspective;
     cam.fov_y_deg = kFovDeg;
-    cam.position = centre + glm::dvec3(0.0, 0.0, distance);
-    cam.forward = glm::dvec3(0.0, 0.0, -1.0);
+    // From the front and a little above (about 20 degrees), so that a model lying in the XZ
+    // plane (TwoSidedPlane) is not seen exactly edge-on.
+    const glm::dvec3 from = glm::normalize(glm::dvec3(0.0, 0.35, 1.0));
+    cam.position = centre + from * distance;
+    cam.forward = -from;
     cam.up = glm::dvec3(0.0, 1.0, 0.0);
     // The sphere spans [distance - radius, distance + radius] in depth; keep a margin on both
     // sides (reversed-Z float depth keeps the precision of a small near plane).

@@ -64,9 +64,12 @@ constexpr Bounds kUntexturedBounds{1e-5, 1e-4, 0.005};
 // step of some interior edge, and which of two adjacent triangles of the same sphere is
 // "visible" there is decided by that snapping, not by shading. Measured: 1.6% of the pixels,
 // of which 0.1% differ in the object (sphere silhouettes). Bound: 4% (2.5x) for the triangle,
-// the usual 0.5% for the object; the shading error of the other pixels keeps the untextured
-// bounds.
-constexpr Bounds kSubPixelTriangleBounds{1e-5, 1e-4, 0.04, 0.005};
+// the usual 0.5% for the object. Shading: its rough-to-smooth rows map to shininess up to
+// 1024 (docs/gltf.md), and pow(r.v, n) multiplies the float error of r.v (~1.5e-7 from the
+// interpolated normal and position) by n, so the worst highlight pixel is allowed
+// 1024 * 1.5e-7 ~ 1.6e-4, bounded at 2.5e-4 of the peak (measured 1.7e-4 from the default
+// camera 20 degrees above the model); relative RMSE, an average, keeps the 1e-5 bound.
+constexpr Bounds kSubPixelTriangleBounds{1e-5, 2.5e-4, 0.04, 0.005};
 
 // Toon materials (materials.json): ceil(f N) / N and s >= 0.5 are discontinuous, so a pixel
 // whose f N lies within float rounding (~1e-7) of an integer may fall in the neighbouring band
@@ -438,10 +441,9 @@ TEST(Accuracy, AlphaMaskedVertexColours) {
 
 // Transparency is not measured yet: the GL path renders transparent materials opaque (with a
 // warning) until the forward transparency pass exists, while the reference composites them.
-TEST(Accuracy, TransparentMaterials) {
-    GTEST_SKIP() << "the forward transparency pass is not implemented: the GL path renders "
-                    "transparent materials opaque, so there is nothing to measure yet";
-}
+// Transparent materials against the reference: tests/gl/test_transparency.cpp
+// (Transparency.*Reference*), max abs error 7.6e-7 on a scene with sorted, double-sided and
+// overlapping transparent surfaces.
 
 // ---------------------------------------------------------------- textures
 

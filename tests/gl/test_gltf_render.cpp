@@ -100,11 +100,9 @@ const std::map<std::string, std::string> kDocumentedFailures = {};
 // cover more than 2% of the pixels: the default framing (docs/gltf.md, Cameras) fills the
 // vertical field of view with the bounding sphere, so even one triangle (Triangle.gltf) covers
 // ~14%; 2% catches a model that is lost, culled away or drawn as a speck.
-const std::map<std::string, double> kMinCoverage = {
-    // A plane in XZ (y = 0) framed by the default camera on +Z looking along -Z: seen exactly
-    // edge-on, so it covers nothing. TwoSidedPlaneIsLitFromBothSides views it from above and below.
-    {"TwoSidedPlane", 0.0},
-};
+// (None at present: the default camera looks from 20 degrees above, so even TwoSidedPlane,
+// a plane in XZ, is seen at an angle.)
+const std::map<std::string, double> kMinCoverage = {};
 
 TEST(GltfRender, EverySampleModelRendersWithCoverageAndFiniteValues) {
     GBR_REQUIRE_SAMPLES();

@@ -13,9 +13,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <unistd.h>
@@ -280,6 +282,42 @@ TEST(PassSkipping, StatsJsonRecordsThePlan) {
     }
     EXPECT_EQ(opaque["shader_variant"], nlohmann::json::array({"GBR_HAS_DIRECTIONAL"}));
     std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gbr::test
+
+namespace gbr::test {
+namespace {
+
+// Not a check: what the skips save on the built-in showcase at its own 960x540, medians of
+// 5 frames each, interleaved so machine noise hits both alike. Run with
+// --gtest_also_run_disabled_tests --gtest_filter=*SkipSavings* (docs/pipeline.md quotes it).
+TEST(PassSkipping, DISABLED_SkipSavingsOnTheShowcase) {
+    const Scene s = builtinShowcaseScene();
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Forward}) {
+        renderOrFail(s, {.strategy = strategy});  // JIT warm-up of both variants
+        renderOrFail(s, {.strategy = strategy, .disable_skips = true});
+        std::vector<double> with, without;
+        std::map<std::string, std::vector<double>> pass_with, pass_without;
+        for (int k = 0; k < 5; ++k) {
+            const FrameResult a = renderOrFail(s, {.strategy = strategy});
+            const FrameResult b = renderOrFail(s, {.strategy = strategy, .disable_skips = true});
+            with.push_back(a.total_ms);
+            without.push_back(b.total_ms);
+            for (const PassTiming& t : a.timings) pass_with[t.pass].push_back(t.ms);
+            for (const PassTiming& t : b.timings) pass_without[t.pass].push_back(t.ms);
+        }
+        std::printf("%s: frame median %.1f ms with skips, %.1f ms without (saved %.1f ms)\n",
+                    strategyName(strategy), median(with), median(without), median(without) - median(with));
+        for (const auto& [pass, times] : pass_without)
+            std::printf("  %-15s %.1f ms with skips, %.1f ms without\n", pass.c_str(),
+                        pass_with.contains(pass) ? median(pass_with[pass]) : 0.0, median(times));
+    }
 }
 
 }  // namespace

@@ -8,12 +8,14 @@
 #include "passes/shader_variant.h"
 #include "util/resources.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace gbr::test {
 namespace {
@@ -39,9 +41,10 @@ TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
         GTEST_SKIP() << "glslangValidator not installed (package glslang-tools)";
     const auto dir = std::filesystem::temp_directory_path() / ("gbr-glsl-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    // All variants go to one glslangValidator run (it compiles each file on its own and
-    // names the failing file), which is ~100x faster than one process per variant.
-    std::string command = validator;
+    // Variants go to glslangValidator in batches (it compiles each file on its own and names
+    // the failing file), ~100x faster than one process per variant; batches keep each
+    // command line under the kernel's 128 KiB limit for one argument (sh -c "...").
+    std::vector<std::string> files;
     std::map<std::string, std::string> described;
     int index = 0;
     for (const ShaderFeatures& features : allShaderFeatureCombinations()) {
@@ -51,15 +54,21 @@ TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
             const std::string name = "v" + std::to_string(index++) + "." + stage.glslang_stage;
             std::ofstream(dir / name) << *source;
             described[name] = std::string(stage.file) + " [" + features.describe() + "]";
-            command += " " + (dir / name).string();
+            files.push_back((dir / name).string());
         }
     }
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
     std::string output;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-    const int status = pclose(pipe);
+    int status = 0;
+    constexpr std::size_t kBatch = 512;
+    for (std::size_t first = 0; first < files.size(); first += kBatch) {
+        std::string command = validator;
+        for (std::size_t f = first; f < std::min(files.size(), first + kBatch); ++f) command += " " + files[f];
+        FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+        ASSERT_NE(pipe, nullptr);
+        char buffer[512];
+        while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+        status |= pclose(pipe);
+    }
     std::string failing;
     for (const auto& [name, what] : described)
         if (output.find(name + "\nERROR") != std::string::npos || output.find("ERROR: " + (dir / name).string()) != std::string::npos)

@@ -243,12 +243,9 @@ TEST(Transparency, MeshOrderingHelpers) {
 // Against the CPU reference (SPEC 8), which composites every transparent hit per pixel in
 // exact order: a double-sided transparent sphere (its back half must be drawn before its
 // front half: the per-triangle sort), a transparent cube and an opaque floor and cylinder.
-// Measured bounds (160x120, both backends): over pixels where neither image sees a
-// transparent or opaque edge, max abs error ~3e-6 (float against double shading); edges are
-// excluded by comparing only pixels whose 3x3 neighbourhood shows the same object ids in both
-// images and which no transparent silhouette crosses (the test marks those from the
-// reference's alpha and colour gradient). The bound asserted is 2e-5 on those pixels, and at
-// most 3% of the covered pixels may be excluded.
+// Measured (160x120, egl and osmesa alike): max abs error 7.6e-7 over every pixel, float
+// against double shading of O(1) radiance. Bound: 1e-5, the shading bound of
+// test_analytic_pixels.cpp; a wrong order or blend factor errs by > 1e-2 here.
 TEST(Transparency, AgreesWithTheCpuReference) {
     Scene s = emptyScene(160, 120);
     s.image.background = glm::dvec3(0.05, 0.05, 0.08);
