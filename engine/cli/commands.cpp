@@ -10,6 +10,13 @@
 
 namespace gbr {
 
+int cli::Subcommand::run() {
+    auto ok = execute();
+    if (ok) return 0;
+    cli::printError(ok.error());
+    return cli::exitCode(ok.error());
+}
+
 static std::string versionText() {
     std::string backends;
     for (const std::string& b : builtBackends()) backends += (backends.empty() ? "" : ", ") + b;

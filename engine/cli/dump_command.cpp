@@ -35,17 +35,7 @@ public:
         addCommonOptions(*command_, options_, true);
     }
 
-    int run() override {
-        auto ok = execute();
-        if (!ok) {
-            printError(ok.error());
-            return exitCode(ok.error());
-        }
-        return 0;
-    }
-
-private:
-    Result<void> execute() {
+    Result<void> execute() override {
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR") return badInput(output_ + ": a dump is an EXR file");
         const std::vector<std::string> layers = splitCommas(layers_);
@@ -86,6 +76,7 @@ private:
         return {};
     }
 
+private:
     std::string scene_path_;
     std::string output_;
     std::string layers_;

@@ -27,17 +27,7 @@ public:
         addCommonOptions(*command_, options_, false);
     }
 
-    int run() override {
-        auto ok = execute();
-        if (!ok) {
-            printError(ok.error());
-            return exitCode(ok.error());
-        }
-        return 0;
-    }
-
-private:
-    Result<void> execute() {
+    Result<void> execute() override {
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR")
             return badInput(output_ + ": the reference writes EXR only (linear float)");
@@ -65,6 +55,7 @@ private:
         return {};
     }
 
+private:
     std::string scene_path_;
     std::string output_ = "reference.exr";
     int threads_ = 0;

@@ -32,17 +32,7 @@ public:
         addCommonOptions(*command_, options_, true);
     }
 
-    int run() override {
-        auto result = execute();
-        if (!result) {
-            printError(result.error());
-            return exitCode(result.error());
-        }
-        return 0;
-    }
-
-private:
-    Result<void> execute() {
+    Result<void> execute() override {
         auto kind = outputKind(output_);
         if (!kind) return std::unexpected(kind.error());
         auto scene = loadSceneForCommand(scene_path_, options_);
@@ -79,6 +69,7 @@ private:
         return {};
     }
 
+private:
     std::string scene_path_;
     std::string output_ = "render.png";
     bool half_ = false;

@@ -1,6 +1,8 @@
 // One class per subcommand: it declares its options on the CLI11 app and runs when chosen.
 #pragma once
 
+#include "util/error.h"
+
 #include <CLI/CLI.hpp>
 
 #include <memory>
@@ -12,7 +14,10 @@ class Subcommand {
 public:
     virtual ~Subcommand() = default;
     virtual void attach(CLI::App& app) = 0;
-    virtual int run() = 0;  // the process exit status
+    // The process exit status: by default, execute()'s error mapped to SPEC 1's codes (its
+    // message printed), or 0.
+    virtual int run();
+    virtual Result<void> execute() { return {}; }
     bool parsed() const { return command_ && command_->parsed(); }
 
 protected:
