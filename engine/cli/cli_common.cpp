@@ -8,7 +8,7 @@
 
 namespace gbr::cli {
 
-void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering) {
+void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool writes_output) {
     command.add_option("--size", o.size, "image size WxH, overriding the scene's (1..16384 each)");
     command.add_option("--cutoff", o.cutoff,
                        "light cutoff EPS (SPEC 4.4): a light counts as zero where max(intensity)/D(d) < EPS; 0 = exact")
@@ -21,12 +21,15 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering) {
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
         ->capture_default_str();
+    // Only what is built is offered (volumes, tiled, clustered and the compact layout of
+    // SPEC 5 are later work), so --help tells the truth.
     command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive")
-        ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "volumes", "tiled", "clustered"}))
+        ->check(CLI::IsMember({"auto", "forward", "deferred-naive"}))
         ->capture_default_str();
-    command.add_option("--gbuffer", o.gbuffer, "G-buffer layout: full")
-        ->check(CLI::IsMember({"full", "compact"}))
+    command.add_option("--gbuffer", o.gbuffer, "G-buffer layout: full (32-bit float positions and normals)")
+        ->check(CLI::IsMember({"full"}))
         ->capture_default_str();
+    if (!writes_output) return;
     command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
     command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
 }

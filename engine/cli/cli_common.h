@@ -29,8 +29,10 @@ struct CommonOptions {
 };
 
 // Adds the common options to a subcommand. `rendering` adds the ones that only matter when
-// the GL renderer runs (backend, lighting, gbuffer, explain, stats).
-void addCommonOptions(CLI::App& command, CommonOptions& options, bool rendering);
+// the GL renderer runs (backend, lighting, gbuffer); `writes_output` adds --explain and
+// --stats, which only mean something for a command that renders a frame.
+void addCommonOptions(CLI::App& command, CommonOptions& options, bool rendering,
+                      bool writes_output = true);
 
 // Messages: errors always, warnings unless --quiet, notes only with --verbose.
 void printError(const Error& error);

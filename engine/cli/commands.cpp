@@ -31,6 +31,22 @@ int runCli(int argc, char** argv) {
     app.fallthrough(false);
     std::vector<std::unique_ptr<cli::Subcommand>> commands = cli::makeSubcommands();
     for (auto& c : commands) c->attach(app);
+    // CLI11 answers an unknown first word with "A subcommand is required"; name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+        bool known = false;
+        std::string names;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+            known |= sub->get_name() == argv[1];
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+        }
+        if (!known) {
+            const std::string word = argv[1];
+            const bool planned = word == "bench" || word == "view";
+            std::fprintf(stderr, "gbr: error: %s '%s' (commands: %s; see gbr --help)\n",
+                         planned ? "not implemented yet:" : "unknown command", word.c_str(), names.c_str());
+            return int(ExitCode::BadInput);
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -5,6 +5,7 @@
 #include "image/image.h"
 #include "image/metrics.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -46,12 +47,18 @@ public:
     }
 
     int run() override {
+        for (const auto& [name, value] : {std::pair{"--max-abs", max_abs_}, std::pair{"--min-psnr", min_psnr_}})
+            if (value && std::isnan(*value)) return report(Error{ExitCode::BadInput, std::string(name) + ": must be a number, got nan"});
         auto a = loadChannels(a_);
         if (!a) return report(a.error());
         auto b = loadChannels(b_);
         if (!b) return report(b.error());
         auto metrics = compareImages(*a, *b);
-        if (!metrics) return report(metrics.error());
+        if (!metrics) {
+            Error e = metrics.error();
+            e.message = "A = " + a_ + ", B = " + b_ + ": " + e.message;
+            return report(e);
+        }
         if (!quiet_) {
             if (json_) {
                 std::printf("%s\n", metricsToJson(*metrics).c_str());

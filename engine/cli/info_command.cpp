@@ -15,7 +15,7 @@ public:
     void attach(CLI::App& app) override {
         command_ = app.add_subcommand("info", "print the GL backend, version and renderer; with SCENE, its contents and frame plan");
         command_->add_option("SCENE", scene_path_, "scene file to describe (not rendered)");
-        addCommonOptions(*command_, options_, true);
+        addCommonOptions(*command_, options_, true, /*writes_output=*/false);
     }
 
     int run() override {

@@ -45,6 +45,12 @@ public:
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         image->string_attributes["gbr.version"] = GBR_VERSION;
+        std::size_t saturated = 0;
+        for (const char* name : {"R", "G", "B"})
+            if (const ImageChannel* c = image->find(name)) saturated += countSaturatedFloats(c->values);
+        if (saturated > 0)
+            printWarning(options_, std::to_string(saturated) + " radiance values overflowed 32-bit "
+                                   "float and were saturated at its largest finite value");
         auto report = writeExrChannels(output_, *image, half_);
         if (!report) return std::unexpected(report.error());
         if (report->saturated_values > 0)

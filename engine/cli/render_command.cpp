@@ -35,6 +35,9 @@ public:
     Result<void> execute() override {
         auto kind = outputKind(output_);
         if (!kind) return std::unexpected(kind.error());
+        if (!options_.stats_path.empty() &&
+            std::filesystem::weakly_canonical(options_.stats_path) == std::filesystem::weakly_canonical(output_))
+            return badInput("--stats " + options_.stats_path + ": is the image output too; give another file");
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);
@@ -49,6 +52,11 @@ public:
         if (!frame) return std::unexpected(frame.error());
         for (const std::string& w : frame->plan.warnings) printWarning(options_, w);
 
+        // Stats first: should they fail, the image output is still untouched (SPEC 1).
+        if (!options_.stats_path.empty()) {
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo((*context)->backendName()), *frame);
+            if (!ok) return ok;
+        }
         if (*kind == OutputKind::Png) {
             auto written = writePng(output_, frame->radiance, {scene->image.tonemap, scene->image.exposure});
             if (!written) return written;
@@ -58,10 +66,6 @@ public:
             if (report->saturated_values > 0)
                 printWarning(options_, output_ + ": " + std::to_string(report->saturated_values) +
                                            " values beyond the half-float range saturated at 65504");
-        }
-        if (!options_.stats_path.empty()) {
-            auto ok = writeStatsJson(options_.stats_path, queryGlInfo((*context)->backendName()), *frame);
-            if (!ok) return ok;
         }
         printNote(options_, "wrote " + output_ + " (" + std::to_string(frame->radiance.width) + "x" +
                                 std::to_string(frame->radiance.height) + ", " +

@@ -3,6 +3,7 @@
 #include "image/image_limits.h"
 
 #include <array>
+#include <limits>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -48,4 +49,11 @@ Result<void> checkImageSize(const std::filesystem::path& path, std::int64_t widt
 }
 
 }  // namespace image_detail
+std::size_t countSaturatedFloats(const std::vector<float>& values) {
+    constexpr float kMax = std::numeric_limits<float>::max();
+    std::size_t n = 0;
+    for (float v : values) n += (v >= kMax || v <= -kMax) ? 1 : 0;
+    return n;
+}
+
 }  // namespace gbr

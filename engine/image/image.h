@@ -71,6 +71,10 @@ Result<WriteReport> writeExrChannels(const std::filesystem::path& path,
 // positions), and the integers material, object, primitive, lights (exact only to 2048 in half).
 bool keepsFloatInHalfMode(const std::string& channel_name);
 
+// How many values sit at +-FLT_MAX: radiance that overflowed float and was saturated by the
+// renderer (SPEC 4.3 asks for one warning when that happens).
+std::size_t countSaturatedFloats(const std::vector<float>& values);
+
 // Reads PNG (8 or 16 bit, grey or RGB, with or without alpha; colour decoded to linear with
 // the inverse sRGB transfer, alpha linear) or EXR (R, G, B, A of the data window; missing A = 1,
 // a file with only Y is grey), told apart by their signatures. Refuses sides > kMaxImageSide (scene.h).

@@ -25,13 +25,18 @@ Result<void> writePng(const std::filesystem::path& path, const ImageRGBA& image,
     for (std::size_t i = 0; i < count; ++i)
         for (int c = 0; c < 3; ++c)
             rgb[i * 3 + c] = encodeDisplay8(image.pixels[i * 4 + c], encoding);
-    return writeFileAtomically(path, [&](const std::filesystem::path& temp) -> Result<void> {
-        // Memory row 0 is the top row, which is what PNG stores first: no flip.
-        if (stbi_write_png(temp.c_str(), image.width, image.height, 3, rgb.data(),
-                           image.width * 3) == 0)
-            return runtimeError(path.string() + ": cannot write the PNG data");
-        return {};
-    });
+    // Encoded in memory, then written by the atomic writer, which checks every write, the
+    // fsync and the close: stb's own file writer ignores short writes (a full disk would
+    // leave a truncated PNG and report success).
+    std::string encoded;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
+    };
+    // Memory row 0 is the top row, which is what PNG stores first: no flip.
+    if (stbi_write_png_to_func(append, &encoded, image.width, image.height, 3, rgb.data(),
+                               image.width * 3) == 0)
+        return runtimeError(path.string() + ": cannot encode the PNG data");
+    return writeFileAtomically(path, encoded);
 }
 
 namespace image_detail {

@@ -76,7 +76,7 @@ glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dv
 void addDirectLight(const glm::dvec3& l, const glm::dvec3& incident, const Surface& s,
                     const Material& m, LightingTerms& terms) {
     const double n_dot_l = glm::dot(-l, s.normal);
-    if (n_dot_l <= 0.0) return;  // light behind the surface: no diffuse, no highlight
+    if (n_dot_l <= kMinCosIncidence) return;  // light behind (or in) the surface: no diffuse, no highlight
     double f = n_dot_l;
     const bool toon = m.model == ShadingModel::Toon;
     const double bands = m.toon_bands;

@@ -18,6 +18,8 @@ namespace gbr::reference {
 inline constexpr double kUseExponent = 2.0;           // ShadingLight::cos_inner: no smooth cone
 inline constexpr double kMinAttenuation = 1e-8;       // D(d) floor of 4.1
 inline constexpr double kMinSquaredLength = 1e-30;    // below this a vector is treated as zero
+// dot(-l, n) at or below this counts as "light behind the surface" (see shading.glsl).
+inline constexpr double kMinCosIncidence = 1e-6;
 
 // GpuLight in double: a Scene light with its cone cosines computed once.
 struct ShadingLight {

@@ -209,6 +209,10 @@ Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& op
     if (const char* error = gl::takeGlError(); *error)
         return runtimeError(std::string("OpenGL error during the frame: ") + error);
 
+    if (const std::size_t saturated = countSaturatedFloats(result.radiance.pixels); saturated > 0)
+        result.plan.warnings.push_back(std::to_string(saturated) +
+                                       " radiance values overflowed 32-bit float and were saturated "
+                                       "at its largest finite value");
     for (std::size_t i = 0; i < result.radiance.pixels.size(); i += 4)
         if (result.radiance.pixels[i + 3] > 0.0f) ++result.covered_pixels;
     result.pixel_light_pairs = std::uint64_t(result.covered_pixels) * plan.lights.lights.size();

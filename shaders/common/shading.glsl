@@ -11,6 +11,11 @@
 const float GBR_USE_EXPONENT = 2.0;     // GpuLight.attenuation_cos_inner.w: no smooth cone
 const float GBR_MIN_ATTENUATION = 1e-8; // D(d) floor of 4.1
 const float GBR_MIN_SQUARED_LENGTH = 1e-30; // below this a vector is treated as zero (4.3)
+// dot(-l, n) at or below this counts as "light behind the surface". SPEC 4.2's gate is at 0,
+// but a light lying in the surface's plane gives dot(-l, n) = +-1e-8 after float rounding of
+// view-space positions, and the gate then lets the full highlight through on one side (for
+// shininess 0 it is k_s I). Below 1e-6 the diffuse term is below 1e-6 of its peak anyway.
+const float GBR_MIN_COS_INCIDENCE = 1e-6;
 
 // A surface point ready to be lit: position, unit shading normal (already facing the viewer
 // for double-sided materials), unit direction towards the eye, and its material.
@@ -79,7 +84,7 @@ vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
 void addDirectLight(vec3 l, vec3 incident, Surface s, GpuMaterial m,
                     inout LightingTerms terms) {
     float n_dot_l = dot(-l, s.normal);
-    if (n_dot_l <= 0.0) return;  // light behind the surface: no diffuse, no highlight
+    if (n_dot_l <= GBR_MIN_COS_INCIDENCE) return;  // light behind (or in) the surface
     float f = n_dot_l;
 #ifdef GBR_HAS_TOON
     bool toon = m.k_diffuse_specular_shininess_model.w == 1.0;

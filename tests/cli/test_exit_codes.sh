@@ -28,6 +28,14 @@ printf '{ "format": "gbr-scene/1", ' > "$WORK/truncated.json"
 expect_exit 2 "truncated JSON" -- "$GBR" render "$WORK/truncated.json" -o "$WORK/b.png"
 expect_stderr "truncated.json" "truncated JSON names the file"
 
+expect_exit 2 "unknown command" -- "$GBR" frob
+expect_stderr "unknown command 'frob'" "unknown command is named"
+expect_exit 2 "strategy not built" -- "$GBR" render --lighting tiled -o "$WORK/b.png"
+expect_exit 2 "--stats on the image output" -- "$GBR" render --size 16x16 -o "$WORK/same.png" --stats "$WORK/same.png"
+[[ ! -e "$WORK/same.png" ]] && pass "nothing written when --stats is the output" || fail "same.png written"
+expect_exit 2 "diff with a NaN threshold" -- "$GBR" diff --max-abs nan "$WORK/a.png" "$WORK/a.png"
+expect_exit 0 "diff of a file with itself" -- "$GBR" diff --max-abs 0 "$WORK/a.png" "$WORK/a.png"
+
 # No EGL vendor library and no OSMesa choice: every EGL backend fails -> exit 3.
 expect_exit 3 "no GL context" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json \
     "$GBR" render --backend egl --size 16x16 -o "$WORK/c.png"

@@ -492,10 +492,10 @@ TEST(Accuracy, TexturedSceneFile) {
     const fs::path dir = fs::temp_directory_path() / ("gbr-accuracy-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     writeTextures(dir);
-    std::ifstream in(fs::path(GBR_SOURCE_DIR) / "scenes" / "accuracy" / "textured.json");
+    std::ifstream in(fs::path(GBR_SOURCE_DIR) / "tests" / "data" / "accuracy-textured.json");
     std::stringstream text;
     text << in.rdbuf();
-    auto scene = parseSceneJson(text.str(), "scenes/accuracy/textured.json", dir, {});
+    auto scene = parseSceneJson(text.str(), "tests/data/accuracy-textured.json", dir, {});
     ASSERT_TRUE(scene.has_value()) << scene.error().message;
     fs::remove_all(dir);  // the textures are decoded into the scene by now
     ASSERT_EQ(scene->textures.size(), 2u);

@@ -77,5 +77,31 @@ TEST(Numerics, ZeroNormalsFallBackToTheGeometricNormal) {
         ASSERT_NEAR(a.radiance.pixels[i], b.radiance.pixels[i], 1e-3) << "component " << i;
 }
 
+// A point light lying in the floor's plane: dot(-l, n) = 0 exactly, so SPEC 4.2 gives no
+// diffuse and no highlight; float rounding of view-space positions must not open the gate
+// (shininess 0 would otherwise light one side with the full k_s I).
+TEST(Numerics, LightInTheSurfacePlaneLightsNothing) {
+    Scene s = emptyScene(60, 40);
+    Material m;
+    m.name = "m";
+    m.shininess = 0.0;
+    m.double_sided = true;
+    const int mat = addMaterial(s, m);
+    addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(4, 1, 4)), mat);
+    lookAt(s, {0, 2, 6}, {0, 0, 0});
+    Light in_plane;
+    in_plane.type = LightType::Point;
+    in_plane.position = glm::dvec3(0.0);
+    s.lights.push_back(in_plane);
+    for (LightingStrategy strategy : {LightingStrategy::Forward, LightingStrategy::DeferredNaive}) {
+        const FrameResult frame = renderOrFail(s, {.strategy = strategy, .cutoff = 0.0});
+        EXPECT_GT(frame.covered_pixels, 100u);
+        float brightest = 0.0f;
+        for (std::size_t i = 0; i < frame.radiance.pixels.size(); i += 4)
+            for (int c = 0; c < 3; ++c) brightest = std::max(brightest, frame.radiance.pixels[i + c]);
+        EXPECT_EQ(brightest, 0.0f) << strategyName(strategy);
+    }
+}
+
 }  // namespace
 }  // namespace gbr::test
