@@ -100,4 +100,16 @@ Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& o) {
     return context;
 }
 
+Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& render_options,
+                                       const CommonOptions& options) {
+    if (options.explain) std::fputs(Renderer::plan(scene, render_options).explain().c_str(), stdout);
+    auto context = openContext(options);
+    if (!context) return std::unexpected(context.error());
+    Renderer renderer;
+    auto frame = renderer.render(scene, render_options);
+    if (!frame) return std::unexpected(frame.error());
+    for (const std::string& w : frame->plan.warnings) printWarning(options, w);
+    return RenderedFrame{std::move(*context), std::move(*frame)};
+}
+
 }  // namespace gbr::cli

@@ -4,6 +4,7 @@
 
 #include "platform/gl_context.h"
 #include "render/frame_plan.h"
+#include "render/renderer.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
@@ -49,5 +50,14 @@ Result<RenderOptions> renderOptionsFrom(const CommonOptions& options);
 Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& options);
 
 int exitCode(const Error& error);
+
+// One frame for a command: prints the plan with --explain, opens the context, renders and
+// prints the frame's warnings. The context stays alive with the frame (for GL info).
+struct RenderedFrame {
+    std::unique_ptr<GlContext> context;
+    FrameResult frame;
+};
+Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& render_options,
+                                       const CommonOptions& options);
 
 }  // namespace gbr::cli

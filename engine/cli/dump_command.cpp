@@ -48,13 +48,9 @@ public:
             return badInput("--lighting forward: a dump reads the G-buffer, which forward does not have");
         render_options->dump = true;
         render_options->png_output = false;
-        if (options_.explain) std::fputs(Renderer::plan(*scene, *render_options).explain().c_str(), stdout);
-        auto context = openContext(options_);
-        if (!context) return std::unexpected(context.error());
-        Renderer renderer;
-        auto frame = renderer.render(*scene, *render_options);
-        if (!frame) return std::unexpected(frame.error());
-        for (const std::string& w : frame->plan.warnings) printWarning(options_, w);
+        auto rendered = renderForCommand(*scene, *render_options, options_);
+        if (!rendered) return std::unexpected(rendered.error());
+        const FrameResult* frame = &rendered->frame;
         const ViewSetup view = makeViewSetup(scene->camera, scene->image.width, scene->image.height);
         auto image = buildGBufferDump(*frame, view, layers);
         if (!image) return std::unexpected(image.error());
@@ -70,7 +66,7 @@ public:
                                        " values beyond the half-float range saturated at 65504");
         printNote(options_, "wrote " + output_ + " (" + std::to_string(image->channels.size()) + " channels)");
         if (!options_.stats_path.empty()) {
-            auto ok = writeStatsJson(options_.stats_path, queryGlInfo((*context)->backendName()), *frame);
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo(rendered->context->backendName()), *frame);
             if (!ok) return ok;
         }
         return {};

@@ -43,18 +43,13 @@ public:
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
         render_options->png_output = *kind == OutputKind::Png;
-        if (options_.explain) std::fputs(Renderer::plan(*scene, *render_options).explain().c_str(), stdout);
-
-        auto context = openContext(options_);
-        if (!context) return std::unexpected(context.error());
-        Renderer renderer;
-        auto frame = renderer.render(*scene, *render_options);
-        if (!frame) return std::unexpected(frame.error());
-        for (const std::string& w : frame->plan.warnings) printWarning(options_, w);
+        auto rendered = renderForCommand(*scene, *render_options, options_);
+        if (!rendered) return std::unexpected(rendered.error());
+        const FrameResult* frame = &rendered->frame;
 
         // Stats first: should they fail, the image output is still untouched (SPEC 1).
         if (!options_.stats_path.empty()) {
-            auto ok = writeStatsJson(options_.stats_path, queryGlInfo((*context)->backendName()), *frame);
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo(rendered->context->backendName()), *frame);
             if (!ok) return ok;
         }
         if (*kind == OutputKind::Png) {

@@ -31,15 +31,7 @@ Scene floorScene(const Material& material) {
     return s;
 }
 
-Material matte(glm::dvec3 color) {
-    Material m;
-    m.name = "matte";
-    m.color = color;
-    m.k_ambient = 0.1;
-    m.k_diffuse = 0.6;
-    m.k_specular = 0.0;
-    return m;
-}
+Material matte(glm::dvec3 color) { return matteMaterial(color); }
 
 // Compares every pixel whose ray meets the floor well inside its edges with `expected(p, v)`.
 void expectFloorPixels(const Scene& scene, const std::function<glm::dvec3(glm::dvec3 p, glm::dvec3 v)>& expected,

@@ -27,15 +27,7 @@ void expectColorNear(const glm::vec4& got, const glm::dvec3& want, const std::st
         ASSERT_NEAR(got[c], want[c], kAbsTol + kRelTol * std::abs(want[c])) << where << " channel " << c;
 }
 
-Material matte(glm::dvec3 color) {
-    Material m;
-    m.name = "matte";
-    m.color = color;
-    m.k_ambient = 0.1;
-    m.k_diffuse = 0.6;
-    m.k_specular = 0.0;
-    return m;
-}
+Material matte(glm::dvec3 color) { return matteMaterial(color); }
 
 // An unlit layer: only emission, so C_t is exactly its emission.
 Material glow(glm::dvec3 emission, double opacity) {

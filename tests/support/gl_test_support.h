@@ -64,6 +64,17 @@ inline Scene emptyScene(int width, int height) {
     return s;
 }
 
+// A diffuse-only material: k_a 0.1, k_d 0.6, no specular.
+inline Material matteMaterial(glm::dvec3 color) {
+    Material m;
+    m.name = "matte";
+    m.color = color;
+    m.k_ambient = 0.1;
+    m.k_diffuse = 0.6;
+    m.k_specular = 0.0;
+    return m;
+}
+
 inline int addMaterial(Scene& s, Material m) {
     s.materials.push_back(std::move(m));
     return int(s.materials.size()) - 1;
