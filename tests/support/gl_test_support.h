@@ -3,6 +3,7 @@
 // and small helpers to build scenes in code and read pixels.
 #pragma once
 
+#include "gl/debug_output.h"
 #include "platform/gl_context.h"
 #include "render/renderer.h"
 #include "scene/primitives.h"
@@ -34,12 +35,18 @@ inline Renderer& sharedRenderer() {
     static std::unique_ptr<GlContext> context;
     static std::unique_ptr<Renderer> renderer;
     if (!renderer) {
-        auto made = createHeadlessContext({backendUnderTest(), false}, nullptr);
+#ifdef GBR_GL_DEBUG
+        constexpr bool kDebug = true;  // Debug builds print every GL error through KHR_debug
+#else
+        constexpr bool kDebug = false;
+#endif
+        auto made = createHeadlessContext({backendUnderTest(), kDebug}, nullptr);
         if (!made) {
             ADD_FAILURE() << made.error().message;
             std::abort();
         }
         context = std::move(*made);
+        if (kDebug) gl::enableDebugOutput();
         renderer = std::make_unique<Renderer>();
     }
     return *renderer;
