@@ -52,13 +52,13 @@ ViewFrustum frustumFromProjection(const glm::dmat4& projection) {
 static bool isZero(const glm::dvec3& v) { return v.r <= 0.0 && v.g <= 0.0 && v.b <= 0.0; }
 
 LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& view,
-                         const ViewFrustum& frustum, double cutoff) {
+                         const ViewFrustum& frustum, double cutoff, bool keep_zero_intensity) {
     LightList list;
     list.total = lights.size();
     std::array<std::vector<GpuLight>, 3> by_type;
     const glm::dmat3 rotation(view);
     for (const Light& light : lights) {
-        if (isZero(light.intensity)) {
+        if (isZero(light.intensity) && !keep_zero_intensity) {
             ++list.dropped_zero;
             continue;
         }

@@ -37,7 +37,10 @@ struct LightList {
     std::array<std::size_t, 3> per_type{};  // kept lights by LightType
 };
 
+// `keep_zero_intensity` lists lights of zero intensity too (they add exactly 0 to every
+// pixel); tests use it to show that dropping them changes nothing.
 LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& view,
-                         const ViewFrustum& frustum, double cutoff);
+                         const ViewFrustum& frustum, double cutoff,
+                         bool keep_zero_intensity = false);
 
 }  // namespace gbr

@@ -57,35 +57,6 @@ std::vector<T> readRowsTopDown(GLuint framebuffer, GLenum attachment, int width,
     return top_down;
 }
 
-// `kept` plus the scene's zero-intensity lights (for RenderOptions::disable_skips), merged
-// into the by-type order the shaders rely on (directional, point, spot).
-LightList withZeroIntensityLights(const std::vector<Light>& all, const ViewSetup& view, const LightList& kept) {
-    std::vector<Light> zero;
-    for (const Light& l : all)
-        if (l.intensity.r <= 0.0 && l.intensity.g <= 0.0 && l.intensity.b <= 0.0) {
-            zero.push_back(l);
-            zero.back().intensity = glm::dvec3(1.0);
-        }
-    LightList extra = buildLightList(zero, view.view, ViewFrustum{}, 0.0);
-    for (GpuLight& g : extra.lights) g.intensity_exponent = glm::vec4(glm::vec3(0.0f), g.intensity_exponent.w);
-    LightList merged = kept;
-    merged.lights.clear();
-    const std::uint32_t kept_ends[4] = {0, kept.directional_end, kept.point_end, kept.spot_end};
-    const std::uint32_t extra_ends[4] = {0, extra.directional_end, extra.point_end, extra.spot_end};
-    for (std::size_t t = 0; t < 3; ++t) {
-        merged.lights.insert(merged.lights.end(), kept.lights.begin() + kept_ends[t],
-                             kept.lights.begin() + kept_ends[t + 1]);
-        merged.lights.insert(merged.lights.end(), extra.lights.begin() + extra_ends[t],
-                             extra.lights.begin() + extra_ends[t + 1]);
-        merged.per_type[t] = kept.per_type[t] + extra.per_type[t];
-    }
-    merged.directional_end = std::uint32_t(merged.per_type[0]);
-    merged.point_end = merged.directional_end + std::uint32_t(merged.per_type[1]);
-    merged.spot_end = merged.point_end + std::uint32_t(merged.per_type[2]);
-    merged.dropped_zero = 0;
-    return merged;
-}
-
 }  // namespace
 
 GlInfo queryGlInfo(const std::string& backend) {
@@ -101,11 +72,10 @@ Renderer::Renderer() : fullscreen_(gl::VertexArray::create("fullscreen (no attri
 FramePlan Renderer::plan(const Scene& scene, const RenderOptions& options) {
     const ViewSetup view = makeViewSetup(scene.camera, scene.image.width, scene.image.height);
     // disable_skips keeps out-of-view lights (a frustum without planes culls nothing) and
-    // zero-intensity ones (listed with intensity 1, then zeroed), so tests can show that
-    // dropping them changes no pixel.
+    // zero-intensity ones, so tests can show that dropping them changes no pixel.
     const ViewFrustum frustum = options.disable_skips ? ViewFrustum{} : frustumFromProjection(view.projection);
-    LightList lights = buildLightList(scene.lights, view.view, frustum, options.cutoff);
-    if (options.disable_skips && lights.dropped_zero > 0) lights = withZeroIntensityLights(scene.lights, view, lights);
+    LightList lights = buildLightList(scene.lights, view.view, frustum, options.cutoff,
+                                      options.disable_skips);
     return planFrame(scene, options, std::move(lights));
 }
 
