@@ -101,31 +101,39 @@ function(gbr_module name dir)
   target_link_libraries(${name} PUBLIC gbr_compile_flags)
 endfunction()
 
-gbr_module(gbr_util engine/util ${GBR_EMBED_CPP})
+gbr_module(gbr_util engine/util)
 target_link_libraries(gbr_util PUBLIC glm::glm)
+# The embedded shaders and scenes, apart from gbr_util so that plain-data code (the fuzzers,
+# the scene parser) does not carry them.
+add_library(gbr_resources STATIC ${GBR_EMBED_CPP})
+target_link_libraries(gbr_resources PUBLIC gbr_util)
 
 gbr_module(gbr_image engine/image)
 target_link_libraries(gbr_image PUBLIC gbr_util OpenEXR::OpenEXR PRIVATE PkgConfig::STB)
 
 gbr_module(gbr_scene engine/scene)
-target_link_libraries(gbr_scene PUBLIC gbr_util gbr_image
+target_link_libraries(gbr_scene PUBLIC gbr_util gbr_resources
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)
 
 gbr_module(gbr_lighting engine/lighting)
 target_link_libraries(gbr_lighting PUBLIC gbr_scene)
 
+# The frame plan, the pass graph, G-buffer layouts, shader variants and the view: GL-free.
+gbr_module(gbr_frame engine/frame)
+target_link_libraries(gbr_frame PUBLIC gbr_scene gbr_lighting)
+
 gbr_module(gbr_reference engine/reference)
 target_link_libraries(gbr_reference PUBLIC gbr_scene gbr_lighting gbr_image Threads::Threads)
 
 gbr_module(gbr_gl engine/gl)
-target_link_libraries(gbr_gl PUBLIC gbr_util gbr_glad)
+target_link_libraries(gbr_gl PUBLIC gbr_util gbr_resources gbr_glad)
 
 gbr_module(gbr_platform engine/platform)
 target_link_libraries(gbr_platform PUBLIC gbr_gl PRIVATE OpenGL::EGL
   $<$<BOOL:${GBR_WITH_OSMESA}>:PkgConfig::OSMESA>)
 
 gbr_module(gbr_passes passes)
-target_link_libraries(gbr_passes PUBLIC gbr_gl gbr_scene gbr_lighting)
+target_link_libraries(gbr_passes PUBLIC gbr_gl gbr_frame gbr_image)
 
 gbr_module(gbr_render engine/render)
 target_link_libraries(gbr_render PUBLIC gbr_passes gbr_platform gbr_image)

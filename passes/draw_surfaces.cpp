@@ -55,7 +55,7 @@ std::size_t drawSurfaces(const SceneResources& scene, const ViewSetup& view,
     program.use();
     std::size_t triangles = 0;
     for (const SurfaceDraw& d : scene.draws) {
-        if (set != SurfaceSet::All && d.transparent != (set == SurfaceSet::Transparent)) continue;
+        if (d.transparent != (set == SurfaceSet::Transparent)) continue;
         triangles += drawSurface(scene, view, program, d);
     }
     resetSurfaceState();

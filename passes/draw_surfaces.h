@@ -4,13 +4,13 @@
 
 #include "gl/program.h"
 #include "passes/scene_resources.h"
-#include "render/view.h"
+#include "frame/view.h"
 
 namespace gbr {
 
 // Opaque: the G-buffer and forward-opaque passes (alpha-masked surfaces included);
-// Transparent: the transparency pass; All: every draw regardless (debugging, tools).
-enum class SurfaceSet { Opaque, Transparent, All };
+// Transparent: the transparency pass.
+enum class SurfaceSet { Opaque, Transparent };
 
 // Sets per-draw uniforms (model-view composed in double, material, culling) and draws every
 // draw of `set`. Returns the number of triangles submitted.

@@ -1,24 +1,46 @@
 #include "passes/forward_pass.h"
 
+#include "frame/gbuffer_layout.h"
 #include "passes/draw_surfaces.h"
-#include "passes/geometry_pass.h"
+#include "passes/frame_context.h"
+#include "passes/lighting_pass.h"
+#include "passes/pass_state.h"
+#include "passes/target_pool.h"
 
 namespace gbr {
 
-Result<void> runForwardOpaquePass(const SceneResources& scene, const ViewSetup& view,
-                                  const ShaderFeatures& features, HdrTarget& target,
-                                  ProgramCache& programs) {
-    ShaderFeatures forward = features;
-    forward.write_ids = false;
-    forward.write_terms = false;
-    auto program = programs.get("geometry.vert", "forward.frag", forward);
-    if (!program) return std::unexpected(program.error());
-    target.framebuffer.bind();
-    glViewport(0, 0, view.width, view.height);
-    setReversedZDepth(true);
-    glDisable(GL_BLEND);
-    drawSurfaces(scene, view, **program, SurfaceSet::Opaque);  // transparency: its own pass
-    return {};
+void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame) {
+    PassDeclaration pass{
+        .name = "forward-opaque",
+        .reads = {resource::kOpaqueSurfaces, resource::kLights},
+        .writes = {resource::kRadiance, kDepthAttachment},
+        .creates = hdrTargetCreations(false),
+        .enabled = true,
+        .reason = "strategy forward: every opaque fragment loops over all lights",
+    };
+    pass.creates.push_back({kDepthAttachment, TextureDesc{PixelFormat::Depth32F}});
+    pass.execute = [&frame](PassResources& res) -> Result<void> {
+        ShaderFeatures features = frame.plan.features;
+        features.write_ids = false;
+        features.write_terms = false;
+        auto program = frame.programs->get("geometry.vert", "forward.frag", features);
+        if (!program) return std::unexpected(program.error());
+        auto fb = res.framebuffer({resource::kRadiance}, kDepthAttachment);
+        if (!fb) return std::unexpected(fb.error());
+        const gl::Framebuffer& target = **fb;
+        target.bind();
+        // State first: clears obey the depth mask.
+        applyPassState({.depth_test = true, .depth_func = GL_GREATER, .depth_write = true,
+                        .viewport_width = res.width(), .viewport_height = res.height()});
+        const glm::vec3 bg(frame.image.background);
+        const float background[4] = {bg.r, bg.g, bg.b, 0.0f};
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, background);
+        glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, zero);  // reversed-Z: 0 is far
+        drawSurfaces(*frame.resources, frame.view, **program, SurfaceSet::Opaque);
+        return {};
+    };
+    graph.addPass(std::move(pass));
 }
 
 }  // namespace gbr

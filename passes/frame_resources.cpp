@@ -6,27 +6,30 @@
 
 namespace gbr {
 
-FrameResources FrameResources::upload(const LightList& lights, const ViewSetup& view,
-                                      const Scene& scene, double cutoff) {
+void FrameResources::update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
+                            const glm::dvec3& background, double cutoff) {
     FrameUniforms u{};
     u.projection = glm::mat4(view.projection);
     u.inverse_projection = glm::mat4(glm::inverse(view.projection));
     u.light_ranges = glm::uvec4(lights.directional_end, lights.point_end, lights.spot_end, 0u);
-    u.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
+    u.ambient = glm::vec4(glm::vec3(ambient), 0.0f);
     u.viewport = glm::vec4(float(view.width), float(view.height), 1.0f / float(view.width),
                            1.0f / float(view.height));
-    u.background = glm::vec4(glm::vec3(scene.image.background), 0.0f);
+    u.background = glm::vec4(glm::vec3(background), 0.0f);
     u.params = glm::vec4(float(cutoff), view.orthographic ? 1.0f : 0.0f, 0.0f, 0.0f);
-    FrameResources f;
-    f.lights = gl::Buffer::fromSpan("light list", std::span<const GpuLight>(lights.lights));
-    f.uniforms = gl::Buffer::create("frame uniforms", sizeof(u), &u);
-    return f;
+    if (!uniforms_) uniforms_ = gl::Buffer::create("frame uniforms", sizeof(u), nullptr, true);
+    uniforms_.update(0, sizeof(u), &u);
+
+    const std::size_t bytes = lights.lights.size() * sizeof(GpuLight);
+    if (!lights_ || lights_.size() < bytes)
+        lights_ = gl::Buffer::create("light list", std::max(bytes, sizeof(GpuLight)), nullptr, true);
+    if (bytes > 0) lights_.update(0, bytes, lights.lights.data());
 }
 
 void FrameResources::bind(const SceneResources& scene) const {
-    lights.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLights);
+    lights_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLights);
     scene.materials.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kMaterials);
-    uniforms.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
+    uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
 }
 
 }  // namespace gbr

@@ -1,21 +1,25 @@
-// Per-frame GPU data: the culled light list and the frame uniforms (projection, light ranges,
-// ambient, viewport, cutoff), bound at the binding points of shaders/common/bindings.glsl.
+// Per-frame GPU data: the culled light list (an SSBO) and the frame uniforms (projection,
+// light ranges, ambient, viewport, cutoff), bound at the binding points of
+// shaders/common/bindings.glsl. The buffers live across frames and are rewritten in place;
+// the light buffer grows (never shrinks) when a frame has more lights than it holds.
 #pragma once
 
+#include "frame/view.h"
 #include "gl/buffer.h"
 #include "lighting/light_list.h"
 #include "passes/scene_resources.h"
-#include "render/view.h"
 
 namespace gbr {
 
-struct FrameResources {
-    gl::Buffer lights;
-    gl::Buffer uniforms;
-
-    static FrameResources upload(const LightList& lights, const ViewSetup& view,
-                                 const Scene& scene, double cutoff);
+class FrameResources {
+public:
+    void update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
+                const glm::dvec3& background, double cutoff);
     void bind(const SceneResources& scene) const;
+
+private:
+    gl::Buffer lights_;
+    gl::Buffer uniforms_;
 };
 
 }  // namespace gbr

@@ -1,35 +1,70 @@
 #include "passes/geometry_pass.h"
 
+#include "frame/gbuffer_layout.h"
 #include "passes/draw_surfaces.h"
+#include "passes/frame_context.h"
+#include "passes/pass_state.h"
+#include "passes/target_pool.h"
 
 namespace gbr {
 
-void setReversedZDepth(bool write) {
-    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);
-    glDepthMask(write ? GL_TRUE : GL_FALSE);
-}
-
-Result<void> runGeometryPass(const GeometryPassInput& in, GBuffer& target, ProgramCache& programs) {
-    ShaderFeatures features = in.features;
-    features.write_terms = false;  // the lighting pass writes those
-    auto program = programs.get("geometry.vert", "geometry.frag", features);
-    if (!program) return std::unexpected(program.error());
-    target.framebuffer.bind();
-    glViewport(0, 0, target.width, target.height);
-    setReversedZDepth(true);
-    glDisable(GL_BLEND);
-    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    const GLuint zero_ids[4] = {0, 0, 0, 0};
-    glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 0, zero);
-    glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 1, zero);
-    glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 2, zero);
-    if (target.ids) glClearNamedFramebufferuiv(target.framebuffer.id(), GL_COLOR, 3, zero_ids);
-    if (target.emission) glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 4, zero);
-    glClearNamedFramebufferfv(target.framebuffer.id(), GL_DEPTH, 0, zero);
-    drawSurfaces(in.scene, in.view, **program, SurfaceSet::Opaque);  // transparency: its own pass
-    return {};
+void addGeometryPass(PassGraph& graph, const FrameContext& frame) {
+    const bool deferred = strategyUsesGBuffer(frame.plan.strategy);
+    const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
+    const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
+    PassDeclaration pass{
+        .name = "geometry",
+        .reads = {resource::kOpaqueSurfaces},
+        .enabled = deferred,
+        .reason = deferred ? "opaque and alpha-masked surfaces into the " + std::string(gbufferLayoutName(layout.kind)) +
+                                 " G-buffer"
+                           : "strategy forward has no G-buffer",
+    };
+    for (const GBufferAttachment& a : present) {
+        pass.writes.push_back(a.resource());
+        pass.creates.push_back({a.resource(), TextureDesc{a.format}, a.presence == AttachmentPresence::WithIds});
+    }
+    pass.execute = [&frame, present](PassResources& res) -> Result<void> {
+        ShaderFeatures features = frame.plan.features;
+        features.write_terms = false;  // the lighting pass writes those
+        auto program = frame.programs->get("geometry.vert", "geometry.frag", features);
+        if (!program) return std::unexpected(program.error());
+        // Colour attachment i is the layout's location i; a location without an attachment
+        // this frame (ids, emission) gets an unused placeholder slot, so locations stay fixed.
+        std::vector<std::string> colors;
+        std::string depth;
+        for (const GBufferAttachment& a : present) {
+            if (a.location < 0) depth = a.resource();
+            else colors.push_back(a.resource());
+        }
+        auto fb = res.framebuffer(colors, depth);
+        if (!fb) return std::unexpected(fb.error());
+        const gl::Framebuffer& target = **fb;
+        // Draw buffer i must be the output at location i: map by location.
+        std::vector<GLenum> draw(8, GL_NONE);
+        int max_location = -1;
+        int attachment = 0;
+        for (const GBufferAttachment& a : present) {
+            if (a.location < 0) continue;
+            draw[std::size_t(a.location)] = GL_COLOR_ATTACHMENT0 + GLenum(attachment++);
+            max_location = std::max(max_location, a.location);
+        }
+        glNamedFramebufferDrawBuffers(target.id(), GLsizei(max_location + 1), draw.data());
+        target.bind();
+        applyPassState({.depth_test = true, .depth_func = GL_GREATER, .depth_write = true,
+                        .viewport_width = res.width(), .viewport_height = res.height()});
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        const GLuint zero_ids[4] = {0, 0, 0, 0};
+        for (const GBufferAttachment& a : present) {
+            if (a.location < 0) continue;
+            if (isIntegerFormat(a.format)) glClearNamedFramebufferuiv(target.id(), GL_COLOR, a.location, zero_ids);
+            else glClearNamedFramebufferfv(target.id(), GL_COLOR, a.location, zero);
+        }
+        glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, zero);  // reversed-Z: 0 is far
+        drawSurfaces(*frame.resources, frame.view, **program, SurfaceSet::Opaque);
+        return {};
+    };
+    graph.addPass(std::move(pass));
 }
 
 }  // namespace gbr

@@ -1,23 +1,14 @@
-// Geometry pass: opaque and alpha-masked surfaces into the G-buffer, reversed-Z depth.
-// Reads: scene surfaces, frame uniforms. Writes: every G-buffer attachment.
+// Geometry pass: opaque and alpha-masked surfaces into the G-buffer of the frame's layout,
+// reversed-Z float depth. Reads: opaque scene surfaces. Creates: every attachment the
+// layout has in this frame (ids only when read, emission only with emissive textures).
 #pragma once
 
-#include "passes/gbuffer.h"
-#include "passes/program_cache.h"
-#include "passes/scene_resources.h"
-#include "render/view.h"
+#include "frame/pass_graph.h"
 
 namespace gbr {
 
-struct GeometryPassInput {
-    const SceneResources& scene;
-    const ViewSetup& view;
-    ShaderFeatures features;  // textures and write_ids matter here
-};
+struct FrameContext;
 
-Result<void> runGeometryPass(const GeometryPassInput& in, GBuffer& target, ProgramCache& programs);
-
-// The depth state every surface pass uses: reversed-Z, clear to 0, nearer is greater.
-void setReversedZDepth(bool write);
+void addGeometryPass(PassGraph& graph, const FrameContext& frame);
 
 }  // namespace gbr

@@ -1,43 +1,68 @@
 #include "passes/lighting_pass.h"
 
-#include "passes/bindings.h"
-#include "passes/geometry_pass.h"
+#include "frame/gbuffer_layout.h"
+#include "passes/frame_context.h"
+#include "passes/pass_state.h"
+#include "passes/target_pool.h"
 
 namespace gbr {
 
-void clearHdrTarget(const HdrTarget& target, const glm::vec3& background, bool clear_depth) {
-    const float color[4] = {background.r, background.g, background.b, 0.0f};
-    glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, 0, color);
-    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    for (std::size_t i = 0; i < target.terms.size(); ++i)
-        glClearNamedFramebufferfv(target.framebuffer.id(), GL_COLOR, GLint(i) + 1, zero);
-    if (clear_depth) glClearNamedFramebufferfv(target.framebuffer.id(), GL_DEPTH, 0, zero);
+std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
+    std::vector<ResourceCreation> out = {{resource::kRadiance, TextureDesc{PixelFormat::RGBA32F}}};
+    if (with_terms)
+        out.push_back({resource::kTerms, TextureDesc{.format = PixelFormat::RGBA32F, .layers = kTermLayers}, true});
+    return out;
 }
 
-Result<void> runDeferredLightingPass(const GBuffer& gbuffer, const ShaderFeatures& features,
-                                     const gl::VertexArray& fullscreen, HdrTarget& target,
-                                     ProgramCache& programs) {
-    ShaderFeatures lighting = features;
-    lighting.textures = false;  // textures were sampled by the geometry pass
-    lighting.write_ids = false;
-    auto program = programs.get("fullscreen.vert", "deferred_lighting.frag", lighting);
-    if (!program) return std::unexpected(program.error());
-    target.framebuffer.bind();
-    glViewport(0, 0, gbuffer.width, gbuffer.height);
-    // The triangle sits at depth 0; GL_LESS passes only where the G-buffer holds a surface.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_FALSE);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    gbuffer.position.bind(binding::kUnitGBufferPosition);
-    gbuffer.normal.bind(binding::kUnitGBufferNormal);
-    gbuffer.albedo.bind(binding::kUnitGBufferAlbedo);
-    if (gbuffer.emission) gbuffer.emission.bind(binding::kUnitGBufferEmission);
-    (*program)->use();
-    fullscreen.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    return {};
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame) {
+    const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
+    const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
+    std::vector<std::string> reads;
+    for (const GBufferAttachment& a : present)
+        if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or depth-tested
+    reads.push_back(resource::kLights);
+    const bool terms = frame.options.dump;
+    const std::size_t lights = frame.plan.lights.lights.size();
+    PassDeclaration pass{
+        .name = "lighting",
+        .reads = reads,
+        .writes = {resource::kRadiance},
+        .creates = hdrTargetCreations(terms),
+        .enabled = true,
+        .reason = "strategy deferred-naive, " + std::to_string(lights) + " light" + (lights == 1 ? "" : "s") +
+                  ", background pixels not lit",
+    };
+    if (terms) pass.writes.push_back(resource::kTerms);
+    pass.execute = [&frame, present, terms](PassResources& res) -> Result<void> {
+        ShaderFeatures features = frame.plan.features;
+        features.textures = false;  // textures were sampled by the geometry pass
+        features.write_ids = false;
+        features.write_terms = terms && res.has(resource::kTerms);
+        auto program = frame.programs->get("fullscreen.vert", "deferred_lighting.frag", features);
+        if (!program) return std::unexpected(program.error());
+        std::vector<std::string> colors = {resource::kRadiance};
+        if (features.write_terms) colors.push_back(resource::kTerms);
+        auto fb = res.framebuffer(colors, kDepthAttachment);
+        if (!fb) return std::unexpected(fb.error());
+        const gl::Framebuffer& target = **fb;
+        target.bind();
+        const glm::vec3 bg(frame.image.background);
+        const float background[4] = {bg.r, bg.g, bg.b, 0.0f};
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, background);
+        if (features.write_terms)
+            for (int i = 0; i < kTermLayers; ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, 1 + i, zero);
+        // The triangle sits at depth 0; GL_LESS passes only where the G-buffer holds a surface.
+        applyPassState({.depth_test = true, .depth_func = GL_LESS, .depth_write = false,
+                        .viewport_width = res.width(), .viewport_height = res.height()});
+        for (const GBufferAttachment& a : present)
+            if (a.unit >= 0 && a.location >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
+        (*program)->use();
+        frame.fullscreen->bind();
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        return {};
+    };
+    graph.addPass(std::move(pass));
 }
 
 }  // namespace gbr

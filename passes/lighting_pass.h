@@ -1,20 +1,20 @@
 // Lighting pass, strategy deferred-naive: a fullscreen triangle depth-tested against the
 // G-buffer so only covered pixels run; each loops over the whole light list.
-// Reads: G-buffer position, normal, albedo, depth; lights; materials. Writes: HDR radiance.
+// Reads: the G-buffer (through common/gbuffer.glsl's decode), depth, lights.
+// Creates: the HDR radiance (cleared to the background, alpha 0) and, for dumps, the terms.
 #pragma once
 
-#include "passes/gbuffer.h"
-#include "gl/vertex_array.h"
-#include "passes/program_cache.h"
+#include "frame/pass_graph.h"
 
 namespace gbr {
 
-// `fullscreen` is an attribute-less vertex array (core profile needs one bound to draw).
-Result<void> runDeferredLightingPass(const GBuffer& gbuffer, const ShaderFeatures& features,
-                                     const gl::VertexArray& fullscreen, HdrTarget& target,
-                                     ProgramCache& programs);
+struct FrameContext;
 
-// Clears the HDR target to the background colour with alpha 0 (no surface).
-void clearHdrTarget(const HdrTarget& target, const glm::vec3& background, bool clear_depth);
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame);
+
+// The HDR targets every lighting strategy creates: the radiance, and the five dump terms
+// (ambient, diffuse, specular, emission, light count) when the frame is dumped.
+inline constexpr int kTermLayers = 5;
+std::vector<ResourceCreation> hdrTargetCreations(bool with_terms);
 
 }  // namespace gbr

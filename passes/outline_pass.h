@@ -1,7 +1,7 @@
 // Toon outline (SPEC 4.2): a fullscreen pass that sets pixels at depth or normal
 // discontinuities of the G-buffer to ImageSettings::outline's colour, width_px wide, on the
 // nearer side of each edge. Deferred strategies only (forward has no G-buffer to read).
-// Reads: G-buffer depth and normal, HDR radiance. Writes: HDR radiance.
+// Reads: the outline request, G-buffer depth and normal, HDR radiance. Writes: HDR radiance.
 //
 // A pixel p with a surface is an edge pixel when, for some k in 1..width and either axis,
 // with a = p - k and b = p + k along that axis:
@@ -15,12 +15,11 @@
 // Transparent surfaces are not in the G-buffer and get no outline of their own.
 #pragma once
 
-#include "gl/vertex_array.h"
-#include "passes/gbuffer.h"
-#include "passes/program_cache.h"
-#include "scene/scene.h"
+#include "frame/pass_graph.h"
 
 namespace gbr {
+
+struct FrameContext;
 
 inline constexpr double kOutlineDepthThreshold = 0.05;
 inline constexpr double kOutlineCreaseDegrees = 30.0;
@@ -31,12 +30,6 @@ inline constexpr int kMaxOutlineWidthPx = 32;
 // The width in whole pixels the pass draws for `width_px` (at least 1, at most the cap).
 int outlineWidthPixels(double width_px);
 
-struct OutlinePassInput {
-    const GBuffer& gbuffer;
-    const Outline& outline;
-    const gl::VertexArray& fullscreen;  // attribute-less, for the fullscreen triangle
-};
-
-Result<void> runOutlinePass(const OutlinePassInput& in, HdrTarget& target, ProgramCache& programs);
+void addOutlinePass(PassGraph& graph, const FrameContext& frame);
 
 }  // namespace gbr

@@ -93,10 +93,6 @@ Result<SceneResources> SceneResources::upload(const Scene& scene) {
             d.emissive_texture_uv = m.emissive_texture.texcoord;
             d.emissive_uv_transform = glm::mat3(m.emissive_texture.uv_transform());
         }
-        r.any_emissive_texture |= d.emissive_texture >= 0;
-        r.any_transparent |= d.transparent;
-        r.any_texture |= d.base_texture >= 0;
-        r.any_alpha_mask |= d.alpha_cutoff >= 0.0f;
         r.draws.push_back(d);
     }
     return r;

@@ -53,10 +53,6 @@ public:
     std::vector<gl::Texture2D> textures;
     gl::Buffer materials;
     std::vector<SurfaceDraw> draws;
-    bool any_transparent = false;
-    bool any_texture = false;
-    bool any_emissive_texture = false;
-    bool any_alpha_mask = false;
 };
 
 }  // namespace gbr

@@ -1,7 +1,9 @@
 #include "passes/transparency_pass.h"
 
 #include "passes/draw_surfaces.h"
-#include "passes/geometry_pass.h"
+#include "passes/frame_context.h"
+#include "passes/pass_state.h"
+#include "passes/target_pool.h"
 
 #include <algorithm>
 #include <limits>
@@ -82,54 +84,55 @@ std::vector<std::uint32_t> trianglesBackToFront(const Mesh& mesh, const glm::dma
     return indices;
 }
 
-Result<TransparencyPassOutput> runTransparencyPass(const TransparencyPassInput& in, HdrTarget& target,
-                                                   ProgramCache& programs) {
-    ShaderFeatures features = in.features;
-    features.write_ids = false;    // transparent surfaces have no G-buffer entry
-    features.write_terms = false;  // the dump's terms are those of the opaque surface (SPEC 7)
-    auto program = programs.get("geometry.vert", "transparent.frag", features);
-    if (!program) return std::unexpected(program.error());
-
-    TransparencyPassOutput out;
-    const std::vector<std::size_t> order = transparentDrawOrder(in.scene, in.resources.draws, in.view.view);
-    // Sorted index lists live until the frame's draws are submitted.
-    std::vector<gl::Buffer> sorted(order.size());
-    std::vector<bool> planar(in.scene.meshes.size(), false), planar_known(in.scene.meshes.size(), false);
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        const SurfaceDraw& d = in.resources.draws[order[k]];
-        const Mesh& mesh = in.scene.meshes[std::size_t(d.mesh)];
-        if (!planar_known[std::size_t(d.mesh)]) {
-            planar[std::size_t(d.mesh)] = meshIsPlanar(mesh);
-            planar_known[std::size_t(d.mesh)] = true;
+void addTransparencyPass(PassGraph& graph, const FrameContext& frame) {
+    const std::size_t draws = frame.plan.transparent_draws;
+    PassDeclaration pass{
+        .name = "transparency",
+        .reads = {resource::kTransparentSurfaces, resource::kLights, kDepthAttachment, resource::kRadiance},
+        .writes = {resource::kRadiance},
+        .enabled = true,
+        .reason = draws > 0 ? std::to_string(draws) + " transparent draw" + (draws == 1 ? "" : "s") +
+                                  ", sorted back to front, blended over"
+                            : "forced on with nothing to draw (RenderOptions::disable_skips)",
+    };
+    pass.execute = [&frame](PassResources& res) -> Result<void> {
+        ShaderFeatures features = frame.plan.features;
+        features.write_ids = false;    // transparent surfaces have no G-buffer entry
+        features.write_terms = false;  // the dump's terms are those of the opaque surface (SPEC 7)
+        auto program = frame.programs->get("geometry.vert", "transparent.frag", features);
+        if (!program) return std::unexpected(program.error());
+        const Scene& scene = frame.scene;
+        const SceneResources& resources = *frame.resources;
+        const std::vector<std::size_t> order = transparentDrawOrder(scene, resources.draws, frame.view.view);
+        // Sorted index lists live until the frame's draws are submitted.
+        std::vector<gl::Buffer> sorted(order.size());
+        std::vector<bool> planar(scene.meshes.size(), false), planar_known(scene.meshes.size(), false);
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const SurfaceDraw& d = resources.draws[order[k]];
+            const Mesh& mesh = scene.meshes[std::size_t(d.mesh)];
+            if (!planar_known[std::size_t(d.mesh)]) {
+                planar[std::size_t(d.mesh)] = meshIsPlanar(mesh);
+                planar_known[std::size_t(d.mesh)] = true;
+            }
+            if (planar[std::size_t(d.mesh)]) continue;
+            const auto indices = trianglesBackToFront(mesh, frame.view.view * d.transform);
+            sorted[k] = gl::Buffer::fromSpan(mesh.name + " back-to-front indices",
+                                             std::span<const std::uint32_t>(indices));
         }
-        if (planar[std::size_t(d.mesh)]) continue;
-        const auto indices = trianglesBackToFront(mesh, in.view.view * d.transform);
-        sorted[k] = gl::Buffer::fromSpan(mesh.name + " back-to-front indices",
-                                         std::span<const std::uint32_t>(indices));
-        ++out.triangle_sorted_draws;
-    }
-
-    target.framebuffer.bind();
-    // Only the radiance blends; dump terms stay those of the opaque surface.
-    target.framebuffer.setDrawBuffers(1);
-    glViewport(0, 0, in.view.width, in.view.height);
-    setReversedZDepth(false);  // tested against the opaque depth, never written
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    // rgb: C = a C_t + (1 - a) C_behind; alpha: A = a + (1 - a) A_behind, which is
-    // 1 - prod(1 - a_i) over background and 1 over opaque, as the reference composites.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    (*program)->use();
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        out.triangles += drawSurface(in.resources, in.view, **program, in.resources.draws[order[k]],
-                                     sorted[k] ? &sorted[k] : nullptr);
-        ++out.draws;
-    }
-    resetSurfaceState();
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    target.framebuffer.setDrawBuffers(1 + int(target.terms.size()));
-    return out;
+        // Only the radiance blends; dump terms stay those of the opaque surface.
+        auto fb = res.framebuffer({resource::kRadiance}, kDepthAttachment);
+        if (!fb) return std::unexpected(fb.error());
+        (*fb)->bind();
+        // Tested against the opaque depth, never written.
+        applyPassState({.depth_test = true, .depth_func = GL_GREATER, .depth_write = false, .blend_over = true,
+                        .viewport_width = res.width(), .viewport_height = res.height()});
+        (*program)->use();
+        for (std::size_t k = 0; k < order.size(); ++k)
+            drawSurface(resources, frame.view, **program, resources.draws[order[k]], sorted[k] ? &sorted[k] : nullptr);
+        resetSurfaceState();
+        return {};
+    };
+    graph.addPass(std::move(pass));
 }
 
 }  // namespace gbr

@@ -1,7 +1,7 @@
 // Forward transparency (SPEC 5): transparent surfaces, sorted back to front, blended "over"
 // the linear HDR target, depth-tested against the opaque depth without writing it, lit by the
 // same GLSL as the lighting pass (shaders/transparent.frag includes common/shading.glsl).
-// Reads: transparent surfaces, lights, materials, depth, HDR radiance. Writes: HDR radiance.
+// Reads: transparent surfaces, lights, depth, HDR radiance. Writes: HDR radiance.
 //
 // Order (docs/pipeline.md): draws by the view depth of their bounding-box centre, farthest
 // first; inside a non-planar mesh, triangles by the view depth of their centroid, farthest
@@ -10,32 +10,20 @@
 // composite in the wrong order where they overlap.
 #pragma once
 
-#include "passes/gbuffer.h"
-#include "passes/program_cache.h"
+#include "frame/pass_graph.h"
 #include "passes/scene_resources.h"
-#include "render/view.h"
 #include "scene/scene.h"
+
+#include <glm/glm.hpp>
 
 #include <cstdint>
 #include <vector>
 
 namespace gbr {
 
-struct TransparencyPassInput {
-    const Scene& scene;  // CPU meshes, for bounds and the per-triangle sort
-    const SceneResources& resources;
-    const ViewSetup& view;
-    ShaderFeatures features;
-};
+struct FrameContext;
 
-struct TransparencyPassOutput {
-    std::size_t draws = 0;
-    std::size_t triangle_sorted_draws = 0;  // draws whose triangles were re-sorted this frame
-    std::size_t triangles = 0;
-};
-
-Result<TransparencyPassOutput> runTransparencyPass(const TransparencyPassInput& in, HdrTarget& target,
-                                                   ProgramCache& programs);
+void addTransparencyPass(PassGraph& graph, const FrameContext& frame);
 
 // ---- the ordering, plain data (tested without GL) ----
 

@@ -2,13 +2,7 @@
 #include "common/bindings.glsl"
 #include "common/scene_data.glsl"
 #include "common/shading.glsl"
-
-layout(binding = GBR_UNIT_GBUFFER_POSITION) uniform sampler2D u_gbuffer_position;
-layout(binding = GBR_UNIT_GBUFFER_NORMAL) uniform sampler2D u_gbuffer_normal;
-layout(binding = GBR_UNIT_GBUFFER_ALBEDO) uniform sampler2D u_gbuffer_albedo;
-#ifdef GBR_HAS_EMISSIVE_TEXTURE
-layout(binding = GBR_UNIT_GBUFFER_EMISSION) uniform sampler2D u_gbuffer_emission;
-#endif
+#include "common/gbuffer.glsl"
 
 layout(location = 0) out vec4 o_radiance;
 #ifdef GBR_WRITE_TERMS
@@ -22,21 +16,8 @@ layout(location = 5) out vec4 o_light_count;
 #endif
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 position = texelFetch(u_gbuffer_position, pixel, 0);
-    if (position.w == 0.0) discard;  // no geometry: keeps the background, never lit
-    vec4 normal_material = texelFetch(u_gbuffer_normal, pixel, 0);
     Surface s;
-    s.position = position.xyz;
-    s.normal = normal_material.xyz;
-    s.to_eye = directionToEye(s.position);
-    s.diffuse_color = texelFetch(u_gbuffer_albedo, pixel, 0).rgb;
-    s.material = uint(normal_material.w);
-#ifdef GBR_HAS_EMISSIVE_TEXTURE
-    s.emission = texelFetch(u_gbuffer_emission, pixel, 0).rgb;
-#else
-    s.emission = u_materials[s.material].emission_toon_bands.rgb;
-#endif
+    if (!readGBuffer(ivec2(gl_FragCoord.xy), s)) discard;  // no geometry: keeps the background, never lit
     LightingTerms terms = shadeAllLights(s);
     o_radiance = vec4(finiteRadiance(totalRadiance(terms)), 1.0);
 #ifdef GBR_WRITE_TERMS

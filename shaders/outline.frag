@@ -3,9 +3,8 @@
 // thresholds are documented in docs/pipeline.md and passes/outline_pass.h.
 #include "common/bindings.glsl"
 #include "common/scene_data.glsl"
-
-layout(binding = GBR_UNIT_GBUFFER_DEPTH) uniform sampler2D u_gbuffer_depth;
-layout(binding = GBR_UNIT_GBUFFER_NORMAL) uniform sampler2D u_gbuffer_normal;
+#include "common/shading.glsl"
+#include "common/gbuffer.glsl"
 
 uniform vec4 u_outline_color;      // rgb
 uniform int u_outline_width;       // pixels, >= 1
@@ -31,20 +30,20 @@ float planarDepth(float distance) {
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     ivec2 size = ivec2(u_viewport.xy);
-    float d = texelFetch(u_gbuffer_depth, p, 0).r;
+    float d = readGBufferDepth(p);
     if (d <= 0.0) discard;  // background: the outline lies on surfaces only
     float dist = viewDistance(p, d);
     float q = planarDepth(dist);
     float scale = u_params.y == 1.0 ? dist : q;
-    vec3 n = texelFetch(u_gbuffer_normal, p, 0).xyz;
+    vec3 n = readGBufferNormal(p);
     const ivec2 kAxes[2] = ivec2[2](ivec2(1, 0), ivec2(0, 1));
     for (int k = 1; k <= u_outline_width; ++k) {
         for (int a = 0; a < 2; ++a) {
             ivec2 lo = p - kAxes[a] * k, hi = p + kAxes[a] * k;
             bool lo_in = all(greaterThanEqual(lo, ivec2(0))) && all(lessThan(lo, size));
             bool hi_in = all(greaterThanEqual(hi, ivec2(0))) && all(lessThan(hi, size));
-            float d_lo = lo_in ? texelFetch(u_gbuffer_depth, lo, 0).r : d;
-            float d_hi = hi_in ? texelFetch(u_gbuffer_depth, hi, 0).r : d;
+            float d_lo = lo_in ? readGBufferDepth(lo) : d;
+            float d_hi = hi_in ? readGBufferDepth(hi) : d;
             // Silhouette against the background.
             if (d_lo <= 0.0 || d_hi <= 0.0) {
                 o_radiance = vec4(u_outline_color.rgb, 1.0);
@@ -60,8 +59,8 @@ void main() {
                 return;
             }
             // Crease: the normal turns by more than the angle, p not behind the other side.
-            vec3 n_lo = lo_in ? texelFetch(u_gbuffer_normal, lo, 0).xyz : n;
-            vec3 n_hi = hi_in ? texelFetch(u_gbuffer_normal, hi, 0).xyz : n;
+            vec3 n_lo = lo_in ? readGBufferNormal(lo) : n;
+            vec3 n_hi = hi_in ? readGBufferNormal(hi) : n;
             if ((dot(n, n_lo) < u_crease_cos && dist <= dist_lo * 1.001) ||
                 (dot(n, n_hi) < u_crease_cos && dist <= dist_hi * 1.001)) {
                 o_radiance = vec4(u_outline_color.rgb, 1.0);

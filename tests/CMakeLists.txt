@@ -20,7 +20,7 @@ endfunction()
 # Tier 1: plain-data tests (scene, image, metrics, reference), no GL context needed.
 file(GLOB GBR_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 foreach(file ${GBR_UNIT_TESTS})
-  gbr_test_executable(${file} "gbr_reference;gbr_scene;gbr_image")
+  gbr_test_executable(${file} "gbr_reference;gbr_frame;gbr_scene;gbr_image")
   gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 endforeach()
 

@@ -102,7 +102,11 @@ Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& o) {
 
 Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& render_options,
                                        const CommonOptions& options) {
-    if (options.explain) std::fputs(Renderer::plan(scene, render_options).explain().c_str(), stdout);
+    if (options.explain) {
+        auto plan = Renderer::plan(scene, render_options);
+        if (!plan) return std::unexpected(plan.error());
+        std::fputs(plan->explain().c_str(), stdout);
+    }
     auto context = openContext(options);
     if (!context) return std::unexpected(context.error());
     Renderer renderer;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "platform/gl_context.h"
-#include "render/frame_plan.h"
+#include "frame/frame_plan.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 #include "util/error.h"

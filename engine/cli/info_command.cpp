@@ -46,7 +46,12 @@ public:
                     scene->image.width, scene->image.height, scene->meshes.size(), vertices,
                     scene->instances.size(), scene->materials.size(), scene->textures.size(),
                     scene->lights.size());
-        std::fputs(Renderer::plan(*scene, *render_options).explain().c_str(), stdout);
+        auto plan = Renderer::plan(*scene, *render_options);
+        if (!plan) {
+            printError(plan.error());
+            return exitCode(plan.error());
+        }
+        std::fputs(plan->explain().c_str(), stdout);
         return 0;
     }
 

@@ -20,10 +20,10 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
     json timings = json::object();
     for (const PassTiming& t : frame.timings) timings[t.pass] = t.ms;
     json attachments = json::array();
-    for (const AttachmentInfo& a : plan.attachments)
+    for (const TargetInfo& a : plan.attachments)
         attachments.push_back({{"name", a.name}, {"format", a.format}, {"bytes_per_pixel", a.bytes_per_pixel}});
     json targets = json::array();
-    for (const AttachmentInfo& t : plan.targets)
+    for (const TargetInfo& t : plan.targets)
         targets.push_back({{"name", t.name}, {"format", t.format}, {"bytes_per_pixel", t.bytes_per_pixel}});
     // Every shader path of the variant, compiled in or out, with the reason (SPEC 5's skips).
     json shader_paths = json::array();
@@ -38,6 +38,8 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
         {"strategy", strategyName(plan.strategy)},
         {"pass_ms", timings},
         {"frame_ms", frame.total_ms},
+        {"upload_ms", frame.upload_ms},
+        {"target_bytes", frame.target_bytes},
         {"passes", passes},
         {"shader_variant", plan.features.defines()},
         {"shader_paths", shader_paths},

@@ -13,7 +13,7 @@ namespace detail {
 inline void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
 }  // namespace detail
 
-class Buffer : public GlObject<detail::deleteBuffer> {
+class Buffer : public GlObject<detail::deleteBuffer, ObjectKind::Buffer> {
 public:
     Buffer() = default;
     // Immutable storage of `bytes` bytes, initialised from `data` (may be null). Dynamic

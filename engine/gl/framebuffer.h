@@ -15,7 +15,7 @@ namespace detail {
 inline void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 }  // namespace detail
 
-class Framebuffer : public GlObject<detail::deleteFramebuffer> {
+class Framebuffer : public GlObject<detail::deleteFramebuffer, ObjectKind::Framebuffer> {
 public:
     Framebuffer() = default;
     static Framebuffer create(std::string_view label);

@@ -5,6 +5,7 @@
 
 #include "gl/gl.h"
 
+#include <atomic>
 #include <string_view>
 #include <utility>
 
@@ -12,11 +13,21 @@ namespace gbr::gl {
 
 using Deleter = void (*)(GLuint);
 
-template <Deleter Delete>
+// Live GL objects per kind, counted by the RAII types (sokol's rule: a test proves that
+// shutdown releases everything and that frames do not grow the count).
+enum class ObjectKind { Buffer, Texture, Framebuffer, Program, VertexArray, Count };
+std::atomic<long>& liveObjectCounter(ObjectKind kind);
+inline long liveObjects(ObjectKind kind) { return liveObjectCounter(kind).load(); }
+long liveObjectsTotal();
+const char* objectKindName(ObjectKind kind);
+
+template <Deleter Delete, ObjectKind Kind>
 class GlObject {
 public:
     GlObject() = default;  // "no-create" state: usable without a context, owns nothing
-    explicit GlObject(GLuint id) : id_(id) {}
+    explicit GlObject(GLuint id) : id_(id) {
+        if (id_) ++liveObjectCounter(Kind);
+    }
     ~GlObject() { reset(); }
     GlObject(const GlObject&) = delete;
     GlObject& operator=(const GlObject&) = delete;
@@ -31,9 +42,15 @@ public:
 
     GLuint id() const { return id_; }
     explicit operator bool() const { return id_ != 0; }
-    GLuint release() { return std::exchange(id_, 0); }  // hand a name to foreign code
+    GLuint release() {  // hand a name to foreign code, which then owns it
+        if (id_) --liveObjectCounter(Kind);
+        return std::exchange(id_, 0);
+    }
     void reset() {
-        if (id_) Delete(id_);
+        if (id_) {
+            Delete(id_);
+            --liveObjectCounter(Kind);
+        }
         id_ = 0;
     }
 

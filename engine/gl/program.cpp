@@ -31,23 +31,17 @@ Result<GLuint> compile(const ShaderStageSource& s) {
 
 }  // namespace
 
-Result<Program> Program::build(std::string_view label, const ShaderStageSource& a,
-                               const ShaderStageSource& b) {
-    auto first = compile(a);
-    if (!first) return std::unexpected(first.error());
-    auto second = compile(b);
-    if (!second) {
-        glDeleteShader(*first);
-        return std::unexpected(second.error());
-    }
+namespace {
+
+// Links the compiled stages (deleting them), or returns the driver's link log.
+Result<Program> linkStages(std::string_view label, const std::vector<GLuint>& shaders) {
     GLuint program = glCreateProgram();
-    glAttachShader(program, *first);
-    glAttachShader(program, *second);
+    for (GLuint s : shaders) glAttachShader(program, s);
     glLinkProgram(program);
-    glDetachShader(program, *first);
-    glDetachShader(program, *second);
-    glDeleteShader(*first);
-    glDeleteShader(*second);
+    for (GLuint s : shaders) {
+        glDetachShader(program, s);
+        glDeleteShader(s);
+    }
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
@@ -59,7 +53,27 @@ Result<Program> Program::build(std::string_view label, const ShaderStageSource& 
         return runtimeError(std::string(label) + ": program does not link:\n" + log);
     }
     setLabel(GL_PROGRAM, program, label);
-    return Program(program);
+    return Program::adopt(program);
+}
+
+}  // namespace
+
+Result<Program> Program::build(std::string_view label, const ShaderStageSource& a,
+                               const ShaderStageSource& b) {
+    auto first = compile(a);
+    if (!first) return std::unexpected(first.error());
+    auto second = compile(b);
+    if (!second) {
+        glDeleteShader(*first);
+        return std::unexpected(second.error());
+    }
+    return linkStages(label, {*first, *second});
+}
+
+Result<Program> Program::buildCompute(std::string_view label, const ShaderStageSource& compute) {
+    auto shader = compile(compute);
+    if (!shader) return std::unexpected(shader.error());
+    return linkStages(label, {*shader});
 }
 
 }  // namespace gbr::gl

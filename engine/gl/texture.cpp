@@ -15,30 +15,20 @@ Texture2D Texture2D::create(std::string_view label, GLenum internal_format, int 
     return Texture2D(id, internal_format, width, height);
 }
 
-const char* formatName(GLenum f) {
-    switch (f) {
-        case GL_RGBA32F: return "RGBA32F";
-        case GL_RGBA16F: return "RGBA16F";
-        case GL_RGBA8: return "RGBA8";
-        case GL_SRGB8_ALPHA8: return "SRGB8_ALPHA8";
-        case GL_RG16: return "RG16";
-        case GL_RG16_SNORM: return "RG16_SNORM";
-        case GL_RG32UI: return "RG32UI";
-        case GL_R32F: return "R32F";
-        case GL_DEPTH_COMPONENT32F: return "DEPTH32F";
-        default: return "?";
+GLenum glInternalFormat(PixelFormat format) {
+    switch (format) {
+        case PixelFormat::RGBA32F: return GL_RGBA32F;
+        case PixelFormat::RGBA16F: return GL_RGBA16F;
+        case PixelFormat::RGBA8: return GL_RGBA8;
+        case PixelFormat::RGB10A2: return GL_RGB10_A2;
+        case PixelFormat::RG16: return GL_RG16;
+        case PixelFormat::RG16Snorm: return GL_RG16_SNORM;
+        case PixelFormat::RG32UI: return GL_RG32UI;
+        case PixelFormat::R32UI: return GL_R32UI;
+        case PixelFormat::R32F: return GL_R32F;
+        case PixelFormat::Depth32F: return GL_DEPTH_COMPONENT32F;
     }
-}
-
-int bytesPerPixel(GLenum f) {
-    switch (f) {
-        case GL_RGBA32F: return 16;
-        case GL_RGBA16F: return 8;
-        case GL_RG32UI: return 8;
-        case GL_RGBA8: case GL_SRGB8_ALPHA8: case GL_RG16: case GL_RG16_SNORM: case GL_R32F:
-        case GL_DEPTH_COMPONENT32F: return 4;
-        default: return 0;
-    }
+    return GL_NONE;
 }
 
 }  // namespace gbr::gl

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "gl/object.h"
+#include "util/pixel_format.h"
 
 #include <string_view>
 
@@ -11,11 +12,17 @@ namespace detail {
 inline void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
 }  // namespace detail
 
-class Texture2D : public GlObject<detail::deleteTexture> {
+// The GL internal format of a frame-target format.
+GLenum glInternalFormat(PixelFormat format);
+
+class Texture2D : public GlObject<detail::deleteTexture, ObjectKind::Texture> {
 public:
     Texture2D() = default;
     static Texture2D create(std::string_view label, GLenum internal_format, int width, int height,
                             int levels = 1);
+    static Texture2D create(std::string_view label, PixelFormat format, int width, int height) {
+        return create(label, glInternalFormat(format), width, height);
+    }
     int width() const { return width_; }
     int height() const { return height_; }
     GLenum format() const { return format_; }
@@ -29,8 +36,5 @@ private:
     int height_ = 0;
 };
 
-// Human-readable name and size of the internal formats gbr uses, for --explain.
-const char* formatName(GLenum internal_format);
-int bytesPerPixel(GLenum internal_format);
 
 }  // namespace gbr::gl

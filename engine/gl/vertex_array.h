@@ -11,7 +11,7 @@ namespace detail {
 inline void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 }  // namespace detail
 
-class VertexArray : public GlObject<detail::deleteVertexArray> {
+class VertexArray : public GlObject<detail::deleteVertexArray, ObjectKind::VertexArray> {
 public:
     VertexArray() = default;
     static VertexArray create(std::string_view label) {

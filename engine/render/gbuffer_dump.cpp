@@ -51,8 +51,9 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
     if (!frame.dump) return runtimeError("internal: the frame was not rendered for a dump");
     const DumpBuffers& d = *frame.dump;
     const std::size_t n = std::size_t(frame.radiance.width) * frame.radiance.height;
+    // The decode pass wrote albedo alpha 1 on surfaces and cleared the background to 0.
     std::vector<bool> surface(n);
-    for (std::size_t i = 0; i < n; ++i) surface[i] = d.position[4 * i + 3] != 0.0f;
+    for (std::size_t i = 0; i < n; ++i) surface[i] = d.albedo[4 * i + 3] != 0.0f;
 
     ChannelImage out;
     out.width = frame.radiance.width;
@@ -62,28 +63,13 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
         addFromRgba(out, frame.radiance.pixels, all, {"R", "G", "B", "A"}, 0.0f);
     }
     if (wanted(layers, "albedo")) addFromRgba(out, d.albedo, surface, {"albedo.R", "albedo.G", "albedo.B"}, 0.0f);
-
-    // N and P back to world space, in double, from the view-space values the lighting used.
-    const glm::dmat4 view_to_world = glm::inverse(view.view);
-    const glm::dmat3 rotation_to_world(view_to_world);
-    if (wanted(layers, "N") || wanted(layers, "P") || wanted(layers, "Z")) {
-        std::vector<float> world_n(4 * n, 0.0f), world_p(4 * n, 0.0f), depth(4 * n, 0.0f);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!surface[i]) continue;
-            const glm::dvec3 vn(d.normal[4 * i], d.normal[4 * i + 1], d.normal[4 * i + 2]);
-            const glm::dvec3 vp(d.position[4 * i], d.position[4 * i + 1], d.position[4 * i + 2]);
-            const glm::dvec3 wn = glm::normalize(rotation_to_world * vn);
-            const glm::dvec3 wp = glm::dvec3(view_to_world * glm::dvec4(vp, 1.0));
-            for (int c = 0; c < 3; ++c) {
-                world_n[4 * i + c] = float(wn[c]);
-                world_p[4 * i + c] = float(wp[c]);
-            }
-            depth[4 * i] = float(-vp.z);  // distance along the view axis
-        }
-        if (wanted(layers, "N")) addFromRgba(out, world_n, surface, {"N.X", "N.Y", "N.Z"}, 0.0f);
-        if (wanted(layers, "P")) addFromRgba(out, world_p, surface, {"P.X", "P.Y", "P.Z"}, 0.0f);
-        if (wanted(layers, "Z"))
-            addFromRgba(out, depth, surface, {"Z"}, std::numeric_limits<float>::infinity());
+    // World-space N and P and the view-axis distance, as the decode pass wrote them.
+    if (wanted(layers, "N")) addFromRgba(out, d.world_normal, surface, {"N.X", "N.Y", "N.Z"}, 0.0f);
+    if (wanted(layers, "P")) addFromRgba(out, d.world_position, surface, {"P.X", "P.Y", "P.Z"}, 0.0f);
+    if (wanted(layers, "Z")) {
+        std::vector<float> depth(4 * n);
+        for (std::size_t i = 0; i < n; ++i) depth[4 * i] = d.world_position[4 * i + 3];
+        addFromRgba(out, depth, surface, {"Z"}, std::numeric_limits<float>::infinity());
     }
     const struct {
         const char* layer;
@@ -103,7 +89,7 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
     }
     if (wanted(layers, "material")) {
         std::vector<float> material(4 * n);
-        for (std::size_t i = 0; i < n; ++i) material[4 * i] = d.normal[4 * i + 3];
+        for (std::size_t i = 0; i < n; ++i) material[4 * i] = d.world_normal[4 * i + 3];
         addFromRgba(out, material, surface, {"material"}, -1.0f);
     }
     if (wanted(layers, "object")) out.channels.push_back({"object", frame.object_ids});

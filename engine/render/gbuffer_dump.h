@@ -5,7 +5,7 @@
 
 #include "image/image.h"
 #include "render/renderer.h"
-#include "render/view.h"
+#include "frame/view.h"
 #include "util/error.h"
 
 #include <string>

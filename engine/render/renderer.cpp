@@ -1,20 +1,11 @@
 #include "render/renderer.h"
 
+#include "frame/view.h"
 #include "gl/debug_output.h"
-#include "passes/forward_pass.h"
-#include "passes/frame_resources.h"
-#include "passes/gbuffer.h"
-#include "passes/geometry_pass.h"
-#include "passes/lighting_pass.h"
-#include "passes/outline_pass.h"
-#include "passes/scene_resources.h"
-#include "passes/transparency_pass.h"
-#include "render/view.h"
+#include "passes/frame_context.h"
+#include "passes/frame_graph.h"
 
-#include <algorithm>
 #include <chrono>
-#include <cstring>
-#include <functional>
 
 namespace gbr {
 
@@ -22,42 +13,45 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Times one pass with a wall clock around glFinish: GL timer queries are meaningless on
-// software rasterisers (PLATFORM.md), and passes are few per frame.
-class PassTimer {
-public:
-    explicit PassTimer(std::vector<PassTiming>& out) : out_(out) {}
-    template <class F>
-    Result<void> run(const char* name, F&& work) {
-        const auto start = Clock::now();
-        auto ok = work();
-        glFinish();
-        out_.push_back({name, std::chrono::duration<double, std::milli>(Clock::now() - start).count()});
-        return ok;
-    }
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 
-private:
-    std::vector<PassTiming>& out_;
+LightList frameLights(const FrameInput& input, const ViewSetup& view, const RenderOptions& options) {
+    // disable_skips keeps out-of-view lights (a frustum without planes culls nothing) and
+    // zero-intensity ones, so tests can show that dropping them changes no pixel.
+    const ViewFrustum frustum = options.disable_skips ? ViewFrustum{} : frustumFromProjection(view.projection);
+    const std::vector<Light> lights(input.lights.begin(), input.lights.end());
+    return buildLightList(lights, view.view, frustum, options.cutoff, options.disable_skips);
+}
+
+// The plan and the compiled graph of one frame; `context` gets the GL members from the caller.
+struct PlannedFrame {
+    ViewSetup view;
+    FramePlan plan;
 };
 
-// GL rows are bottom-up; every gbr output is top-down.
-template <class T>
-std::vector<T> readRowsTopDown(GLuint framebuffer, GLenum attachment, int width, int height,
-                               GLenum format, GLenum type, int components) {
-    std::vector<T> bottom_up(std::size_t(width) * height * components);
-    glNamedFramebufferReadBuffer(framebuffer, attachment);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, format, type, bottom_up.data());
-    std::vector<T> top_down(bottom_up.size());
-    const std::size_t row = std::size_t(width) * components;
-    for (int y = 0; y < height; ++y)
-        std::memcpy(&top_down[std::size_t(y) * row], &bottom_up[std::size_t(height - 1 - y) * row],
-                    row * sizeof(T));
-    return top_down;
+PlannedFrame decide(const Scene& scene, const FrameInput& input, const RenderOptions& options) {
+    PlannedFrame f;
+    f.view = makeViewSetup(input.camera, input.image.width, input.image.height);
+    f.plan = decideFrame(scene, options, frameLights(input, f.view, options));
+    return f;
+}
+
+Result<PassGraph> compileInto(FramePlan& plan, const FrameContext& context) {
+    auto graph = buildFrameGraph(context);
+    if (!graph) return std::unexpected(graph.error());
+    recordGraph(plan, *graph);
+    if (context.image.outline && !graph->runs("outline"))
+        plan.warnings.push_back("the outline needs a deferred lighting strategy (it reads the "
+                                "G-buffer's depth and normals); strategy " +
+                                std::string(strategyName(plan.strategy)) + " draws none");
+    return graph;
 }
 
 }  // namespace
+
+FrameInput frameInputOf(const Scene& scene) { return {scene.camera, scene.image, scene.lights}; }
 
 GlInfo queryGlInfo(const std::string& backend) {
     auto str = [](GLenum e) {
@@ -69,124 +63,77 @@ GlInfo queryGlInfo(const std::string& backend) {
 
 Renderer::Renderer() : fullscreen_(gl::VertexArray::create("fullscreen (no attributes)")) {}
 
-FramePlan Renderer::plan(const Scene& scene, const RenderOptions& options) {
-    const ViewSetup view = makeViewSetup(scene.camera, scene.image.width, scene.image.height);
-    // disable_skips keeps out-of-view lights (a frustum without planes culls nothing) and
-    // zero-intensity ones, so tests can show that dropping them changes no pixel.
-    const ViewFrustum frustum = options.disable_skips ? ViewFrustum{} : frustumFromProjection(view.projection);
-    LightList lights = buildLightList(scene.lights, view.view, frustum, options.cutoff,
-                                      options.disable_skips);
-    return planFrame(scene, options, std::move(lights));
+Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& options) {
+    const FrameInput input = frameInputOf(scene);
+    PlannedFrame f = decide(scene, input, options);
+    const FrameContext context{scene, f.view, input.image, f.plan, options};
+    auto graph = compileInto(f.plan, context);
+    if (!graph) return std::unexpected(graph.error());
+    return std::move(f.plan);
+}
+
+Result<void> Renderer::setScene(const Scene& scene) {
+    const auto start = Clock::now();
+    resources_.reset();  // release the previous scene's objects before uploading the next
+    scene_ = nullptr;
+    auto uploaded = SceneResources::upload(scene);
+    if (!uploaded) return std::unexpected(uploaded.error());
+    glFinish();  // the upload's cost is the upload's, not the first frame's
+    resources_ = std::move(*uploaded);
+    scene_ = &scene;
+    upload_ms_ = msSince(start);
+    return {};
 }
 
 Result<FrameResult> Renderer::render(const Scene& scene, const RenderOptions& options) {
+    if (auto ok = setScene(scene); !ok) return std::unexpected(ok.error());
+    auto frame = renderFrame(frameInputOf(scene), options);
+    if (frame) frame->upload_ms = upload_ms_;
+    return frame;
+}
+
+Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderOptions& options) {
+    if (!scene_ || !resources_) return runtimeError("internal: renderFrame without a scene (call setScene)");
     const auto frame_start = Clock::now();
-    const int width = scene.image.width;
-    const int height = scene.image.height;
-    FrameResult result;
-    result.plan = plan(scene, options);
-    const FramePlan& plan = result.plan;
-    const ViewSetup view = makeViewSetup(scene.camera, width, height);
-
-    auto resources = SceneResources::upload(scene);
-    if (!resources) return std::unexpected(resources.error());
-    const FrameResources frame = FrameResources::upload(plan.lights, view, scene, options.cutoff);
-    frame.bind(*resources);
-
-    const bool deferred = plan.strategy != LightingStrategy::Forward;
-    PassTimer timer(result.timings);
-    GBuffer gbuffer;
-    if (deferred) {
-        auto created = createGBuffer(width, height, plan.features.write_ids,
-                                     plan.features.emissive_textures);
-        if (!created) return std::unexpected(created.error());
-        gbuffer = std::move(*created);
-    }
-    if (options.dump && !deferred)
+    const Scene& scene = *scene_;
+    PlannedFrame f = decide(scene, input, options);
+    if (options.dump && !strategyUsesGBuffer(f.plan.strategy))
         return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
-    auto hdr = createHdrTarget(width, height, deferred ? &gbuffer.depth : nullptr, options.dump);
-    if (!hdr) return std::unexpected(hdr.error());
-    const glm::vec3 background(scene.image.background);
 
-    // The chain is the plan's: every pass the graph kept, in order. Each entry binds a
-    // pass to its inputs; a pass the plan skipped is never called.
-    struct PassExecution {
-        const char* name;
-        std::function<Result<void>()> run;
-    };
-    const PassExecution executions[] = {
-        {"geometry", [&] { return runGeometryPass({*resources, view, plan.features}, gbuffer, programs_); }},
-        {"lighting", [&] {
-             clearHdrTarget(*hdr, background, false);
-             return runDeferredLightingPass(gbuffer, plan.features, fullscreen_, *hdr, programs_);
-         }},
-        {"forward-opaque", [&] {
-             clearHdrTarget(*hdr, background, true);
-             return runForwardOpaquePass(*resources, view, plan.features, *hdr, programs_);
-         }},
-        {"transparency", [&]() -> Result<void> {
-             auto drawn = runTransparencyPass({scene, *resources, view, plan.features}, *hdr, programs_);
-             if (!drawn) return std::unexpected(drawn.error());
-             return {};
-         }},
-        {"outline", [&] { return runOutlinePass({gbuffer, *scene.image.outline, fullscreen_}, *hdr, programs_); }},
-    };
-    Result<void> ok;
-    for (const PlannedPass& pass : plan.passes) {
-        if (!pass.runs || !ok) continue;
-        const auto it = std::find_if(std::begin(executions), std::end(executions),
-                                     [&](const PassExecution& e) { return pass.name == e.name; });
-        // The tonemap runs on the CPU when the PNG is written, not here.
-        if (it == std::end(executions)) continue;
-        ok = timer.run(it->name, it->run);
-    }
-    if (!ok) return std::unexpected(ok.error());
+    FrameResult result;
+    const FrameContext context{scene, f.view, input.image, f.plan, options,
+                               &*resources_, &programs_, &fullscreen_, &result};
+    auto graph = compileInto(f.plan, context);
+    if (!graph) return std::unexpected(graph.error());
+    if (auto ok = pool_.allocate(*graph, input.image.width, input.image.height); !ok)
+        return std::unexpected(ok.error());
+    result.target_bytes = pool_.allocatedBytes();
+    frame_buffers_.update(f.plan.lights, f.view, scene.ambient, input.image.background, options.cutoff);
+    frame_buffers_.bind(*resources_);
 
-    const auto readback_start = Clock::now();
-    result.radiance.width = width;
-    result.radiance.height = height;
-    result.radiance.pixels = readRowsTopDown<float>(hdr->framebuffer.id(), GL_COLOR_ATTACHMENT0,
-                                                    width, height, GL_RGBA, GL_FLOAT, 4);
-    if (options.dump) {
-        auto read4 = [&](GLuint framebuffer, int attachment) {
-            return readRowsTopDown<float>(framebuffer, GL_COLOR_ATTACHMENT0 + GLenum(attachment),
-                                          width, height, GL_RGBA, GL_FLOAT, 4);
-        };
-        DumpBuffers d;
-        d.position = read4(gbuffer.framebuffer.id(), 0);
-        d.normal = read4(gbuffer.framebuffer.id(), 1);
-        d.albedo = read4(gbuffer.framebuffer.id(), 2);
-        d.ambient = read4(hdr->framebuffer.id(), 1);
-        d.diffuse = read4(hdr->framebuffer.id(), 2);
-        d.specular = read4(hdr->framebuffer.id(), 3);
-        d.emission = read4(hdr->framebuffer.id(), 4);
-        d.light_count = read4(hdr->framebuffer.id(), 5);
-        result.dump = std::move(d);
+    // Every pass the graph kept, in order, each timed with a wall clock around glFinish: GL
+    // timer queries are meaningless on software rasterisers (PLATFORM.md).
+    for (const GraphPass& pass : graph->passes()) {
+        if (!pass.runs) continue;
+        const auto start = Clock::now();
+        PassResources resources(pool_, pass.declaration);
+        auto ok = pass.declaration.execute(resources);
+        glFinish();
+        result.timings.push_back({pass.declaration.name, msSince(start)});
+        if (!ok) return std::unexpected(ok.error());
     }
-    if ((options.write_ids || options.dump) && deferred) {  // disable_skips writes ids unread
-        const auto ids = readRowsTopDown<std::uint32_t>(gbuffer.framebuffer.id(),
-                                                        GL_COLOR_ATTACHMENT3, width, height,
-                                                        GL_RG_INTEGER, GL_UNSIGNED_INT, 2);
-        result.object_ids.resize(std::size_t(width) * height);
-        result.primitive_ids.resize(std::size_t(width) * height);
-        for (std::size_t i = 0; i < result.object_ids.size(); ++i) {
-            result.object_ids[i] = float(ids[2 * i]) - 1.0f;
-            result.primitive_ids[i] = float(ids[2 * i + 1]) - 1.0f;
-        }
-    }
-    result.timings.push_back(
-        {"readback", std::chrono::duration<double, std::milli>(Clock::now() - readback_start).count()});
     if (const char* error = gl::takeGlError(); *error)
         return runtimeError(std::string("OpenGL error during the frame: ") + error);
 
     if (const std::size_t saturated = countSaturatedFloats(result.radiance.pixels); saturated > 0)
-        result.plan.warnings.push_back(std::to_string(saturated) +
-                                       " radiance values overflowed 32-bit float and were saturated "
-                                       "at its largest finite value");
+        f.plan.warnings.push_back(std::to_string(saturated) +
+                                  " radiance values overflowed 32-bit float and were saturated "
+                                  "at its largest finite value");
     for (std::size_t i = 0; i < result.radiance.pixels.size(); i += 4)
         if (result.radiance.pixels[i + 3] > 0.0f) ++result.covered_pixels;
-    result.pixel_light_pairs = std::uint64_t(result.covered_pixels) * plan.lights.lights.size();
-    result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
+    result.pixel_light_pairs = std::uint64_t(result.covered_pixels) * f.plan.lights.lights.size();
+    result.plan = std::move(f.plan);
+    result.total_ms = msSince(frame_start);
     return result;
 }
 

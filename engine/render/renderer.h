@@ -1,16 +1,22 @@
-// Renders one frame of a scene: plans it, uploads what the plan needs, chains the passes,
-// reads back the linear HDR image. The one place where passes are put together.
+// The renderer: lives as long as its GL context and across frames. A scene is uploaded once
+// (meshes, textures, the material table); each frame then changes only the camera, the
+// light list and the frame uniforms, builds the frame graph, allocates its live targets from
+// a pool kept across frames of the same size, and runs the passes in order. `gbr render`,
+// `gbr dump`, the benchmark and the viewer all go through renderFrame().
 #pragma once
 
+#include "frame/frame_plan.h"
 #include "gl/vertex_array.h"
-#include "image/image.h"
+#include "passes/frame_resources.h"
 #include "passes/program_cache.h"
-#include "render/frame_plan.h"
+#include "passes/readback_pass.h"
+#include "passes/scene_resources.h"
+#include "passes/target_pool.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
-#include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,26 +27,23 @@ struct PassTiming {
     double ms = 0.0;
 };
 
-// Everything `gbr dump` reads back besides the radiance, top-down, 4 floats per pixel.
-struct DumpBuffers {
-    std::vector<float> position;  // view space xyz, w = 1 on surfaces
-    std::vector<float> normal;    // view space unit xyz, w = material index
-    std::vector<float> albedo;
-    std::vector<float> ambient, diffuse, specular, emission, light_count;
-};
-
-struct FrameResult {
-    ImageRGBA radiance;  // linear, top-down; A = 1 on surfaces, 0 on background
-    // object and primitive ids of the visible opaque surface (-1 = background), when asked.
-    std::vector<float> object_ids;
-    std::vector<float> primitive_ids;
-    std::optional<DumpBuffers> dump;  // with RenderOptions::dump
+struct FrameResult : FrameReadback {
     FramePlan plan;
     std::vector<PassTiming> timings;  // wall ms around glFinish, per pass run
-    double total_ms = 0.0;
+    double total_ms = 0.0;            // the frame: planning, per-frame uploads, every pass
+    double upload_ms = 0.0;           // the scene upload that preceded it (render() only)
     std::size_t covered_pixels = 0;
     std::uint64_t pixel_light_pairs = 0;  // lights evaluated, summed over covered pixels
+    std::size_t target_bytes = 0;         // what the frame's pooled targets take
 };
+
+// What changes from frame to frame.
+struct FrameInput {
+    Camera camera;
+    ImageSettings image;          // size, background, outline
+    std::span<const Light> lights;
+};
+FrameInput frameInputOf(const Scene& scene);
 
 struct GlInfo {
     std::string backend;
@@ -50,18 +53,32 @@ struct GlInfo {
 };
 GlInfo queryGlInfo(const std::string& backend);
 
-// Lives as long as the GL context; keeps compiled programs between frames.
 class Renderer {
 public:
     Renderer();
-    // Plans the frame without GL (for --explain, gbr info).
-    static FramePlan plan(const Scene& scene, const RenderOptions& options);
+
+    // Plans a frame of `scene` without GL (--explain, gbr info): the same graph a frame builds.
+    static Result<FramePlan> plan(const Scene& scene, const RenderOptions& options);
+
+    // Uploads the scene; it must stay alive and unchanged while frames render from it.
+    Result<void> setScene(const Scene& scene);
+    // One frame of the uploaded scene.
+    Result<FrameResult> renderFrame(const FrameInput& input, const RenderOptions& options);
+    // setScene(scene), then one frame with the scene's own camera, image and lights.
     Result<FrameResult> render(const Scene& scene, const RenderOptions& options);
+
     const ProgramCache& programs() const { return programs_; }
+    const TargetPool& targets() const { return pool_; }
+    double lastUploadMs() const { return upload_ms_; }
 
 private:
     ProgramCache programs_;
     gl::VertexArray fullscreen_;
+    TargetPool pool_;
+    FrameResources frame_buffers_;
+    const Scene* scene_ = nullptr;
+    std::optional<SceneResources> resources_;
+    double upload_ms_ = 0.0;
 };
 
 }  // namespace gbr

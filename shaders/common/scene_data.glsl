@@ -1,5 +1,5 @@
 // The scene data every lighting shader reads: lights, the material table and per-frame values.
-// Layouts are std430/std140 and mirrored by passes/gpu_types.h (static_asserts there).
+// Layouts are std430/std140 and mirrored by engine/lighting/gpu_tables.h (static_asserts there).
 
 struct GpuLight {
     vec4 position_range;       // view-space position (point, spot); w: range, 0 = none

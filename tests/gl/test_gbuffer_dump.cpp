@@ -26,7 +26,7 @@
 
 #include "image/image.h"
 #include "render/gbuffer_dump.h"
-#include "render/view.h"
+#include "frame/view.h"
 #include "scene/scene_loader.h"
 
 #include <OpenEXR/ImfChannelList.h>

@@ -6,7 +6,8 @@
 #include "support/gl_test_support.h"
 
 #include "gl/shader_source.h"
-#include "passes/pass_graph.h"
+#include "frame/pass_graph.h"
+#include "gl/object.h"
 #include "scene/scene_loader.h"
 
 #include <nlohmann/json.hpp>
@@ -47,7 +48,14 @@ Scene baseScene() {
     return s;
 }
 
-FramePlan planOf(const Scene& s, RenderOptions o = {}) { return Renderer::plan(s, o); }
+FramePlan planOf(const Scene& s, RenderOptions o = {}) {
+    auto plan = Renderer::plan(s, o);
+    if (!plan) {
+        ADD_FAILURE() << plan.error().message;
+        return {};
+    }
+    return std::move(*plan);
+}
 
 std::vector<std::pair<std::string, bool>> passRuns(const FramePlan& plan) {
     std::vector<std::pair<std::string, bool>> out;
@@ -72,32 +80,6 @@ std::set<std::string> changedPaths(const FramePlan& a, const FramePlan& b) {
     return out;
 }
 
-TEST(PassGraph, CullsWhatNobodyReadsAndExplainsMissingInputs) {
-    PassGraph g;
-    g.addInput("in", true);
-    g.addInput("absent", false, "no such thing in the scene");
-    g.addPass({"a", {"in"}, {"x", "unused"}}, true, "makes x");
-    g.addPass({"dead", {"in"}, {"y"}}, true, "makes y, which nobody reads");
-    g.addPass({"wants-absent", {"absent", "x"}, {"out"}}, true, "needs the absent input");
-    g.addPass({"b", {"x"}, {"out"}}, true, "makes out");
-    g.addPass({"disabled", {"x"}, {"z"}}, false, "turned off");
-    g.addPass({"needs-z", {"z"}, {"out"}}, true, "needs z");
-    g.addOutput("out");
-    g.compile();
-    EXPECT_TRUE(g.runs("a"));
-    EXPECT_FALSE(g.runs("dead"));
-    EXPECT_FALSE(g.runs("wants-absent"));
-    EXPECT_TRUE(g.runs("b"));
-    EXPECT_FALSE(g.runs("disabled"));
-    EXPECT_FALSE(g.runs("needs-z"));
-    EXPECT_EQ(g.passes()[1].reason, "nothing reads what it writes (y)");
-    EXPECT_EQ(g.passes()[2].reason, "no such thing in the scene");
-    EXPECT_EQ(g.passes()[5].reason, "needs z, but disabled is skipped (turned off)");
-    EXPECT_TRUE(g.live("x"));
-    EXPECT_FALSE(g.live("unused"));
-    EXPECT_FALSE(g.live("y"));
-}
-
 TEST(PassSkipping, OpaqueSceneRunsNoTransparencyAndAllocatesOnlyWhatIsRead) {
     for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Forward}) {
         const FramePlan plan = planOf(baseScene(), {.strategy = strategy});
@@ -108,8 +90,8 @@ TEST(PassSkipping, OpaqueSceneRunsNoTransparencyAndAllocatesOnlyWhatIsRead) {
         for (const PlannedPass& p : plan.passes)
             if (p.runs) read.insert(p.reads.begin(), p.reads.end());
         for (const std::string& r : plan.live_resources)
-            EXPECT_TRUE(read.contains(r) || r == resource::kRadiance || r == resource::kPng) << r;
-        for (const AttachmentInfo& a : plan.attachments) EXPECT_NE(a.name, "ids") << "nothing reads ids";
+            EXPECT_TRUE(read.contains(r)) << r << " is allocated but nothing reads it";
+        for (const TargetInfo& a : plan.attachments) EXPECT_NE(a.name, "ids") << "nothing reads ids";
         if (strategy == LightingStrategy::Forward) {
             EXPECT_TRUE(plan.attachments.empty());
         }
@@ -118,7 +100,7 @@ TEST(PassSkipping, OpaqueSceneRunsNoTransparencyAndAllocatesOnlyWhatIsRead) {
     // ... and a dump brings the ids and the terms back.
     const FramePlan dump = planOf(baseScene(), {.dump = true});
     bool ids = false;
-    for (const AttachmentInfo& a : dump.attachments) ids |= a.name == "ids";
+    for (const TargetInfo& a : dump.attachments) ids |= a.name == "ids";
     EXPECT_TRUE(ids);
     EXPECT_TRUE(dump.features.write_terms);
 }
@@ -189,7 +171,10 @@ TEST(PassSkipping, EachFeatureBringsBackExactlyItsPassOrPath) {
     EXPECT_EQ(changedPaths(plain, planOf(cartoon)), std::set<std::string>{"toon"});
 
     EXPECT_EQ(changedPaths(plain, planOf(base, {.write_ids = true})), std::set<std::string>{"ids"});
-    EXPECT_EQ(changedPasses(plain, planOf(base, {.png_output = false})), std::set<std::string>{"tonemap"});
+    // A linear output changes no pass: the PNG's tonemap runs on the CPU after the readback.
+    EXPECT_TRUE(changedPasses(plain, planOf(base, {.png_output = false})).empty());
+    // A dump brings back the decode pass and nothing else.
+    EXPECT_EQ(changedPasses(plain, planOf(base, {.dump = true})), std::set<std::string>{"decode"});
 }
 
 // The features a skip removes, present in the scene in a form that contributes nothing: an
@@ -290,34 +275,60 @@ TEST(PassSkipping, StatsJsonRecordsThePlan) {
 namespace gbr::test {
 namespace {
 
-// Not a check: what the skips save on the built-in showcase at its own 960x540, medians of
-// 5 frames each, interleaved so machine noise hits both alike. Run with
-// --gtest_also_run_disabled_tests --gtest_filter=*SkipSavings* (docs/pipeline.md quotes it).
-TEST(PassSkipping, DISABLED_SkipSavingsOnTheShowcase) {
-    const Scene s = builtinShowcaseScene();
-    auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
+// What the skips save on the built-in showcase, as work rather than time (timings belong to
+// `gbr bench`): fewer passes run, fewer shader paths compiled, fewer bytes of targets, and
+// not a single pixel different.
+TEST(PassSkipping, SkipsSaveWorkOnTheShowcase) {
+    Scene s = builtinShowcaseScene();
+    s.image.width = 160;
+    s.image.height = 90;
     for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Forward}) {
-        renderOrFail(s, {.strategy = strategy});  // JIT warm-up of both variants
-        renderOrFail(s, {.strategy = strategy, .disable_skips = true});
-        std::vector<double> with, without;
-        std::map<std::string, std::vector<double>> pass_with, pass_without;
-        for (int k = 0; k < 5; ++k) {
-            const FrameResult a = renderOrFail(s, {.strategy = strategy});
-            const FrameResult b = renderOrFail(s, {.strategy = strategy, .disable_skips = true});
-            with.push_back(a.total_ms);
-            without.push_back(b.total_ms);
-            for (const PassTiming& t : a.timings) pass_with[t.pass].push_back(t.ms);
-            for (const PassTiming& t : b.timings) pass_without[t.pass].push_back(t.ms);
+        const FrameResult with = renderOrFail(s, {.strategy = strategy});
+        const FrameResult without = renderOrFail(s, {.strategy = strategy, .disable_skips = true});
+        auto running = [](const FramePlan& p) {
+            return std::count_if(p.passes.begin(), p.passes.end(), [](const PlannedPass& x) { return x.runs; });
+        };
+        EXPECT_LT(running(with.plan), running(without.plan)) << "the showcase has no transparency to draw";
+        EXPECT_LT(with.plan.features.defines().size(), without.plan.features.defines().size());
+        if (strategy == LightingStrategy::DeferredNaive) {
+            EXPECT_LT(with.target_bytes, without.target_bytes) << "no ids attachment without a reader";
         }
-        std::printf("%s: frame median %.1f ms with skips, %.1f ms without (saved %.1f ms)\n",
-                    strategyName(strategy), median(with), median(without), median(without) - median(with));
-        for (const auto& [pass, times] : pass_without)
-            std::printf("  %-15s %.1f ms with skips, %.1f ms without\n", pass.c_str(),
-                        pass_with.contains(pass) ? median(pass_with[pass]) : 0.0, median(times));
+        EXPECT_LE(with.plan.lights.lights.size(), without.plan.lights.lights.size());
+        ASSERT_EQ(with.radiance.pixels.size(), without.radiance.pixels.size());
+        EXPECT_TRUE(with.radiance.pixels == without.radiance.pixels) << strategyName(strategy);
     }
+}
+
+// The renderer lives across frames: a second frame of the same scene at the same size
+// allocates no target and no GL object, and gives the same image; a new size reallocates.
+TEST(FrameGraph, SteadyFramesAllocateNothingAndResizeReallocates) {
+    Scene s = builtinShowcaseScene();
+    s.image.width = 96;
+    s.image.height = 54;
+    Renderer& r = sharedRenderer();
+    ASSERT_TRUE(r.setScene(s));
+    RenderOptions o;
+    o.png_output = false;
+    auto first = r.renderFrame(frameInputOf(s), o);
+    ASSERT_TRUE(first) << first.error().message;
+    const std::size_t allocations = r.targets().allocationCount();
+    const long objects = gl::liveObjectsTotal();
+    for (int k = 0; k < 3; ++k) {
+        auto again = r.renderFrame(frameInputOf(s), o);
+        ASSERT_TRUE(again);
+        EXPECT_TRUE(again->radiance.pixels == first->radiance.pixels) << "frame " << k;
+    }
+    EXPECT_EQ(r.targets().allocationCount(), allocations) << "steady frames reuse the pool";
+    EXPECT_EQ(gl::liveObjectsTotal(), objects) << "no GL object grows from frame to frame";
+    FrameInput bigger = frameInputOf(s);
+    bigger.image.width = 120;
+    bigger.image.height = 60;
+    auto resized = r.renderFrame(bigger, o);
+    ASSERT_TRUE(resized);
+    EXPECT_GT(r.targets().allocationCount(), allocations);
+    EXPECT_EQ(r.targets().width(), 120);
+    EXPECT_EQ(resized->radiance.width, 120);
+    EXPECT_EQ(resized->radiance.height, 60);
 }
 
 }  // namespace

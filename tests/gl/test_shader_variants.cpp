@@ -1,11 +1,12 @@
-// Every shader variant the renderer can request compiles offline with glslangValidator (the
-// Khronos reference front end, independent of the driver), and the binding points shared by
-// GLSL and C++ agree. Needs no context; runs once (under the egl label).
+// A representative set of shader variants (each flag alone and with everything else, under
+// every G-buffer layout and tile size: frame/shader_variant.h) compiles offline with
+// glslangValidator (the Khronos reference front end, independent of the driver), and the
+// binding points shared by GLSL and C++ agree. Needs no context; runs once (under egl).
 #include "support/gl_test_support.h"
 
 #include "gl/shader_source.h"
 #include "passes/bindings.h"
-#include "passes/shader_variant.h"
+#include "frame/shader_variant.h"
 #include "util/resources.h"
 
 #include <algorithm>
@@ -31,10 +32,10 @@ struct Stage {
 constexpr Stage kStages[] = {
     {"geometry.vert", "vert"}, {"geometry.frag", "frag"}, {"fullscreen.vert", "vert"},
     {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
-    {"transparent.frag", "frag"}, {"outline.frag", "frag"},
+    {"transparent.frag", "frag"}, {"outline.frag", "frag"}, {"gbuffer_decode.frag", "frag"},
 };
 
-TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
+TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {
     skipUnlessEgl();
     const std::string validator = GBR_GLSLANG_VALIDATOR;
     if (validator.empty() || validator.find("NOTFOUND") != std::string::npos)
@@ -47,9 +48,9 @@ TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
     std::vector<std::string> files;
     std::map<std::string, std::string> described;
     int index = 0;
-    for (const ShaderFeatures& features : allShaderFeatureCombinations()) {
+    for (const ShaderFeatures& features : representativeShaderFeatures()) {
         for (const Stage& stage : kStages) {
-            auto source = gl::assembleShader(stage.file, features.defines());
+            auto source = gl::assembleShader(stage.file, features.preludeDefines());
             ASSERT_TRUE(source) << source.error().message;
             const std::string name = "v" + std::to_string(index++) + "." + stage.glslang_stage;
             std::ofstream(dir / name) << *source;
@@ -74,7 +75,7 @@ TEST(ShaderVariants, EveryVariantCompilesWithGlslangValidator) {
         if (output.find(name + "\nERROR") != std::string::npos || output.find("ERROR: " + (dir / name).string()) != std::string::npos)
             failing += "  " + what + "\n";
     EXPECT_EQ(status, 0) << failing << output.substr(0, 4000);
-    EXPECT_EQ(index, int(allShaderFeatureCombinations().size() * std::size(kStages)));
+    EXPECT_EQ(index, int(representativeShaderFeatures().size() * std::size(kStages)));
     std::filesystem::remove_all(dir);
 }
 
@@ -93,17 +94,25 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
         {"GBR_BINDING_LIGHTS", binding::kLights},
         {"GBR_BINDING_MATERIALS", binding::kMaterials},
         {"GBR_BINDING_FRAME", binding::kFrame},
-        {"GBR_UNIT_GBUFFER_POSITION", binding::kUnitGBufferPosition},
-        {"GBR_UNIT_GBUFFER_NORMAL", binding::kUnitGBufferNormal},
-        {"GBR_UNIT_GBUFFER_ALBEDO", binding::kUnitGBufferAlbedo},
         {"GBR_UNIT_BASE_TEXTURE", binding::kUnitBaseTexture},
-        {"GBR_UNIT_GBUFFER_DEPTH", binding::kUnitGBufferDepth},
-        {"GBR_UNIT_HDR", binding::kUnitHdr},
         {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
-        {"GBR_UNIT_GBUFFER_EMISSION", binding::kUnitGBufferEmission},
         {"GBR_UNIT_NORMAL_TEXTURE", binding::kUnitNormalTexture},
     };
     EXPECT_EQ(glsl, cpp);
+}
+
+// The G-buffer's texture units come from its layout; they must not collide with the
+// material textures' units, which the geometry pass binds while... and the lighting pass
+// never unbinds.
+TEST(ShaderVariants, GBufferUnitsDoNotCollideWithMaterialTextureUnits) {
+    skipUnlessEgl();
+    const unsigned material_units[] = {binding::kUnitBaseTexture, binding::kUnitEmissiveTexture,
+                                       binding::kUnitNormalTexture};
+    for (GBufferLayoutKind kind : {GBufferLayoutKind::Full})
+        for (const GBufferAttachment& a : gbufferLayout(kind).attachments)
+            for (unsigned u : material_units) {
+                EXPECT_NE(a.unit, int(u)) << gbufferLayoutName(kind) << " " << a.name;
+            }
 }
 
 TEST(ShaderVariants, AssemblerReportsAMissingInclude) {

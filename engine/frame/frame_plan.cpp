@@ -1,9 +1,8 @@
-#include "render/frame_plan.h"
-
-#include "passes/pass_graph.h"
+#include "frame/frame_plan.h"
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 namespace gbr {
 
@@ -16,17 +15,15 @@ const char* strategyName(LightingStrategy s) {
     return "?";
 }
 
+bool strategyUsesGBuffer(LightingStrategy s) { return s != LightingStrategy::Forward; }
+
 bool FramePlan::runs(const std::string& pass) const {
     for (const PlannedPass& p : passes)
         if (p.name == pass) return p.runs;
-    return false;
+    throw std::logic_error("frame plan: unknown pass '" + pass + "'");
 }
 
 namespace {
-
-std::string plural(std::size_t n, const char* what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-}
 
 // The shader variant, each flag with the reason it is compiled in or out (SPEC 5: light
 // types absent, no specular, no textures are compiled out). The first material that needs
@@ -94,97 +91,71 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
     return f;
 }
 
-// Everything a frame may run, in SPEC 5 order, each with what it reads and writes.
-void declarePasses(PassGraph& graph, const Scene& scene, const RenderOptions& options,
-                   const FramePlan& plan, bool deferred, bool emission_layer) {
-    using namespace resource;
-    const std::string strategy = strategyName(plan.strategy);
-    graph.addInput(kOpaqueSurfaces, true);
-    graph.addInput(kLights, true);
-    graph.addInput(kTransparentSurfaces, plan.transparent_draws > 0 || options.disable_skips,
-                   "no transparent material");
-    graph.addInput(kOutlineRequest, scene.image.outline.has_value(), "no outline requested");
-
-    std::vector<std::string> gbuffer = {kPosition, kNormal, kAlbedo, kIds, kDepth};
-    std::vector<std::string> lighting_reads = {kPosition, kNormal, kAlbedo, kDepth, kLights};
-    if (emission_layer) {
-        gbuffer.insert(gbuffer.begin() + 3, kEmission);
-        lighting_reads.insert(lighting_reads.begin() + 3, kEmission);
-    }
-    graph.addPass({"geometry", {kOpaqueSurfaces}, gbuffer}, deferred,
-                  deferred ? "opaque and alpha-masked surfaces into the G-buffer"
-                           : "strategy forward has no G-buffer");
-    graph.addPass({"lighting", lighting_reads, {kRadiance, kTerms}}, deferred,
-                  deferred ? "strategy " + strategy + ", " + plural(plan.lights.lights.size(), "light") +
-                                 ", background pixels not lit"
-                           : "strategy forward lights in the forward-opaque pass");
-    graph.addPass({"forward-opaque", {kOpaqueSurfaces, kLights}, {kRadiance, kDepth}}, !deferred,
-                  deferred ? "deferred strategy lights in the lighting pass"
-                           : "strategy forward: every opaque fragment loops over all lights");
-    graph.addPass({"transparency", {kTransparentSurfaces, kLights, kDepth, kRadiance}, {kRadiance}}, true,
-                  plan.transparent_draws > 0
-                      ? plural(plan.transparent_draws, "transparent draw") + ", sorted back to front, blended over"
-                      : "forced on with nothing to draw (RenderOptions::disable_skips)");
-    graph.addPass({"outline", {kOutlineRequest, kDepth, kNormal, kRadiance}, {kRadiance}}, true,
-                  "outline requested: depth and normal discontinuities of the G-buffer");
-    graph.addPass({"tonemap", {kRadiance}, {kPng}}, options.png_output,
-                  options.png_output ? "PNG output" : "linear output, no tonemap");
-
-    graph.addOutput(kRadiance);  // always read back
-    if (options.png_output) graph.addOutput(kPng);
-    // Ids: read back for dumps and coverage; with disable_skips allocated and written anyway.
-    if (options.write_ids || options.dump || options.disable_skips) graph.addOutput(kIds);
-    if (options.dump) {
-        for (const char* r : {kPosition, kNormal, kAlbedo, kTerms}) graph.addOutput(r);
-        if (emission_layer) graph.addOutput(kEmission);
-    }
-}
-
 }  // namespace
 
-FramePlan planFrame(const Scene& scene, const RenderOptions& options, LightList lights) {
+FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightList lights) {
     FramePlan plan;
     // Auto: with the strategies built so far, deferred-naive is never slower than forward
     // once there is overdraw, and equal without it; tiled/clustered will join the choice.
     plan.strategy = options.strategy == LightingStrategy::Auto ? LightingStrategy::DeferredNaive
                                                               : options.strategy;
+    plan.layout = options.gbuffer;
     plan.lights = std::move(lights);
     for (const Instance& i : scene.instances) {
         plan.triangles += scene.meshes[std::size_t(i.mesh)].triangle_count();
         const int m = i.material(scene.meshes);
         if (scene.materials[std::size_t(m < 0 ? 0 : m)].transparent()) ++plan.transparent_draws;
     }
-    const bool deferred = plan.strategy != LightingStrategy::Forward;
     const bool want_ids = options.write_ids || options.dump || options.disable_skips;
     plan.features = featuresOf(scene, plan.lights, want_ids, options.dump, options.disable_skips,
                                plan.shader_paths);
+    plan.features.gbuffer = options.gbuffer;
+    return plan;
+}
 
-    PassGraph graph;
-    declarePasses(graph, scene, options, plan, deferred, plan.features.emissive_textures);
-    graph.compile();
+void recordGraph(FramePlan& plan, const PassGraph& graph) {
+    plan.passes.clear();
     for (const GraphPass& p : graph.passes())
         plan.passes.push_back({p.declaration.name, p.runs, p.reason, p.declaration.reads,
                                p.declaration.writes});
     plan.live_resources = graph.liveResources();
 
+    const GBufferLayout& layout = gbufferLayout(plan.layout);
+    auto isGBuffer = [&](const std::string& resource) {
+        return std::any_of(layout.attachments.begin(), layout.attachments.end(),
+                           [&](const GBufferAttachment& a) { return a.resource() == resource; });
+    };
     // The variant follows the graph: ids and terms are written only where something reads them.
-    plan.features.write_ids = graph.live(resource::kIds);
+    plan.features.write_ids = graph.live(layout.attachment("ids").resource());
     plan.features.write_terms = graph.live(resource::kTerms);
-    if (graph.runs("geometry")) {
-        plan.attachments = fullLayoutAttachments(plan.features.write_ids, plan.features.emissive_textures);
-        plan.gbuffer_bytes_per_pixel = totalBytesPerPixel(plan.attachments);
+    for (ShaderPathDecision& d : plan.shader_paths) {
+        if (d.name == "ids" && d.compiled && !plan.features.write_ids) {
+            d.compiled = false;
+            d.reason = "no pass that runs writes the G-buffer";
+        }
+        if (d.name == "terms" && d.compiled && !plan.features.write_terms) {
+            d.compiled = false;
+            d.reason = "no pass that runs writes the lighting terms";
+        }
     }
-    plan.targets.push_back({"hdr radiance", "RGBA32F", 16});
-    if (plan.features.write_terms)
-        plan.targets.push_back({"hdr terms (ambient, diffuse, specular, emission, light count)",
-                                "5 x RGBA32F", 5 * 16});
-    if (!deferred) plan.targets.push_back({"forward depth", "DEPTH32F", 4});
-
-    if (scene.image.outline && !graph.runs("outline"))
-        plan.warnings.push_back("the outline needs a deferred lighting strategy (it reads the "
-                                "G-buffer's depth and normals); strategy " +
-                                std::string(strategyName(plan.strategy)) + " draws none");
-    return plan;
+    plan.attachments.clear();
+    plan.targets.clear();
+    plan.gbuffer_bytes_per_pixel = 0;
+    // G-buffer attachments in the layout's order (depth last), then the other targets in
+    // the order the graph creates them.
+    const bool geometry_runs = graph.runs("geometry");
+    if (geometry_runs)
+        for (const GBufferAttachment& a : layout.attachments)
+            if (std::find(graph.allocatedResources().begin(), graph.allocatedResources().end(), a.resource()) !=
+                graph.allocatedResources().end()) {
+                plan.attachments.push_back({a.name, pixelFormatName(a.format), pixelFormatBytes(a.format)});
+                plan.gbuffer_bytes_per_pixel += pixelFormatBytes(a.format);
+            }
+    for (const std::string& r : graph.allocatedResources()) {
+        const ResourceDesc* desc = graph.descriptor(r);
+        if (!desc || (geometry_runs && isGBuffer(r))) continue;
+        plan.targets.push_back({r, describeResource(*desc), int(resourceBytes(*desc, 1, 1))});
+    }
 }
 
 std::string FramePlan::explain() const {
@@ -194,7 +165,7 @@ std::string FramePlan::explain() const {
         return out.empty() ? std::string("-") : out;
     };
     std::ostringstream out;
-    out << "plan: strategy " << strategyName(strategy) << "\n";
+    out << "plan: strategy " << strategyName(strategy) << ", g-buffer " << gbufferLayoutName(layout) << "\n";
     out << "passes:\n";
     for (const PlannedPass& p : passes) {
         out << "  " << (p.runs ? "run " : "skip") << "  " << p.name << ": " << p.reason << "\n";
@@ -212,11 +183,11 @@ std::string FramePlan::explain() const {
         out << "g-buffer: none\n";
     } else {
         out << "g-buffer (" << gbuffer_bytes_per_pixel << " bytes/pixel):\n";
-        for (const AttachmentInfo& a : attachments)
+        for (const TargetInfo& a : attachments)
             out << "  " << a.name << " " << a.format << " " << a.bytes_per_pixel << " B\n";
     }
     out << "other targets:\n";
-    for (const AttachmentInfo& t : targets)
+    for (const TargetInfo& t : targets)
         out << "  " << t.name << " " << t.format << " " << t.bytes_per_pixel << " B\n";
     out << "shader variant: " << features.describe() << "\n";
     for (const ShaderPathDecision& d : shader_paths)

@@ -1,11 +1,14 @@
-// The plan of SPEC 5 for one frame, decided from the scene and the options before any GL
-// call: which passes run and why the others are skipped, the G-buffer attachments, the shader
-// variant and the light counts. `--explain`, `gbr info SCENE` and `--stats` print it.
+// The plan of SPEC 5 for one frame, decided before any GL call: the lighting strategy, the
+// culled light list, the shader variant with the reason for each path, and (recorded from
+// the compiled frame graph) which passes run and why the others are skipped, the G-buffer
+// attachments and the other targets. `--explain`, `gbr info SCENE` and `--stats` print it.
+// Plain data: no GL.
 #pragma once
 
+#include "frame/gbuffer_layout.h"
+#include "frame/pass_graph.h"
+#include "frame/shader_variant.h"
 #include "lighting/light_list.h"
-#include "passes/gbuffer.h"
-#include "passes/shader_variant.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -16,13 +19,16 @@ namespace gbr {
 enum class LightingStrategy { Auto, Forward, DeferredNaive };
 
 const char* strategyName(LightingStrategy s);
+// Whether the strategy shades from a G-buffer (and so has a geometry pass).
+bool strategyUsesGBuffer(LightingStrategy s);
 
 struct RenderOptions {
     LightingStrategy strategy = LightingStrategy::Auto;
+    GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;
     double cutoff = 1e-3;    // SPEC 4.4
     bool write_ids = false;  // object/primitive ids (dumps, coverage comparison)
     bool dump = false;       // keep every G-buffer layer and lighting term (gbr dump)
-    bool png_output = true;  // the tonemap/encode step runs for PNG outputs only
+    bool png_output = true;  // the caller tonemaps the radiance for a PNG (on the CPU)
     // For tests and measurements only: turns off every skip that cannot change the image
     // (the transparency pass with nothing to draw, every light type, specular, toon and
     // texture code compiled in, the ids attachment allocated, zero-intensity and out-of-view
@@ -35,7 +41,7 @@ struct PlannedPass {
     std::string name;
     bool runs = false;
     std::string reason;  // why it runs or why it is skipped
-    std::vector<std::string> reads;   // resource names of passes/pass_graph.h
+    std::vector<std::string> reads;   // resource names of frame/pass_graph.h
     std::vector<std::string> writes;
 };
 
@@ -46,24 +52,38 @@ struct ShaderPathDecision {
     std::string reason;
 };
 
+// One allocated target, for --explain and --stats.
+struct TargetInfo {
+    std::string name;
+    std::string format;
+    int bytes_per_pixel = 0;
+};
+
 struct FramePlan {
     LightingStrategy strategy = LightingStrategy::DeferredNaive;  // resolved, never Auto
+    GBufferLayoutKind layout = GBufferLayoutKind::Full;
     std::vector<PlannedPass> passes;
     ShaderFeatures features;
     std::vector<ShaderPathDecision> shader_paths;  // one per ShaderFeatures flag
-    std::vector<AttachmentInfo> attachments;  // G-buffer, only the live ones; empty for forward
+    std::vector<TargetInfo> attachments;  // G-buffer, only the live ones; empty for forward
     int gbuffer_bytes_per_pixel = 0;
-    std::vector<AttachmentInfo> targets;  // the other render targets the frame allocates
+    std::vector<TargetInfo> targets;  // the other render targets the frame allocates
     std::vector<std::string> live_resources;  // of the pass graph, in the order they appear
     LightList lights;  // the culled list, in view space
     std::size_t triangles = 0;
     std::size_t transparent_draws = 0;
     std::vector<std::string> warnings;
 
+    // Whether the named pass runs; an unknown name throws std::logic_error.
     bool runs(const std::string& pass) const;
     std::string explain() const;  // the human-readable plan
 };
 
-FramePlan planFrame(const Scene& scene, const RenderOptions& options, LightList lights);
+// The decisions that precede the graph: strategy, lights, variant, counts.
+FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightList lights);
+
+// Copies what the compiled graph decided into the plan (passes, live resources, targets) and
+// narrows the variant to what is live (ids and terms are written only where something reads).
+void recordGraph(FramePlan& plan, const PassGraph& graph);
 
 }  // namespace gbr

@@ -1,4 +1,4 @@
-#include "render/view.h"
+#include "frame/view.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,0 +1,76 @@
+#include "frame/shader_variant.h"
+
+namespace gbr {
+
+namespace {
+struct Flag {
+    bool ShaderFeatures::*member;
+    const char* define;
+    const char* name;
+};
+constexpr Flag kFlags[] = {
+    {&ShaderFeatures::directional, "GBR_HAS_DIRECTIONAL", "directional"},
+    {&ShaderFeatures::point, "GBR_HAS_POINT", "point"},
+    {&ShaderFeatures::spot, "GBR_HAS_SPOT", "spot"},
+    {&ShaderFeatures::specular, "GBR_HAS_SPECULAR", "specular"},
+    {&ShaderFeatures::toon, "GBR_HAS_TOON", "toon"},
+    {&ShaderFeatures::textures, "GBR_HAS_TEXTURES", "textures"},
+    {&ShaderFeatures::normal_maps, "GBR_HAS_NORMAL_MAP", "normal-maps"},
+    {&ShaderFeatures::emissive_textures, "GBR_HAS_EMISSIVE_TEXTURE", "emissive-textures"},
+    {&ShaderFeatures::write_ids, "GBR_WRITE_IDS", "ids"},
+    {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},
+};
+constexpr GBufferLayoutKind kLayouts[] = {GBufferLayoutKind::Full};
+constexpr unsigned kTileSizes[] = {0, 16};
+}  // namespace
+
+std::vector<std::string> ShaderFeatures::defines() const {
+    std::vector<std::string> out;
+    for (const Flag& f : kFlags)
+        if (this->*f.member) out.push_back(f.define);
+    return out;
+}
+
+std::vector<std::string> ShaderFeatures::preludeDefines() const {
+    std::vector<std::string> out = defines();
+    for (std::string& d : gbufferLayout(gbuffer).defines()) out.push_back(std::move(d));
+    if (tile_size > 0) out.push_back("GBR_TILE_SIZE " + std::to_string(tile_size));
+    return out;
+}
+
+std::string ShaderFeatures::describe() const {
+    std::string out;
+    for (const Flag& f : kFlags)
+        if (this->*f.member) out += (out.empty() ? "" : " ") + std::string(f.name);
+    // The default layout and no tile size stay implicit, so --explain reads as before.
+    if (gbuffer != GBufferLayoutKind::Full)
+        out += (out.empty() ? "" : " ") + std::string("gbuffer=") + gbufferLayoutName(gbuffer);
+    if (tile_size > 0) out += (out.empty() ? "" : " ") + std::string("tile=") + std::to_string(tile_size);
+    return out.empty() ? "(none)" : out;
+}
+
+std::vector<ShaderFeatures> representativeShaderFeatures() {
+    std::vector<ShaderFeatures> flag_sets;
+    ShaderFeatures none, all;
+    for (const Flag& f : kFlags) all.*f.member = true;
+    flag_sets.push_back(none);
+    flag_sets.push_back(all);
+    for (const Flag& f : kFlags) {
+        ShaderFeatures alone = none, all_but = all;
+        alone.*f.member = true;
+        all_but.*f.member = false;
+        flag_sets.push_back(alone);
+        flag_sets.push_back(all_but);
+    }
+    std::vector<ShaderFeatures> out;
+    for (GBufferLayoutKind layout : kLayouts)
+        for (unsigned tile : kTileSizes)
+            for (ShaderFeatures f : flag_sets) {
+                f.gbuffer = layout;
+                f.tile_size = tile;
+                out.push_back(f);
+            }
+    return out;
+}
+
+}  // namespace gbr

@@ -1,0 +1,42 @@
+// Shader variants as typed values (GUIDE rule 5): what a scene needs becomes a #define
+// prelude, so code a scene does not use is compiled out instead of branched over. Flags
+// become `#define NAME`; enumerated values (the G-buffer layout, a tile size) become
+// `#define NAME VALUE` or select one of several defines.
+#pragma once
+
+#include "frame/gbuffer_layout.h"
+
+#include <string>
+#include <vector>
+
+namespace gbr {
+
+struct ShaderFeatures {
+    bool directional = false;  // GBR_HAS_DIRECTIONAL: the scene has directional lights
+    bool point = false;        // GBR_HAS_POINT
+    bool spot = false;         // GBR_HAS_SPOT
+    bool specular = false;     // GBR_HAS_SPECULAR: some material has k_specular > 0
+    bool toon = false;         // GBR_HAS_TOON: some material uses the toon model
+    bool textures = false;     // GBR_HAS_TEXTURES: some material samples a base texture
+    bool normal_maps = false;  // GBR_HAS_NORMAL_MAP: some material has a normal texture
+    bool emissive_textures = false;  // GBR_HAS_EMISSIVE_TEXTURE: per-pixel emission (G-buffer layer)
+    bool write_ids = false;    // GBR_WRITE_IDS: the geometry pass writes object/primitive ids
+    bool write_terms = false;  // GBR_WRITE_TERMS: lighting also writes its four terms (dumps)
+    // Enumerated values.
+    GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;  // the layout's defines (gbuffer_layout.h)
+    unsigned tile_size = 0;    // GBR_TILE_SIZE N for tiled/clustered shaders; 0 = none
+
+    // The flags only (GBR_HAS_*, GBR_WRITE_*), as --stats lists them.
+    std::vector<std::string> defines() const;
+    // Everything the shader prelude needs: the flags, then the enumerated values.
+    std::vector<std::string> preludeDefines() const;
+    std::string describe() const;  // "directional point specular", for --explain and cache keys
+    bool operator==(const ShaderFeatures&) const = default;
+};
+
+// A representative set of variants for offline validation: none, all, each flag alone, all
+// but each flag, each under every enumerated value. Covers every #ifdef branch on its own
+// and in combination with everything else, without compiling all 2^N combinations.
+std::vector<ShaderFeatures> representativeShaderFeatures();
+
+}  // namespace gbr

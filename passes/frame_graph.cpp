@@ -1,0 +1,36 @@
+#include "passes/frame_graph.h"
+
+#include "passes/decode_pass.h"
+#include "passes/frame_context.h"
+#include "passes/geometry_pass.h"
+#include "passes/lighting_strategies.h"
+#include "passes/outline_pass.h"
+#include "passes/readback_pass.h"
+#include "passes/transparency_pass.h"
+
+namespace gbr {
+
+Result<PassGraph> buildFrameGraph(const FrameContext& frame) {
+    using namespace resource;
+    PassGraph graph;
+    graph.addInput(kOpaqueSurfaces, true);
+    graph.addInput(kLights, true);
+    graph.addInput(kTransparentSurfaces, frame.plan.transparent_draws > 0 || frame.options.disable_skips,
+                   "no transparent material");
+    graph.addInput(kOutlineRequest, frame.image.outline.has_value(), "no outline requested");
+
+    addGeometryPass(graph, frame);
+    addLightingStrategyPasses(graph, frame);
+    addTransparencyPass(graph, frame);
+    addOutlinePass(graph, frame);
+    addDecodePass(graph, frame);
+    addReadbackPass(graph, frame);
+    // disable_skips writes the ids although nothing reads them (to show they change nothing).
+    if (frame.options.disable_skips && frame.plan.features.write_ids &&
+        strategyUsesGBuffer(frame.plan.strategy))
+        graph.addOutput(gbufferLayout(frame.plan.layout).attachment("ids").resource());
+    if (auto ok = graph.compile(); !ok) return std::unexpected(ok.error());
+    return graph;
+}
+
+}  // namespace gbr

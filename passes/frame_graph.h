@@ -1,0 +1,18 @@
+// The frame's graph, put together in one place: the scene's inputs, then the geometry pass,
+// the lighting strategy's passes, transparency, outline, decode and the readback, each added
+// by its own file's add function. Building needs no GL context (gbr info, --explain plan
+// with it); executing does.
+#pragma once
+
+#include "frame/pass_graph.h"
+#include "util/error.h"
+
+namespace gbr {
+
+struct FrameContext;
+
+// Declares and compiles the frame's graph. An error here is a programmer error in a pass's
+// declaration (an unknown resource, a pass without an execute function).
+Result<PassGraph> buildFrameGraph(const FrameContext& frame);
+
+}  // namespace gbr

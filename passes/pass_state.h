@@ -1,0 +1,40 @@
+// The fixed-function state a pass relies on, set in full by that pass before it draws, so
+// that no pass inherits depth, blend, culling or clip state from the pass before it.
+#pragma once
+
+#include "gl/gl.h"
+
+namespace gbr {
+
+struct PassState {
+    bool depth_test = false;
+    GLenum depth_func = GL_ALWAYS;
+    bool depth_write = false;
+    // "over" blending of premultiplied-by-alpha colour (the transparency pass); off otherwise.
+    bool blend_over = false;
+    int viewport_width = 0;
+    int viewport_height = 0;
+};
+
+// Reversed-Z with a [0, 1] depth range (SPEC 4.3): clip control is set by every pass.
+inline void applyPassState(const PassState& s) {
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    if (s.depth_test) glEnable(GL_DEPTH_TEST);
+    else glDisable(GL_DEPTH_TEST);
+    glDepthFunc(s.depth_func);
+    glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+    if (s.blend_over) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        // rgb: C = a C_t + (1 - a) C_behind; alpha: A = a + (1 - a) A_behind, which is
+        // 1 - prod(1 - a_i) over background and 1 over opaque, as the reference composites.
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    glDisable(GL_CULL_FACE);  // per draw, by drawSurface, for the passes that draw meshes
+    glFrontFace(GL_CCW);
+    glViewport(0, 0, s.viewport_width, s.viewport_height);
+}
+
+}  // namespace gbr

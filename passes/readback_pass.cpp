@@ -1,0 +1,85 @@
+#include "passes/readback_pass.h"
+
+#include "frame/gbuffer_layout.h"
+#include "passes/frame_context.h"
+#include "passes/target_pool.h"
+
+#include <cstring>
+
+namespace gbr {
+
+namespace {
+
+// GL rows are bottom-up; every gbr output is top-down.
+template <class T>
+std::vector<T> readTopDown(const gl::Texture2D& texture, GLenum format, GLenum type, int components) {
+    const int width = texture.width(), height = texture.height();
+    const std::size_t row = std::size_t(width) * std::size_t(components);
+    std::vector<T> bottom_up(row * std::size_t(height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(texture.id(), 0, format, type, GLsizei(bottom_up.size() * sizeof(T)), bottom_up.data());
+    std::vector<T> top_down(bottom_up.size());
+    for (int y = 0; y < height; ++y)
+        std::memcpy(&top_down[std::size_t(y) * row], &bottom_up[std::size_t(height - 1 - y) * row],
+                    row * sizeof(T));
+    return top_down;
+}
+
+std::vector<float> readRgba(const gl::Texture2D& texture) { return readTopDown<float>(texture, GL_RGBA, GL_FLOAT, 4); }
+
+}  // namespace
+
+void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
+    const std::string ids = gbufferLayout(frame.plan.layout).attachment("ids").resource();
+    const bool deferred = strategyUsesGBuffer(frame.plan.strategy);
+    const bool want_ids = (frame.options.write_ids || frame.options.dump) && deferred;
+    const bool dump = frame.options.dump;
+    std::vector<std::string> reads = {resource::kRadiance};
+    if (want_ids) reads.push_back(ids);
+    if (dump)
+        for (const char* r : {resource::kDecodedPosition, resource::kDecodedNormal, resource::kDecodedAlbedo,
+                              resource::kTerms})
+            reads.push_back(r);
+    std::string reason = "linear radiance to the CPU";
+    if (frame.options.png_output) reason += " (the PNG's exposure, tonemap and sRGB encoding run on the CPU)";
+    if (dump) reason += ", the decoded G-buffer and the lighting terms for the dump";
+    else if (want_ids) reason += ", object and triangle ids";
+
+    graph.addPass({
+        .name = "readback",
+        .reads = reads,
+        .writes = {},
+        .creates = {},
+        .enabled = true,
+        .reason = reason,
+        .side_effect = true,
+        .execute = [&frame, ids, want_ids, dump](PassResources& res) -> Result<void> {
+            FrameReadback& out = *frame.readback;
+            const gl::Texture2D& radiance = res.texture(resource::kRadiance);
+            out.radiance.width = radiance.width();
+            out.radiance.height = radiance.height();
+            out.radiance.pixels = readRgba(radiance);
+            if (dump) {
+                DumpBuffers d;
+                d.world_position = readRgba(res.texture(resource::kDecodedPosition));
+                d.world_normal = readRgba(res.texture(resource::kDecodedNormal));
+                d.albedo = readRgba(res.texture(resource::kDecodedAlbedo));
+                std::vector<float>* terms[] = {&d.ambient, &d.diffuse, &d.specular, &d.emission, &d.light_count};
+                for (int i = 0; i < 5; ++i) *terms[i] = readRgba(res.texture(resource::kTerms, i));
+                out.dump = std::move(d);
+            }
+            if (want_ids) {
+                const auto raw = readTopDown<std::uint32_t>(res.texture(ids), GL_RG_INTEGER, GL_UNSIGNED_INT, 2);
+                out.object_ids.resize(raw.size() / 2);
+                out.primitive_ids.resize(raw.size() / 2);
+                for (std::size_t i = 0; i < out.object_ids.size(); ++i) {
+                    out.object_ids[i] = float(raw[2 * i]) - 1.0f;
+                    out.primitive_ids[i] = float(raw[2 * i + 1]) - 1.0f;
+                }
+            }
+            return {};
+        },
+    });
+}
+
+}  // namespace gbr
