@@ -2,7 +2,10 @@
 
 #include "gl/debug_output.h"
 #include "scene/scene_loader.h"
+#include "util/atomic_file.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <cstdio>
 #include <regex>
 
@@ -15,8 +18,9 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
         ->capture_default_str();
     command.add_flag("--allow-energy-gain", o.allow_energy_gain,
                      "accept materials with k_ambient + k_diffuse + k_specular > 1");
-    command.add_flag("-q,--quiet", o.quiet, "print errors only");
-    command.add_flag("-v,--verbose", o.verbose, "print what was decided and why");
+    CLI::Option* quiet = command.add_flag("-q,--quiet", o.quiet, "print errors only");
+    CLI::Option* verbose = command.add_flag("-v,--verbose", o.verbose, "print what was decided and why");
+    quiet->excludes(verbose);  // one asks for less, the other for more: refuse, exit 2
     if (!rendering) return;
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
@@ -34,7 +38,15 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
 }
 
-void printError(const Error& error) { std::fprintf(stderr, "gbr: error: %s\n", error.message.c_str()); }
+void printError(const Error& error) {
+    // One problem per line (scene validation reports them all), each with the prefix.
+    std::size_t start = 0;
+    do {
+        const std::size_t end = std::min(error.message.find('\n', start), error.message.size());
+        std::fprintf(stderr, "gbr: error: %.*s\n", int(end - start), error.message.data() + start);
+        start = end + 1;
+    } while (start < error.message.size());
+}
 
 void printWarning(const CommonOptions& o, const std::string& message) {
     if (!o.quiet) std::fprintf(stderr, "gbr: warning: %s\n", message.c_str());
@@ -45,6 +57,29 @@ void printNote(const CommonOptions& o, const std::string& message) {
 }
 
 int exitCode(const Error& error) { return int(error.code); }
+
+// The file a path names, for telling two spellings of one output apart ("a.exr", "./a.exr").
+// absolute() first: libstdc++'s weakly_canonical leaves a relative path with no existing
+// prefix as it is.
+static std::filesystem::path resolved(const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    return std::filesystem::weakly_canonical(ec ? std::filesystem::path(path) : absolute, ec);
+}
+
+Result<void> checkOutputs(std::initializer_list<std::pair<const char*, std::string>> outputs) {
+    for (auto it = outputs.begin(); it != outputs.end(); ++it) {
+        const auto& [option, path] = *it;
+        if (path.empty()) continue;
+        for (auto earlier = outputs.begin(); earlier != it; ++earlier)
+            if (!earlier->second.empty() && resolved(earlier->second) == resolved(path))
+                return badInput(std::string(option) + " " + path + ": is the " + earlier->first +
+                                " output too; give another file");
+        if (auto ok = checkOutputPath(path); !ok)
+            return fail(ok.error().code, std::string(option) + " " + ok.error().message);
+    }
+    return {};
+}
 
 Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& o) {
     Scene scene;

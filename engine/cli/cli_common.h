@@ -10,9 +10,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace gbr::cli {
 
@@ -50,6 +52,10 @@ Result<RenderOptions> renderOptionsFrom(const CommonOptions& options);
 Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& options);
 
 int exitCode(const Error& error);
+
+// Checks every output path (option name, path; empty paths are skipped) with checkOutputPath
+// before any work, so a bad one fails at once; the message starts with the option.
+Result<void> checkOutputs(std::initializer_list<std::pair<const char*, std::string>> outputs);
 
 // One frame for a command: prints the plan with --explain, opens the context, renders and
 // prints the frame's warnings. The context stays alive with the frame (for GL info).

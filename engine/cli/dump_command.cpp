@@ -36,6 +36,8 @@ public:
     }
 
     Result<void> execute() override {
+        // Before anything else, so that a bad output path fails at once (docs/cli.md).
+        if (auto ok = checkOutputs({{"-o", output_}, {"--stats", options_.stats_path}}); !ok) return ok;
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR") return badInput(output_ + ": a dump is an EXR file");
         const std::vector<std::string> layers = splitCommas(layers_);

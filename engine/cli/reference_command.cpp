@@ -28,6 +28,8 @@ public:
     }
 
     Result<void> execute() override {
+        // Before anything else, so that a bad output path fails at once (docs/cli.md).
+        if (auto ok = checkOutputs({{"-o", output_}}); !ok) return ok;
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR")
             return badInput(output_ + ": the reference writes EXR only (linear float)");

@@ -33,11 +33,10 @@ public:
     }
 
     Result<void> execute() override {
+        // Before anything else, so that a bad output path fails at once (docs/cli.md).
+        if (auto ok = checkOutputs({{"-o", output_}, {"--stats", options_.stats_path}}); !ok) return ok;
         auto kind = outputKind(output_);
         if (!kind) return std::unexpected(kind.error());
-        if (!options_.stats_path.empty() &&
-            std::filesystem::weakly_canonical(options_.stats_path) == std::filesystem::weakly_canonical(output_))
-            return badInput("--stats " + options_.stats_path + ": is the image output too; give another file");
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);

@@ -56,8 +56,9 @@ private:
 };
 
 // A hidden, unique name beside the output. open(O_EXCL) with mode 0666 lets the umask decide
-// the final permissions, as for any freshly created file (mkstemp would force 0600).
-Result<std::unique_ptr<TemporaryFile>> createTemporary(const fs::path& path) {
+// the final permissions, as for any freshly created file (mkstemp would force 0600). Returns
+// 0, or the errno of the last attempt.
+int openTemporary(const fs::path& path, std::unique_ptr<TemporaryFile>& out) {
     static std::atomic<unsigned> counter{0};
     thread_local std::mt19937_64 rng{std::random_device{}()};
     const fs::path folder = folderOf(path);
@@ -70,12 +71,38 @@ Result<std::unique_ptr<TemporaryFile>> createTemporary(const fs::path& path) {
         name.append("-").append(std::to_string(rng() % 1000000));
         fs::path temp = folder / name;
         int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) return std::make_unique<TemporaryFile>(temp, fd);
+        if (fd >= 0) {
+            out = std::make_unique<TemporaryFile>(temp, fd);
+            return 0;
+        }
         last_error = errno;
         if (last_error != EEXIST) break;
     }
-    return std::unexpected(
-        osError(path, "cannot create a temporary file in " + folder.string(), last_error));
+    return last_error;
+}
+
+// Why `folder`, which exists, refuses new files, in words: strerror's "No such file or
+// directory" (what /proc answers) would send the user looking for the wrong thing.
+std::string refusal(int err, const fs::path& folder) {
+    const std::string name = folder.string();
+    switch (err) {
+    case EACCES:
+    case EPERM: return "no permission to create files in the folder " + name;
+    case EROFS: return "the folder " + name + " is on a read-only file system";
+    case ENOENT:
+    case ENOTSUP: return "the folder " + name + " does not accept new files (a virtual file system?)";
+    case ENOSPC:
+    case EDQUOT: return "no space left for new files in the folder " + name;
+    default: return "cannot create files in the folder " + name + ": " + osReason(err);
+    }
+}
+
+Result<std::unique_ptr<TemporaryFile>> createTemporary(const fs::path& path) {
+    std::unique_ptr<TemporaryFile> temp;
+    if (int err = openTemporary(path, temp))
+        return std::unexpected(
+            osError(path, "cannot create a temporary file in " + folderOf(path).string(), err));
+    return temp;
 }
 
 int fsyncPath(const fs::path& p, int flags) {
@@ -97,6 +124,29 @@ Result<void> commit(TemporaryFile& temp, const fs::path& path) {
 }
 
 }  // namespace
+
+Result<void> checkOutputPath(const fs::path& path) {
+    const std::string name = path.string();
+    const auto refuse = [&](const std::string& problem) {
+        return runtimeError(name + ": cannot write the output here: " + problem);
+    };
+    if (name.empty()) return runtimeError("the output path is empty");
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (fs::is_directory(status))
+        return refuse("it is a folder; give a file name (inside it, if that is the place)");
+    if (fs::exists(status) && !fs::is_regular_file(status))
+        return refuse("it exists and is not a regular file (a device, socket or pipe)");
+    const fs::path folder = folderOf(path);
+    const fs::file_status folder_status = fs::status(folder, ec);
+    if (!fs::exists(folder_status)) return refuse("the folder " + folder.string() + " does not exist");
+    if (!fs::is_directory(folder_status)) return refuse(folder.string() + " is not a folder");
+    // The probe is the very temporary the atomic write will create; it is removed at once.
+    std::unique_ptr<TemporaryFile> probe;
+    if (int err = openTemporary(path, probe))
+        return refuse(refusal(err, folder));
+    return {};
+}
 
 Result<void> writeFileAtomically(
     const fs::path& path,

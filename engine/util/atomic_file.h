@@ -25,4 +25,15 @@ Result<void> writeFileAtomically(
 // Writes `bytes` as the whole content of `path`.
 Result<void> writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
+// Checks, before any work is done, that `path` can later be written by writeFileAtomically,
+// so a bad output path fails in milliseconds instead of after a long render. Each cause has
+// its own message naming `path`: it is a folder; it exists but is not a regular file (a
+// device, a FIFO); its folder is missing or is not a folder; the folder refuses new files
+// (no permission, read-only file system, a virtual file system such as /proc, full). The
+// folder is probed by creating and removing a hidden temporary file there, the same call the
+// atomic write makes, so the answer is the kernel's and not a guess from permission bits
+// (which root ignores, and which /proc does not reflect). ExitCode::Runtime, as for any
+// failed write.
+Result<void> checkOutputPath(const std::filesystem::path& path);
+
 }  // namespace gbr
