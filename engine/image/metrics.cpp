@@ -161,13 +161,8 @@ Result<ImageMetrics> compareImages(const ImageRGBA& a, const ImageRGBA& b,
 
 bool exceedsThresholds(const ImageMetrics& metrics, std::optional<double> max_abs_limit,
                        std::optional<double> min_psnr) {
-    if (!max_abs_limit && !min_psnr) return false;
-    const bool nonfinite = metrics.nonfinite_a.nan_pixels + metrics.nonfinite_a.inf_pixels +
-                               metrics.nonfinite_b.nan_pixels + metrics.nonfinite_b.inf_pixels >
-                           0;
-    if (nonfinite) return true;
-    if (max_abs_limit && metrics.max_abs > *max_abs_limit) return true;
-    if (min_psnr && metrics.psnr_db < *min_psnr) return true;
+    for (const ThresholdCheck& check : checkThresholds(metrics, max_abs_limit, min_psnr))
+        if (!check.passed) return true;
     return false;
 }
 

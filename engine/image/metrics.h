@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace gbr {
 
@@ -67,9 +68,29 @@ std::string formatMetrics(const ImageMetrics& metrics);
 // The same values as one JSON object; non-finite numbers (an identical pair's PSNR) are null.
 std::string metricsToJson(const ImageMetrics& metrics);
 
-// True when a given threshold is broken: max_abs > max_abs_limit, psnr_db < min_psnr, or, when
-// any threshold is given at all, either image holds a NaN or Inf pixel (SPEC 4.3 forbids them,
-// and an error measure cannot see them).
+// One threshold of `gbr diff` as it was met: `text` names it with the measured value and the
+// limit, e.g. "max-abs 0.5 > 0.1" (failed) or "min-psnr 41.2 >= 40" (passed).
+struct ThresholdCheck {
+    std::string name;  // "max-abs", "min-psnr", "finite"
+    bool passed = true;
+    std::string text;
+};
+
+// The given thresholds, in the order max-abs, min-psnr: max_abs <= max_abs_limit and psnr_db
+// >= min_psnr pass. When any threshold is given and either image holds a NaN or Inf pixel, a
+// failed "finite" check follows (SPEC 4.3 forbids them, and an error measure cannot see
+// them). No threshold given: no checks.
+std::vector<ThresholdCheck> checkThresholds(const ImageMetrics& metrics,
+                                            std::optional<double> max_abs_limit,
+                                            std::optional<double> min_psnr);
+
+// The verdict line of `gbr diff`: each check as "PASS: text" or "FAIL: text", joined by "; ".
+std::string formatVerdict(const std::vector<ThresholdCheck>& checks);
+
+// metricsToJson plus "checks": [{"name", "passed", "text"}, ...] and "pass" (all passed).
+std::string metricsToJson(const ImageMetrics& metrics, const std::vector<ThresholdCheck>& checks);
+
+// True when any check of checkThresholds fails.
 bool exceedsThresholds(const ImageMetrics& metrics, std::optional<double> max_abs_limit,
                        std::optional<double> min_psnr);
 

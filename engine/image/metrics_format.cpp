@@ -61,6 +61,41 @@ std::string formatMetrics(const ImageMetrics& m) {
     return out;
 }
 
+std::vector<ThresholdCheck> checkThresholds(const ImageMetrics& m,
+                                            std::optional<double> max_abs_limit,
+                                            std::optional<double> min_psnr) {
+    std::vector<ThresholdCheck> checks;
+    if (max_abs_limit) {
+        // Written so that a NaN measurement fails (it is never <= anything).
+        const bool passed = m.max_abs <= *max_abs_limit;
+        checks.push_back({"max-abs", passed,
+                          "max-abs " + number(m.max_abs) + (passed ? " <= " : " > ") +
+                              number(*max_abs_limit)});
+    }
+    if (min_psnr) {
+        const bool passed = m.psnr_db >= *min_psnr;
+        checks.push_back({"min-psnr", passed,
+                          "min-psnr " + number(m.psnr_db) + (passed ? " >= " : " < ") +
+                              number(*min_psnr)});
+    }
+    const std::size_t nonfinite_a = m.nonfinite_a.nan_pixels + m.nonfinite_a.inf_pixels;
+    const std::size_t nonfinite_b = m.nonfinite_b.nan_pixels + m.nonfinite_b.inf_pixels;
+    if (!checks.empty() && nonfinite_a + nonfinite_b > 0)
+        checks.push_back({"finite", false,
+                          "finite: NaN or Inf pixels in A " + std::to_string(nonfinite_a) +
+                              ", in B " + std::to_string(nonfinite_b) + " (must be 0)"});
+    return checks;
+}
+
+std::string formatVerdict(const std::vector<ThresholdCheck>& checks) {
+    std::string line;
+    for (const ThresholdCheck& check : checks) {
+        if (!line.empty()) line += "; ";
+        line += (check.passed ? "PASS: " : "FAIL: ") + check.text;
+    }
+    return line;
+}
+
 std::string metricsToJson(const ImageMetrics& m) {
     std::string out = "{";
     bool first = true;
@@ -91,6 +126,21 @@ std::string metricsToJson(const ImageMetrics& m) {
     field("inf_pixels_b", count(m.nonfinite_b.inf_pixels));
     field("peak_radiance_b", jsonNumber(m.peak_radiance_b));
     return out + "}";
+}
+
+std::string metricsToJson(const ImageMetrics& m, const std::vector<ThresholdCheck>& checks) {
+    std::string out = metricsToJson(m);
+    out.pop_back();  // the closing brace
+    out += ", \"checks\": [";
+    bool all_passed = true;
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+        // Names and texts are built above from names and numbers: nothing to escape.
+        out += (i ? ", " : "") + std::string("{\"name\": \"") + checks[i].name + "\", \"passed\": " +
+               (checks[i].passed ? "true" : "false") + ", \"text\": \"" + checks[i].text + "\"}";
+        all_passed &= checks[i].passed;
+    }
+    out += std::string("], \"pass\": ") + (all_passed ? "true" : "false") + "}";
+    return out;
 }
 
 }  // namespace gbr

@@ -29,6 +29,14 @@ ChannelImage channels(int w, int h, std::vector<ImageChannel> list) {
     return image;
 }
 
+// 2x2 grey 0.5 against the same with A's top-left red channel at 1.0.
+Result<ImageMetrics> onePixelOffByHalf() {
+    ImageRGBA b = flat(2, 2, 0.5f);
+    ImageRGBA a = b;
+    a.at(0, 0)[0] = 1.0f;
+    return compareImages(a, b);
+}
+
 TEST(Metrics, IdenticalImages) {
     ImageRGBA a = flat(3, 2, 0.3f);
     auto m = compareImages(a, a);
@@ -50,10 +58,7 @@ TEST(Metrics, OnePixelOffByHalf) {
     // sum d^2 = 0.25, RMSE = sqrt(0.25 / 12); RMS of B = 0.5, relative = RMSE / 0.5.
     // 8-bit (clamp): 1.0 -> 255, 0.5 -> round(255 * 0.7353570) = 188; the one difference
     // is 67, MSE8 = 67^2 / 12, PSNR = 10 log10(255^2 * 12 / 67^2).
-    ImageRGBA b = flat(2, 2, 0.5f);
-    ImageRGBA a = b;
-    a.at(0, 0)[0] = 1.0f;
-    auto m = compareImages(a, b);
+    auto m = onePixelOffByHalf();
     ASSERT_TRUE(m);
     EXPECT_EQ(m->compared_pixels, 4u);
     EXPECT_DOUBLE_EQ(m->max_abs, 0.5);
@@ -206,6 +211,65 @@ TEST(Metrics, BadInputsAreErrorsNamingTheImages) {
                                  options);
     ASSERT_FALSE(missing);
     EXPECT_NE(missing.error().message.find("gpu.exr: has no B channel"), std::string::npos);
+}
+
+// --- The verdict line of `gbr diff`: each given threshold named with its value and limit.
+
+TEST(MetricsVerdict, NamesEachThresholdWithMeasuredValueAndLimit) {
+    // The OnePixelOffByHalf pair: max abs 0.5, PSNR 10 log10(255^2 12 / 67^2) = 22.4011 dB
+    // (printed with 6 significant digits).
+    auto m = onePixelOffByHalf();
+    ASSERT_TRUE(m);
+    ASSERT_NEAR(m->psnr_db, 22.4011, 5e-5);
+    EXPECT_EQ(formatVerdict(checkThresholds(*m, 0.1, 20.0)),
+              "FAIL: max-abs 0.5 > 0.1; PASS: min-psnr 22.4011 >= 20");
+    EXPECT_EQ(formatVerdict(checkThresholds(*m, 0.5, 30.0)),
+              "PASS: max-abs 0.5 <= 0.5; FAIL: min-psnr 22.4011 < 30");
+    EXPECT_EQ(formatVerdict(checkThresholds(*m, std::nullopt, 22.0)), "PASS: min-psnr 22.4011 >= 22");
+    EXPECT_TRUE(checkThresholds(*m, std::nullopt, std::nullopt).empty());
+    const std::string json = metricsToJson(*m, checkThresholds(*m, 0.1, 20.0));
+    EXPECT_NE(json.find(R"("checks": [{"name": "max-abs", "passed": false, "text": "max-abs 0.5 > 0.1"}, )"
+                        R"({"name": "min-psnr", "passed": true, "text": "min-psnr 22.4011 >= 20"}], "pass": false})"),
+              std::string::npos)
+        << json;
+}
+
+TEST(MetricsVerdict, IdenticalImagesPassWithInfinitePsnr) {
+    ImageRGBA a = flat(2, 1, 0.3f);
+    auto m = compareImages(a, a);
+    ASSERT_TRUE(m);
+    EXPECT_EQ(formatVerdict(checkThresholds(*m, 0.0, 40.0)), "PASS: max-abs 0 <= 0; PASS: min-psnr inf >= 40");
+    EXPECT_NE(metricsToJson(*m, checkThresholds(*m, 0.0, 40.0)).find(R"("pass": true})"), std::string::npos);
+}
+
+TEST(MetricsVerdict, NonFinitePixelsAddAFailedCheckOnlyWhenAThresholdIsGiven) {
+    ImageRGBA a = flat(2, 1, 0.5f), b = flat(2, 1, 0.5f);
+    a.at(0, 0)[1] = kNaN;
+    auto m = compareImages(a, b);
+    ASSERT_TRUE(m);
+    EXPECT_EQ(formatVerdict(checkThresholds(*m, 1.0, std::nullopt)),
+              "PASS: max-abs 0 <= 1; FAIL: finite: NaN or Inf pixels in A 1, in B 0 (must be 0)");
+    EXPECT_TRUE(checkThresholds(*m, std::nullopt, std::nullopt).empty());
+}
+
+TEST(MetricsVerdict, TonemapAndExposureChangeOnlyTheEightBitMeasures) {
+    // B = 2.0 and A = 3.0 everywhere: both clamp to 255 (PSNR inf); reinhard maps them to
+    // 2/3 and 3/4, which encode to different 8-bit values; the float errors stay |3 - 2| = 1.
+    ImageRGBA a = flat(2, 2, 3.0f), b = flat(2, 2, 2.0f);
+    auto clamp = compareImages(a, b);
+    MetricsOptions reinhard;
+    reinhard.tonemap = {Tonemap::Reinhard, 1.0};
+    auto mapped = compareImages(a, b, reinhard);
+    MetricsOptions dark;
+    dark.tonemap = {Tonemap::Clamp, 0.25};  // 0.75 and 0.5: distinct below the clamp
+    auto exposed = compareImages(a, b, dark);
+    ASSERT_TRUE(clamp && mapped && exposed);
+    EXPECT_TRUE(std::isinf(clamp->psnr_db));
+    EXPECT_TRUE(std::isfinite(mapped->psnr_db));
+    EXPECT_TRUE(std::isfinite(exposed->psnr_db));
+    EXPECT_EQ(mapped->pixels_over_one_step, 4u);
+    for (const auto* m : {&*clamp, &*mapped, &*exposed}) EXPECT_DOUBLE_EQ(m->max_abs, 1.0);
+    EXPECT_NE(formatMetrics(*mapped).find("(reinhard, exposure 1)"), std::string::npos);
 }
 
 }  // namespace
