@@ -1,6 +1,7 @@
 #include "scene/gltf_file.h"
 
 #include "scene/file_read.h"
+#include "scene/gltf_extensions.h"
 
 #include <nlohmann/json.hpp>
 
@@ -169,6 +170,7 @@ Result<void> readModel(const std::filesystem::path& path, tinygltf::Model& model
     auto doc =
         parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes->data() + json_start, json_size);
     if (!doc) return std::unexpected(std::move(doc.error()));
+    if (auto r = checkRequiredExtensions(file, *doc); !r) return r;
     if (auto r = checkExternalBuffers(file, *doc, path.parent_path()); !r) return r;
 
     tinygltf::TinyGLTF loader;

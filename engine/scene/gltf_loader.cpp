@@ -4,6 +4,7 @@
 
 #include "scene/gltf_camera.h"
 #include "scene/gltf_context.h"
+#include "scene/gltf_extensions.h"
 #include "scene/gltf_file.h"
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
@@ -26,23 +27,9 @@ namespace {
 // end in a message rather than in a long walk.
 constexpr std::size_t kMaxNodeDepth = 1024;
 
-const std::set<std::string>& supportedExtensions() {
-    static const std::set<std::string> s{"KHR_lights_punctual", "KHR_texture_transform",
-                                         "KHR_materials_emissive_strength",
-                                         "KHR_mesh_quantization"};
-    return s;
-}
-
+// Unsupported required extensions were refused before parsing (gltf_extensions.h); the others
+// the file uses are named once each.
 Result<void> checkExtensions(const Context& ctx) {
-    std::string missing;
-    for (const auto& ext : ctx.model.extensionsRequired) {
-        if (supportedExtensions().contains(ext)) continue;
-        missing += (missing.empty() ? "" : ", ") + ext;
-        if (ext == "KHR_draco_mesh_compression")
-            missing += " (Draco compression: tinygltf 2.7 has no decoder)";
-    }
-    if (!missing.empty())
-        return std::unexpected(ctx.error("extensionsRequired", "unsupported extension " + missing));
     for (const auto& ext : ctx.model.extensionsUsed)
         if (!supportedExtensions().contains(ext))
             ctx.warn("extensionsUsed", ext + " is not supported and is ignored");

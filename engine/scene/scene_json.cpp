@@ -130,37 +130,39 @@ Result<Scene> parseSceneJson(std::string_view text, const std::string& source_na
     if (!json.is_object())
         return badInput(source_name + ": expected a JSON object at the top level, got " +
                         describeType(json));
-    GBR_TRY(checkObject(root, {"format", "image", "camera", "ambient", "materials", "lights", "objects"}));
+    ProblemList problems(source_name);
+    // A stray top-level key is reported, and the sections that are there are still read.
+    problems.check(checkObject(root, {"format", "image", "camera", "ambient", "materials", "lights", "objects"}));
 
-    GBR_TRY_ASSIGN(const Node format_node, root.require("format"));
-    GBR_TRY_ASSIGN(const std::string format, readString(format_node));
-    if (format != "gbr-scene/1")
-        return format_node.error("unsupported format '" + format + "' (expected gbr-scene/1)");
+    // Without the right format nothing else can be trusted to mean what it says: stop here.
+    const auto format_node = root.require("format");
+    auto format = format_node ? readString(*format_node) : Result<std::string>(std::unexpected(format_node.error()));
+    if (format && *format != "gbr-scene/1")
+        format = format_node->error("unsupported format '" + *format + "' (expected gbr-scene/1)");
+    if (!problems.check(format)) return std::unexpected(problems.error());
 
     Scene scene;
     scene.source = source_name;
     scene.materials.push_back(defaultMaterial());
     const ParseContext context{source_name, base_dir, options};
 
-    if (auto image = root.find("image")) {
-        GBR_TRY(readImage(*image, scene.image));
-    }
-    if (auto camera = root.find("camera")) {
-        GBR_TRY(readCamera(*camera, scene.camera));
-    }
+    if (auto image = root.find("image")) problems.check(readImage(*image, scene.image));
+    if (auto camera = root.find("camera")) problems.check(readCamera(*camera, scene.camera));
     if (auto ambient = root.find("ambient")) {
-        GBR_TRY_ASSIGN(scene.ambient, readVec3(*ambient, atLeast(0.0)));
+        auto value = readVec3(*ambient, atLeast(0.0));
+        if (problems.check(value)) scene.ambient = *value;
     }
     MaterialIndex materials{{"default", 0}};
-    if (auto materials_node = root.find("materials")) {
-        GBR_TRY_ASSIGN(materials, readMaterials(*materials_node, context, scene));
-    }
-    if (auto lights = root.find("lights")) {
-        GBR_TRY(readLights(*lights, scene));
-    }
-    if (auto objects = root.find("objects")) {
-        GBR_TRY(readObjects(*objects, context, materials, scene));
-    }
+    if (auto materials_node = root.find("materials"))
+        materials = readMaterials(*materials_node, context, scene, problems);
+    if (auto lights = root.find("lights")) readLights(*lights, scene, problems);
+    if (auto objects = root.find("objects")) readObjects(*objects, context, materials, scene, problems);
+    if (!problems.empty()) return std::unexpected(problems.error());
+
+    // Legal, but nearly always a mistake: only emission and the background would show.
+    if (scene.lights.empty() && scene.ambient == glm::dvec3(0.0))
+        scene.warnings.push_back(source_name + ": the scene has no lights and no ambient: "
+                                 "only emissive surfaces and the background will show");
     return scene;
 }
 

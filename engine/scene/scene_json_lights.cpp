@@ -203,22 +203,21 @@ Result<void> readGenerator(const Node& node, Scene& scene) {
 
 }  // namespace
 
-Result<void> readLights(const Node& node, Scene& scene) {
-    GBR_TRY(checkArray(node));
+void readLights(const Node& node, Scene& scene, ProblemList& problems) {
+    if (!problems.check(checkArray(node))) return;
     for (std::size_t i = 0; i < node.json().size(); ++i) {
         const Node light = node.element(i);
-        if (!light.json().is_object())
-            return light.error("expected an object, got " + describeType(light.json()));
-        const bool is_generator = light.find("generate").has_value();
-        if (is_generator && light.find("type"))
-            return light.error("give either type (one light) or generate (a generator), not both");
-        if (is_generator) {
-            GBR_TRY(readGenerator(light, scene));
-        } else {
-            GBR_TRY(readSingleLight(light, scene));
+        if (!light.json().is_object()) {
+            problems.add(light.error("expected an object, got " + describeType(light.json())).error());
+            continue;
         }
+        const bool is_generator = light.find("generate").has_value();
+        if (is_generator && light.find("type")) {
+            problems.add(light.error("give either type (one light) or generate (a generator), not both").error());
+            continue;
+        }
+        problems.check(is_generator ? readGenerator(light, scene) : readSingleLight(light, scene));
     }
-    return {};
 }
 
 }  // namespace gbr::scene_json

@@ -37,15 +37,24 @@ Result<int> readTexture(const Node& node, const ParseContext& context, Scene& sc
 }
 
 // The energy rule of SPEC 2: each k in [0, 1] and k_a + k_d + k_s <= 1 (+1e-6). With
-// --allow-energy-gain only k >= 0 remains, and the excess becomes a warning.
+// --allow-energy-gain only k >= 0 remains, and the excess becomes a warning. The message
+// shows each term and marks the ones the file left at their defaults, since those are
+// usually the surprise ("I only set k_specular").
 Result<void> checkEnergy(const Node& node, const Material& m, const ParseContext& context,
                          Scene& scene) {
     const double sum = m.k_ambient + m.k_diffuse + m.k_specular;
     if (sum <= 1.0 + kEnergyTolerance) return {};
+    const auto term = [&](std::string_view key, double value) {
+        std::string text = std::string(key) + " " + formatNumber(value);
+        if (!node.find(key)) text += " (default)";
+        return text;
+    };
     char rounded[32];  // 0.1 + 0.6 + 0.5 reads better as 1.2 than 1.2000000000000002
     std::snprintf(rounded, sizeof rounded, "%.6g", sum);
-    const std::string problem = "k_ambient + k_diffuse + k_specular = " + std::string(rounded) +
-                                " exceeds 1: the material reflects more light than it receives";
+    const std::string problem = term("k_ambient", m.k_ambient) + " + " +
+                                term("k_diffuse", m.k_diffuse) + " + " +
+                                term("k_specular", m.k_specular) + " = " + rounded +
+                                " > 1: the material reflects more light than it receives";
     if (!context.options.allow_energy_gain)
         return node.error(problem + " (each k must be in [0, 1] and their sum <= 1; "
                                     "--allow-energy-gain permits it)");
@@ -105,18 +114,30 @@ Result<Material> readMaterial(const Node& node, const std::string& name, const P
 
 }  // namespace
 
-Result<MaterialIndex> readMaterials(const Node& node, const ParseContext& context, Scene& scene) {
+MaterialIndex readMaterials(const Node& node, const ParseContext& context, Scene& scene,
+                            ProblemList& problems) {
     MaterialIndex index{{std::string(kDefaultMaterialName), 0}};
-    if (!node.json().is_object())
-        return node.error("expected an object of named materials, got " + describeType(node.json()));
+    if (!node.json().is_object()) {
+        problems.add(node.error("expected an object of named materials, got " + describeType(node.json())).error());
+        return index;
+    }
     for (const auto& [name, value] : node.json().items()) {
         const Node material_node(value, node.childPath(name), context.file);
-        if (name.empty()) return material_node.error("material names must not be empty");
-        if (name == kDefaultMaterialName)
-            return material_node.error("'default' is the built-in default material; choose another name");
-        GBR_TRY_ASSIGN(Material material, readMaterial(material_node, name, context, scene));
+        if (name.empty()) {
+            problems.add(material_node.error("material names must not be empty").error());
+            continue;
+        }
+        if (name == kDefaultMaterialName) {
+            problems.add(material_node.error("'default' is the built-in default material; choose another name").error());
+            continue;
+        }
+        auto material = readMaterial(material_node, name, context, scene);
+        if (!problems.check(material)) {
+            index.emplace(name, 0);
+            continue;
+        }
         index.emplace(name, static_cast<int>(scene.materials.size()));
-        scene.materials.push_back(std::move(material));
+        scene.materials.push_back(std::move(*material));
     }
     return index;
 }

@@ -118,35 +118,37 @@ Result<void> readGltfObject(const Node& node, const Node& mesh_node, const std::
     return {};
 }
 
+Result<void> readObject(const Node& object, std::size_t i, const ParseContext& context,
+                        const MaterialIndex& materials, PrimitiveCache& primitives, Scene& scene) {
+    GBR_TRY(checkObject(object, {"mesh", "segments", "material", "translate", "rotate_deg",
+                                 "scale", "matrix"}));
+    GBR_TRY_ASSIGN(const Node mesh_node, object.require("mesh"));
+    GBR_TRY_ASSIGN(const std::string mesh, readString(mesh_node));
+    const int object_index = static_cast<int>(i);
+    if (auto kind = primitiveFromName(mesh)) {
+        Instance instance;
+        instance.object = object_index;
+        GBR_TRY_ASSIGN(instance.mesh, primitiveMesh(object, *kind, primitives, scene));
+        GBR_TRY_ASSIGN(instance.transform, readTransform(object));
+        GBR_TRY_ASSIGN(const int material, readMaterialRef(object, materials));
+        instance.material_override = material >= 0 ? material : 0;
+        scene.instances.push_back(instance);
+        return {};
+    }
+    if (hasGltfExtension(mesh))
+        return readGltfObject(object, mesh_node, mesh, context, materials, object_index, scene);
+    return mesh_node.error("unknown primitive '" + mesh +
+                           "' (expected plane, cube, sphere, cylinder, torus, or a .gltf/.glb path)");
+}
+
 }  // namespace
 
-Result<void> readObjects(const Node& node, const ParseContext& context,
-                         const MaterialIndex& materials, Scene& scene) {
-    GBR_TRY(checkArray(node));
+void readObjects(const Node& node, const ParseContext& context, const MaterialIndex& materials,
+                 Scene& scene, ProblemList& problems) {
+    if (!problems.check(checkArray(node))) return;
     PrimitiveCache primitives;
-    for (std::size_t i = 0; i < node.json().size(); ++i) {
-        const Node object = node.element(i);
-        GBR_TRY(checkObject(object, {"mesh", "segments", "material", "translate", "rotate_deg",
-                                     "scale", "matrix"}));
-        GBR_TRY_ASSIGN(const Node mesh_node, object.require("mesh"));
-        GBR_TRY_ASSIGN(const std::string mesh, readString(mesh_node));
-        const int object_index = static_cast<int>(i);
-        if (auto kind = primitiveFromName(mesh)) {
-            Instance instance;
-            instance.object = object_index;
-            GBR_TRY_ASSIGN(instance.mesh, primitiveMesh(object, *kind, primitives, scene));
-            GBR_TRY_ASSIGN(instance.transform, readTransform(object));
-            GBR_TRY_ASSIGN(const int material, readMaterialRef(object, materials));
-            instance.material_override = material >= 0 ? material : 0;
-            scene.instances.push_back(instance);
-        } else if (hasGltfExtension(mesh)) {
-            GBR_TRY(readGltfObject(object, mesh_node, mesh, context, materials, object_index, scene));
-        } else {
-            return mesh_node.error("unknown primitive '" + mesh +
-                                   "' (expected plane, cube, sphere, cylinder, torus, or a .gltf/.glb path)");
-        }
-    }
-    return {};
+    for (std::size_t i = 0; i < node.json().size(); ++i)
+        problems.check(readObject(node.element(i), i, context, materials, primitives, scene));
 }
 
 }  // namespace gbr::scene_json

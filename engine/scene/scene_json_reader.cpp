@@ -41,6 +41,23 @@ std::string joinKeys(std::span<const std::string_view> keys) {
 
 }  // namespace
 
+void ProblemList::add(const Error& error) {
+    if (reported_.size() < kMaxReported) reported_.push_back(error);
+    ++count_;
+}
+
+Error ProblemList::error() const {
+    Error joined{reported_.empty() ? ExitCode::BadInput : reported_.front().code, {}};
+    for (const Error& e : reported_) {
+        if (!joined.message.empty()) joined.message += '\n';
+        joined.message += e.message;
+    }
+    if (count_ > reported_.size())
+        joined.message += "\n" + *file_ + ": and " + std::to_string(count_ - reported_.size()) +
+                          " more problems";
+    return joined;
+}
+
 std::optional<Node> Node::find(std::string_view key) const {
     if (!value_->is_object()) return std::nullopt;
     auto it = value_->find(key);

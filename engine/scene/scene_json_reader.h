@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gbr::scene_json {
 
@@ -60,6 +61,35 @@ private:
     const Json* value_;
     std::string path_;
     const std::string* file_;
+};
+
+// The problems of one scene file, so that one run reports them all: each top-level section and
+// each element of materials, lights and objects is validated on its own and its first problem
+// recorded (a problem inside one element often hides the next one in it, so finer would
+// mislead). Past kMaxReported problems only a count is kept.
+class ProblemList {
+public:
+    static constexpr std::size_t kMaxReported = 20;
+
+    explicit ProblemList(const std::string& file) : file_(&file) {}
+
+    // Records the error of `result`, if any; true when there was none.
+    template <class T>
+    bool check(const Result<T>& result) {
+        if (result) return true;
+        add(result.error());
+        return false;
+    }
+    void add(const Error& error);
+    bool empty() const { return count_ == 0; }
+    // One line per reported problem, then "FILE: and N more problems" when some were left out;
+    // the exit code of the first.
+    Error error() const;
+
+private:
+    const std::string* file_;
+    std::vector<Error> reported_;
+    std::size_t count_ = 0;
 };
 
 // The path of member `key` of the value at `path`: "a.b", or a["odd key"] for keys that are

@@ -24,9 +24,13 @@ using MaterialIndex = std::map<std::string, int, std::less<>>;
 
 Result<void> readImage(const Node& node, ImageSettings& image);
 Result<void> readCamera(const Node& node, Camera& camera);
-Result<MaterialIndex> readMaterials(const Node& node, const ParseContext& context, Scene& scene);
-Result<void> readLights(const Node& node, Scene& scene);
-Result<void> readObjects(const Node& node, const ParseContext& context,
-                         const MaterialIndex& materials, Scene& scene);
+// The sections with many elements record each element's problem in `problems` and go on with
+// the next. A material that failed is still indexed (as the default material), so objects
+// naming it do not add an "unknown material" of their own.
+MaterialIndex readMaterials(const Node& node, const ParseContext& context, Scene& scene,
+                            ProblemList& problems);
+void readLights(const Node& node, Scene& scene, ProblemList& problems);
+void readObjects(const Node& node, const ParseContext& context, const MaterialIndex& materials,
+                 Scene& scene, ProblemList& problems);
 
 }  // namespace gbr::scene_json

@@ -271,9 +271,11 @@ TEST(SceneJsonLights, TotalLightCountIsLimited) {
 // The energy rule
 
 TEST(SceneJsonEnergy, SumAboveOneIsAnErrorUnlessAllowed) {
-    const std::string body = R"("materials": {"hot": {"k_ambient": 0.1, "k_diffuse": 0.6, "k_specular": 0.5}})";
+    // The ambient keeps the no-lights warning out of the count below.
+    const std::string body = R"("ambient": [0.1, 0.1, 0.1],
+        "materials": {"hot": {"k_ambient": 0.1, "k_diffuse": 0.6, "k_specular": 0.5}})";
     const std::string message = errorOf(body);
-    EXPECT_EQ(message.rfind("scene.json: materials.hot: k_ambient + k_diffuse + k_specular = 1.2 exceeds 1", 0), 0u)
+    EXPECT_EQ(message.rfind("scene.json: materials.hot: k_ambient 0.1 + k_diffuse 0.6 + k_specular 0.5 = 1.2 > 1", 0), 0u)
         << message;
     EXPECT_NE(message.find("--allow-energy-gain"), std::string::npos);
 
