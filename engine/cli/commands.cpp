@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include "cli/cli_common.h"
+#include "cli/parse_errors.h"
 #include "cli/subcommands.h"
 #include "platform/gl_context.h"
 
@@ -31,19 +32,38 @@ int runCli(int argc, char** argv) {
     app.fallthrough(false);
     std::vector<std::unique_ptr<cli::Subcommand>> commands = cli::makeSubcommands();
     for (auto& c : commands) c->attach(app);
+    // SPEC 1's commands that are not built yet are named as such in --help (and drop out of
+    // this note by themselves once they are attached above).
+    const auto attached = [&app](const std::string& name) {
+        for (const CLI::App* sub : app.get_subcommands({}))
+            if (sub->get_name() == name) return true;
+        return false;
+    };
+    std::string planned;
+    for (const auto& [name, what] : {std::pair{"bench", "the many-lights benchmark"},
+                                     std::pair{"view", "an interactive window"}})
+        if (!attached(name)) planned += std::string(planned.empty() ? "" : ", ") + name + " (" + what + ")";
+    if (!planned.empty()) app.footer("Not implemented yet: " + planned + ".\n");
     // CLI11 answers an unknown first word with "A subcommand is required"; name it instead.
-    if (argc > 1 && argv[1][0] != '-') {
+    if (argc > 1) {
         bool known = false;
         std::string names;
         for (const CLI::App* sub : app.get_subcommands({})) {
             known |= sub->get_name() == argv[1];
             names += (names.empty() ? "" : ", ") + sub->get_name();
         }
-        if (!known) {
-            const std::string word = argv[1];
-            const bool planned = word == "bench" || word == "view";
+        const std::string word = argv[1];
+        const bool top_level_option = word == "-h" || word == "--help" || word == "--help-all" ||
+                                      word == "--version";
+        if (word.starts_with("-") && !top_level_option) {
+            std::fprintf(stderr, "gbr: error: unknown option '%s' before the command (commands: %s; see gbr --help)\n",
+                         word.c_str(), names.c_str());
+            return int(ExitCode::BadInput);
+        }
+        if (!known && !word.starts_with("-")) {
+            const bool is_planned = word == "bench" || word == "view";
             std::fprintf(stderr, "gbr: error: %s '%s' (commands: %s; see gbr --help)\n",
-                         planned ? "not implemented yet:" : "unknown command", word.c_str(), names.c_str());
+                         is_planned ? "not implemented yet:" : "unknown command", word.c_str(), names.c_str());
             return int(ExitCode::BadInput);
         }
     }
@@ -56,7 +76,7 @@ int runCli(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        std::fprintf(stderr, "gbr: error: %s\n", cli::plainParseError(app, e).c_str());
         return int(ExitCode::BadInput);  // SPEC 1: bad usage exits 2
     }
     for (auto& c : commands)
