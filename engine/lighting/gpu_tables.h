@@ -14,9 +14,9 @@ namespace gbr {
 
 struct GpuLight {
     glm::vec4 position_range;         // view-space position; w: range (0 = none)
-    glm::vec4 direction_cos_cutoff;   // view-space direction of travel; w: cos(cutoff)
+    glm::vec4 direction_one_minus_cos_cutoff;   // view-space direction of travel; w: 1 - cos(cutoff)
     glm::vec4 intensity_exponent;     // rgb; w: spot exponent
-    glm::vec4 attenuation_cos_inner;  // (a, b, c); w: cos(inner) or kUseExponent
+    glm::vec4 attenuation_one_minus_cos_inner;  // (a, b, c); w: 1 - cos(inner) or kUseExponent
 };
 static_assert(sizeof(GpuLight) == 64);
 
@@ -40,6 +40,13 @@ struct FrameUniforms {
 static_assert(sizeof(FrameUniforms) == 2 * 64 + 5 * 16);
 
 inline constexpr float kUseExponent = 2.0f;  // GBR_USE_EXPONENT in shading.glsl
+
+// 1 - cos(deg) in double without cancellation (2 sin^2(theta / 2) below 60 degrees, where
+// float(cos) would round to 1 below 0.014 degrees), exactly 1 at 90: what a spot cone compares.
+double oneMinusCosDegrees(double deg);
+// A double as float, saturated at the largest finite float (never Inf: SPEC 4.3).
+float saturatedFloat(double x);
+glm::vec3 saturatedVec3(const glm::dvec3& v);
 
 std::vector<GpuMaterial> packMaterials(const std::vector<Material>& materials);
 

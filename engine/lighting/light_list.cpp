@@ -71,12 +71,15 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
         GpuLight g;
         g.position_range = glm::vec4(glm::vec3(position), float(light.range.value_or(0.0)));
         const glm::dvec3 direction = glm::normalize(rotation * light.direction);
-        g.direction_cos_cutoff =
-            glm::vec4(glm::vec3(direction), float(std::cos(glm::radians(light.cutoff_deg))));
-        g.intensity_exponent = glm::vec4(glm::vec3(light.intensity), float(light.exponent));
-        g.attenuation_cos_inner = glm::vec4(
-            glm::vec3(light.attenuation),
-            light.inner_deg ? float(std::cos(glm::radians(*light.inner_deg))) : kUseExponent);
+        // The cone as 1 - cos, computed here in double: float(cos(cutoff)) is 1 below 0.014
+        // degrees (SPEC 4.3). Intensities beyond float range saturate instead of becoming Inf.
+        g.direction_one_minus_cos_cutoff =
+            glm::vec4(glm::vec3(direction), float(oneMinusCosDegrees(light.cutoff_deg)));
+        g.intensity_exponent =
+            glm::vec4(saturatedVec3(light.intensity), saturatedFloat(light.exponent));
+        g.attenuation_one_minus_cos_inner = glm::vec4(
+            saturatedVec3(light.attenuation),
+            light.inner_deg ? float(oneMinusCosDegrees(*light.inner_deg)) : kUseExponent);
         by_type[std::size_t(light.type)].push_back(g);
     }
     for (std::size_t t = 0; t < 3; ++t) {

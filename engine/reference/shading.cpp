@@ -9,7 +9,14 @@
 namespace gbr::reference {
 
 namespace {
-double radians(double deg) { return deg * std::numbers::pi / 180.0; }
+// 1 - cos(deg) without cancellation: 2 sin^2(theta / 2), or 1 - sin(90 - deg) where
+// cos <= 1/2 (90 - deg is exact there, so 90 degrees gives exactly 1, as on the GL side).
+double oneMinusCosDegrees(double deg) {
+    constexpr double kRadians = std::numbers::pi / 180.0;
+    if (deg >= 60.0) return 1.0 - std::sin((90.0 - deg) * kRadians);
+    const double half_sine = std::sin(0.5 * deg * kRadians);
+    return 2.0 * half_sine * half_sine;
+}
 }  // namespace
 
 ShadingLight prepareLight(const Light& light) {
@@ -19,11 +26,11 @@ ShadingLight prepareLight(const Light& light) {
     const double len2 = glm::dot(light.direction, light.direction);
     g.direction = len2 > kMinSquaredLength ? light.direction / std::sqrt(len2)
                                            : glm::dvec3(0.0, -1.0, 0.0);
-    g.cos_cutoff = std::cos(radians(light.cutoff_deg));
+    g.one_minus_cos_cutoff = oneMinusCosDegrees(light.cutoff_deg);
     g.intensity = light.intensity;
     g.exponent = light.exponent;
     g.attenuation = light.attenuation;
-    g.cos_inner = light.inner_deg ? std::cos(radians(*light.inner_deg)) : kUseExponent;
+    g.one_minus_cos_inner = light.inner_deg ? oneMinusCosDegrees(*light.inner_deg) : kUseExponent;
     return g;
 }
 
@@ -31,6 +38,7 @@ ShadingScene prepareShadingScene(const Scene& scene, double cutoff) {
     ShadingScene out;
     out.ambient = scene.ambient;
     out.cutoff = cutoff;
+    out.eye = scene.camera.position;
     for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot}) {
         for (const Light& light : scene.lights)
             if (light.type == type) out.lights.push_back(prepareLight(light));
@@ -42,9 +50,25 @@ ShadingScene prepareShadingScene(const Scene& scene, double cutoff) {
     return out;
 }
 
-double safePow(double x, double e) {
+double distanceFromEye(const glm::dvec3& p, const glm::dvec3& eye) {
+    return glm::length(p - eye);
+}
+
+glm::dvec3 saturatedProduct(const glm::dvec3& intensity, const glm::dvec3& factor) {
+    return glm::min(intensity * factor, glm::dvec3(std::numeric_limits<double>::max()));
+}
+
+double oneMinusCosBetween(const glm::dvec3& a, const glm::dvec3& b) {
+    const glm::dvec3 diff = a - b;
+    return std::min(0.5 * glm::dot(diff, diff), 1.0);
+}
+
+double logOfOneMinus(double v) { return std::log1p(-v); }
+
+double powOfOneMinus(double v, double e) {
     if (e == 0.0) return 1.0;
-    return x <= 0.0 ? 0.0 : std::pow(x, e);
+    if (v >= 1.0) return 0.0;
+    return std::exp(e * logOfOneMinus(v));
 }
 
 double distanceFalloff(const glm::dvec3& abc, double d) {
@@ -59,65 +83,71 @@ double rangeWindow(double range, double d) {
 }
 
 double spotCone(const ShadingLight& light, const glm::dvec3& l) {
-    const double cos_phi = std::max(glm::dot(l, light.direction), 0.0);
-    const double cos_cutoff = light.cos_cutoff;
-    if (cos_phi < cos_cutoff) return 0.0;
-    const double cos_inner = light.cos_inner;
-    if (cos_inner == kUseExponent) return safePow(cos_phi, light.exponent);
-    const double t =
-        std::clamp((cos_phi - cos_cutoff) / std::max(1e-3, cos_inner - cos_cutoff), 0.0, 1.0);
+    const double one_minus_cos_phi = oneMinusCosBetween(l, light.direction);
+    const double one_minus_cos_cutoff = light.one_minus_cos_cutoff;
+    if (one_minus_cos_phi > one_minus_cos_cutoff) return 0.0;
+    const double one_minus_cos_inner = light.one_minus_cos_inner;
+    if (one_minus_cos_inner == kUseExponent) return powOfOneMinus(one_minus_cos_phi, light.exponent);
+    const double t = std::clamp((one_minus_cos_cutoff - one_minus_cos_phi) /
+                                    std::max(1e-3, one_minus_cos_cutoff - one_minus_cos_inner),
+                                0.0, 1.0);
     return t * t;
 }
 
-glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal) {
-    return d * d > kMinSquaredLength ? from_light / d : -normal;
+bool lightOnThePoint(double d, const glm::dvec3& p, const glm::dvec3& eye) {
+    return d <= kOnThePoint * (1.0 + distanceFromEye(p, eye));
 }
 
-void addDirectLight(const glm::dvec3& l, const glm::dvec3& incident, const Surface& s,
-                    const Material& m, LightingTerms& terms) {
+glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal) {
+    return d > 0.0 ? from_light / d : -normal;
+}
+
+void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
+                    const Surface& s, const Material& m, LightingTerms& terms) {
     const double n_dot_l = glm::dot(-l, s.normal);
     if (n_dot_l <= kMinCosIncidence) return;  // light behind (or in) the surface: no diffuse, no highlight
     double f = n_dot_l;
     const bool toon = m.model == ShadingModel::Toon;
     const double bands = m.toon_bands;
     if (toon) f = std::ceil(f * bands) / bands;
-    terms.diffuse += incident * m.k_diffuse * s.diffuse_color * f;
+    terms.diffuse += saturatedProduct(intensity, (scale * m.k_diffuse) * s.diffuse_color * f);
     const glm::dvec3 r = l - 2.0 * glm::dot(s.normal, l) * s.normal;
-    double spec = safePow(std::max(glm::dot(r, s.to_eye), 0.0), m.shininess);
+    double spec = powOfOneMinus(oneMinusCosBetween(r, s.to_eye), m.shininess);
     if (toon) spec = spec >= 0.5 ? 1.0 : 0.0;
-    terms.specular += incident * m.k_specular * m.specular_color * spec;
+    terms.specular +=
+        saturatedProduct(intensity, (scale * m.k_specular) * m.specular_color * spec);
 }
 
 void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const Material& m,
-                    double cutoff, LightingTerms& terms) {
+                    const ShadingScene& scene, LightingTerms& terms) {
     const glm::dvec3 from_light = s.position - light.position;
-    const double d = glm::length(from_light);
+    double d = glm::length(from_light);
+    if (lightOnThePoint(d, s.position, scene.eye)) d = 0.0;
     const double falloff = distanceFalloff(light.attenuation, d);
     // 4.4: with a cutoff, the light is zero wherever max(intensity) / D(d) < EPS.
     const glm::dvec3 intensity = light.intensity;
-    if (falloff * std::max(intensity.r, std::max(intensity.g, intensity.b)) < cutoff) return;
+    if (falloff * std::max(intensity.r, std::max(intensity.g, intensity.b)) < scene.cutoff) return;
     const glm::dvec3 l = travelDirection(from_light, d, s.normal);
-    glm::dvec3 incident = intensity * (falloff * rangeWindow(light.range, d));
-    if (spot) incident *= spotCone(light, l);
-    addDirectLight(l, incident, s, m, terms);
+    double scale = falloff * rangeWindow(light.range, d);
+    if (spot) scale *= spotCone(light, l);
+    addDirectLight(l, intensity, scale, s, m, terms);
 }
 
 void addLight(unsigned index, const Surface& s, const Material& m, const ShadingScene& scene,
               LightingTerms& terms) {
     const ShadingLight& light = scene.lights[index];
     if (index < scene.light_ranges.x) {
-        addDirectLight(light.direction, light.intensity, s, m, terms);
+        addDirectLight(light.direction, light.intensity, 1.0, s, m, terms);
         return;
     }
-    addPointOrSpot(light, index >= scene.light_ranges.y, s, m, scene.cutoff, terms);
+    addPointOrSpot(light, index >= scene.light_ranges.y, s, m, scene, terms);
 }
 
 LightingTerms unlitTerms(const Surface& s, const Material& m, const glm::dvec3& ambient) {
     LightingTerms terms;
-    terms.ambient = ambient * m.k_ambient * s.diffuse_color;
+    terms.ambient = saturatedProduct(ambient, s.diffuse_color * m.k_ambient);
     terms.diffuse = glm::dvec3(0.0);
     terms.specular = glm::dvec3(0.0);
-    (void)m;
     terms.emission = s.emission;
     return terms;
 }
@@ -126,11 +156,11 @@ LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene) {
     const Material& m = *s.material;
     LightingTerms terms = unlitTerms(s, m, scene.ambient);
     for (unsigned i = 0; i < scene.light_ranges.x; ++i)
-        addDirectLight(scene.lights[i].direction, scene.lights[i].intensity, s, m, terms);
+        addDirectLight(scene.lights[i].direction, scene.lights[i].intensity, 1.0, s, m, terms);
     for (unsigned i = scene.light_ranges.x; i < scene.light_ranges.y; ++i)
-        addPointOrSpot(scene.lights[i], false, s, m, scene.cutoff, terms);
+        addPointOrSpot(scene.lights[i], false, s, m, scene, terms);
     for (unsigned i = scene.light_ranges.y; i < scene.light_ranges.z; ++i)
-        addPointOrSpot(scene.lights[i], true, s, m, scene.cutoff, terms);
+        addPointOrSpot(scene.lights[i], true, s, m, scene, terms);
     return terms;
 }
 

@@ -15,22 +15,24 @@
 
 namespace gbr::reference {
 
-inline constexpr double kUseExponent = 2.0;           // ShadingLight::cos_inner: no smooth cone
+inline constexpr double kUseExponent = 2.0;           // ShadingLight::one_minus_cos_inner: no smooth cone
 inline constexpr double kMinAttenuation = 1e-8;       // D(d) floor of 4.1
 inline constexpr double kMinSquaredLength = 1e-30;    // below this a vector is treated as zero
+// 4.1: a light within this fraction of (1 + distance to the eye) of the point lies on it.
+inline constexpr double kOnThePoint = 1e-6;
 // dot(-l, n) at or below this counts as "light behind the surface" (see shading.glsl).
 inline constexpr double kMinCosIncidence = 1e-6;
 
-// GpuLight in double: a Scene light with its cone cosines computed once.
+// GpuLight in double: a Scene light with its cone as 1 - cos, computed once.
 struct ShadingLight {
     glm::dvec3 position{0.0};   // point, spot
     double range = 0.0;         // 0 = no window
     glm::dvec3 direction{0.0, -1.0, 0.0};  // unit direction of travel (directional, spot)
-    double cos_cutoff = 0.0;    // spot
+    double one_minus_cos_cutoff = 1.0;     // spot
     glm::dvec3 intensity{1.0};
     double exponent = 1.0;      // spot
     glm::dvec3 attenuation{1.0, 0.0, 1.0};  // (a, b, c)
-    double cos_inner = kUseExponent;        // spot: smooth cone, or kUseExponent
+    double one_minus_cos_inner = kUseExponent;  // spot: smooth cone, or kUseExponent
 };
 
 // The lights in the order the GL light buffer holds them: directional, then point, then spot
@@ -40,6 +42,7 @@ struct ShadingScene {
     glm::uvec3 light_ranges{0u};
     glm::dvec3 ambient{0.0};
     double cutoff = 0.0;  // EPS of 4.4; 0 = exact
+    glm::dvec3 eye{0.0};  // the camera position, e of 4.1's on-the-point rule
 };
 
 ShadingLight prepareLight(const Light& light);
@@ -64,21 +67,33 @@ struct LightingTerms {
     glm::dvec3 emission{0.0};
 };
 
-// x^e with the base clamped to >= 0 and x^0 = 1 for every x >= 0 (4.3).
-double safePow(double x, double e);
+// |p - e| of 4.1's on-the-point rule.
+double distanceFromEye(const glm::dvec3& p, const glm::dvec3& eye);
+// intensity x factor saturated at the largest double (a 1e300 light over 1e-8 would be Inf),
+// so a later zero factor still gives exactly zero.
+glm::dvec3 saturatedProduct(const glm::dvec3& intensity, const glm::dvec3& factor);
+// 1 - max(dot(a, b), 0) for unit a and b, as |a - b|^2 / 2 (precise for small angles).
+double oneMinusCosBetween(const glm::dvec3& a, const glm::dvec3& b);
+// log(1 - v) for v in [0, 1): std::log1p(-v) (the GLSL spells it out).
+double logOfOneMinus(double v);
+// (1 - v)^e for v in [0, 1], with x^0 = 1 for every x >= 0 and 0^e = 0 otherwise (4.3).
+double powOfOneMinus(double v, double e);
 // 1 / D(d) with D(d) = max(a + b d + c d^2, 1e-8).
 double distanceFalloff(const glm::dvec3& abc, double d);
 // w(d) = clamp(1 - (d / range)^4, 0, 1); range 0 means no window.
 double rangeWindow(double range, double d);
-// The cone factor of a spot light for unit direction of travel l.
+// The cone factor of a spot light for unit direction of travel l, in 1 - cos throughout.
 double spotCone(const ShadingLight& light, const glm::dvec3& l);
-// Direction of travel from the light to p; a light on the surface shines down the normal.
+// 4.1: a light at distance d from p lies on it, within position precision.
+bool lightOnThePoint(double d, const glm::dvec3& p, const glm::dvec3& eye);
+// Direction of travel from the light to p; d = 0 (on the point) shines down the normal.
 glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal);
-// 4.2 for one light with incident intensity I_e travelling along l.
-void addDirectLight(const glm::dvec3& l, const glm::dvec3& incident, const Surface& s,
-                    const Material& m, LightingTerms& terms);
+// 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range
+// window and the cone).
+void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
+                    const Surface& s, const Material& m, LightingTerms& terms);
 void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const Material& m,
-                    double cutoff, LightingTerms& terms);
+                    const ShadingScene& scene, LightingTerms& terms);
 // Light `index` of scene.lights, its type given by where it lies in scene.light_ranges.
 void addLight(unsigned index, const Surface& s, const Material& m, const ShadingScene& scene,
               LightingTerms& terms);

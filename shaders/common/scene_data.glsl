@@ -3,9 +3,9 @@
 
 struct GpuLight {
     vec4 position_range;       // view-space position (point, spot); w: range, 0 = none
-    vec4 direction_cos_cutoff; // view-space unit direction of travel (directional, spot); w: cos(cutoff)
+    vec4 direction_one_minus_cos_cutoff; // view-space unit direction of travel (directional, spot); w: 1 - cos(cutoff), stable in double
     vec4 intensity_exponent;   // rgb intensity; w: spot exponent
-    vec4 attenuation_cos_inner;// (a, b, c); w: cos(inner) for the smooth cone, or 2 = use exponent
+    vec4 attenuation_one_minus_cos_inner; // (a, b, c); w: 1 - cos(inner) for the smooth cone, or 2 = use exponent
 };
 
 struct GpuMaterial {

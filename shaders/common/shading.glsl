@@ -5,12 +5,21 @@
 // Everything is in view space: the eye is at the origin, so v = normalize(-p). Lighting in
 // camera-relative coordinates keeps the precision of scenes far from the world origin (4.3).
 //
+// The numerics of 4.3, in short: every product that can overflow is one multiplication of the
+// light's intensity by a finite factor, saturated at the largest float, so a zero factor
+// gives an exact zero and an overflow gives FLT_MAX, never inf * 0 = NaN; cones and powers
+// work on 1 - cos, computed from the vectors themselves, never on a cos that rounds to 1.
+//
 // Variant defines (from ShaderFlags): GBR_HAS_DIRECTIONAL, GBR_HAS_POINT, GBR_HAS_SPOT,
 // GBR_HAS_SPECULAR, GBR_HAS_TOON.
 
-const float GBR_USE_EXPONENT = 2.0;     // GpuLight.attenuation_cos_inner.w: no smooth cone
+const float GBR_USE_EXPONENT = 2.0;     // GpuLight.attenuation_one_minus_cos_inner.w: no smooth cone
 const float GBR_MIN_ATTENUATION = 1e-8; // D(d) floor of 4.1
 const float GBR_MIN_SQUARED_LENGTH = 1e-30; // below this a vector is treated as zero (4.3)
+const float GBR_MAX_FLOAT = 3.4028234e38;   // the largest finite float: where radiance saturates
+// 4.1: a light within this fraction of (1 + distance to the eye) of the shaded point lies on
+// it, within the precision of the positions.
+const float GBR_ON_THE_POINT = 1e-6;
 // dot(-l, n) at or below this counts as "light behind the surface". SPEC 4.2's gate is at 0,
 // but a light lying in the surface's plane gives dot(-l, n) = +-1e-8 after float rounding of
 // view-space positions, and the gate then lets the full highlight through on one side (for
@@ -42,14 +51,64 @@ vec3 directionToEye(vec3 p) {
     return u_params.y == 1.0 ? vec3(0.0, 0.0, 1.0) : normalize(-p);
 }
 
-// x^e with the base clamped to >= 0 and x^0 = 1 for every x >= 0 (4.3); GLSL's pow is
-// undefined for x = 0 when e <= 0.
-float safePow(float x, float e) {
-    if (e == 0.0) return 1.0;
-    return x <= 0.0 ? 0.0 : pow(x, e);
+// |p - e| of 4.1's on-the-point rule: the eye (the camera position, for orthographic cameras
+// too) is the view-space origin.
+float distanceFromEye(vec3 p) {
+    return length(p);
 }
 
-// 1 / D(d) with D(d) = max(a + b d + c d^2, 1e-8).
+// intensity x factor for finite intensity and factor >= 0, saturated at the largest float:
+// never Inf, so a later zero gives exactly zero, and where the true product overflows float
+// the pixel gets FLT_MAX rather than losing the term (4.3). Every product that can overflow
+// is formed here, with the intensity last, once all the finite factors are multiplied out.
+vec3 saturatedProduct(vec3 intensity, vec3 factor) {
+    return min(intensity * factor, vec3(GBR_MAX_FLOAT));
+}
+
+// 1 - max(dot(a, b), 0) for unit a and b, as |a - b|^2 / 2: for a small angle phi this is
+// phi^2 / 2 to the relative precision of the vectors, where 1 - dot(a, b) rounds to 0 below
+// phi ~ 3e-4 (0.02 degrees). A length error delta of a or b changes it only by
+// delta (1 - cos phi) + delta^2 / 2, so it needs no renormalisation.
+float oneMinusCosBetween(vec3 a, vec3 b) {
+    vec3 diff = a - b;
+    return min(0.5 * dot(diff, diff), 1.0);
+}
+
+// 2 atanh(s) = log((1 + s) / (1 - s)) for |s| <= 0.172: the odd series to s^11, whose first
+// dropped term is below 5e-11 of the sum, far below float rounding.
+float twoAtanhSeries(float s) {
+    float s2 = s * s;
+    return 2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 +
+                      s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0))))));
+}
+
+// log(1 - v) for v in [0, 1) to a few float ulps relative, the log1p(-v) GLSL lacks. GLSL's
+// log(1.0 - v) would keep only the absolute precision of 1 - v (6e-8), which pow(x, 1e4)
+// multiplies by 1e4, and GL guarantees log only to 2^-21 absolute near 1. Near 1 the argument
+// is reduced by 1 - v = (1 + s) / (1 - s), s = -v / (2 - v); below 1/sqrt(2) by the exponent.
+float logOfOneMinus(float v) {
+    if (v <= 0.29289322) return twoAtanhSeries(-v / (2.0 - v));  // 1 - v >= 1/sqrt(2)
+    int k;
+    float m = frexp(1.0 - v, k);  // 1 - v = m 2^k, m in [0.5, 1): exact for v this large
+    if (m < 0.70710678) {
+        m *= 2.0;
+        k -= 1;
+    }
+    return float(k) * 0.69314718 + twoAtanhSeries((m - 1.0) / (m + 1.0));
+}
+
+// x^e for x = 1 - v, v in [0, 1] (the base already clamped to >= 0: 4.3), with x^0 = 1 for
+// every x >= 0 (GLSL's pow is undefined for x = 0 when e <= 0) and 0^e = 0 otherwise.
+// exp(e log1p(-v)) keeps the relative precision of v: the result is off by about e v times
+// the relative rounding of v, against e times the absolute rounding of x (5e-4 at e = 1e4)
+// for pow(x, e).
+float powOfOneMinus(float v, float e) {
+    if (e == 0.0) return 1.0;
+    if (v >= 1.0) return 0.0;
+    return exp(e * logOfOneMinus(v));
+}
+
+// 1 / D(d) with D(d) = max(a + b d + c d^2, 1e-8): at most 1e8, so always finite.
 float distanceFalloff(vec3 abc, float d) {
     return 1.0 / max(abc.x + abc.y * d + abc.z * d * d, GBR_MIN_ATTENUATION);
 }
@@ -62,26 +121,37 @@ float rangeWindow(float range, float d) {
     return clamp(1.0 - r2 * r2, 0.0, 1.0);
 }
 
-// The cone factor of a spot light for unit direction of travel l.
+// The cone factor of a spot light for unit direction of travel l, in 1 - cos throughout: the
+// light carries 1 - cos(cutoff) and 1 - cos(inner), computed stably in double on the CPU, so
+// cos_phi >= cos(cutoff) becomes 1 - cos_phi <= 1 - cos(cutoff), and cos(inner) - cos(cutoff)
+// becomes (1 - cos(cutoff)) - (1 - cos(inner)).
 float spotCone(GpuLight light, vec3 l) {
-    float cos_phi = max(dot(l, light.direction_cos_cutoff.xyz), 0.0);
-    float cos_cutoff = light.direction_cos_cutoff.w;
-    if (cos_phi < cos_cutoff) return 0.0;
-    float cos_inner = light.attenuation_cos_inner.w;
-    if (cos_inner == GBR_USE_EXPONENT) return safePow(cos_phi, light.intensity_exponent.w);
-    float t = clamp((cos_phi - cos_cutoff) / max(1e-3, cos_inner - cos_cutoff), 0.0, 1.0);
+    float one_minus_cos_phi = oneMinusCosBetween(l, light.direction_one_minus_cos_cutoff.xyz);
+    float one_minus_cos_cutoff = light.direction_one_minus_cos_cutoff.w;
+    if (one_minus_cos_phi > one_minus_cos_cutoff) return 0.0;
+    float one_minus_cos_inner = light.attenuation_one_minus_cos_inner.w;
+    if (one_minus_cos_inner == GBR_USE_EXPONENT)
+        return powOfOneMinus(one_minus_cos_phi, light.intensity_exponent.w);
+    float t = clamp((one_minus_cos_cutoff - one_minus_cos_phi) /
+                        max(1e-3, one_minus_cos_cutoff - one_minus_cos_inner), 0.0, 1.0);
     return t * t;
 }
 
-// Direction of travel from a light at `light_position` to p. A light exactly on the surface
-// has no direction; it then shines straight down the normal, so normalize never sees zero.
-vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
-    return d * d > GBR_MIN_SQUARED_LENGTH ? from_light / d : -normal;
+// 4.1: a light within position precision of the shaded point lies on it.
+bool lightOnThePoint(float d, vec3 p) {
+    return d <= GBR_ON_THE_POINT * (1.0 + distanceFromEye(p));
 }
 
-// 4.2 for one light with incident intensity I_e travelling along l. The diffuse factor
-// f and the specular factor s become bands for the toon model.
-void addDirectLight(vec3 l, vec3 incident, Surface s, GpuMaterial m,
+// Direction of travel from a light at distance d from p (d = 0: on the point, where it
+// shines straight onto the surface, so normalize never sees zero).
+vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
+    return d > 0.0 ? from_light / d : -normal;
+}
+
+// 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range
+// window and the cone: finite, at most 1e8). The diffuse factor f and the specular factor s
+// become bands for the toon model.
+void addDirectLight(vec3 l, vec3 intensity, float scale, Surface s, GpuMaterial m,
                     inout LightingTerms terms) {
     float n_dot_l = dot(-l, s.normal);
     if (n_dot_l <= GBR_MIN_COS_INCIDENCE) return;  // light behind (or in) the surface
@@ -91,15 +161,19 @@ void addDirectLight(vec3 l, vec3 incident, Surface s, GpuMaterial m,
     float bands = m.emission_toon_bands.w;
     if (toon) f = ceil(f * bands) / bands;
 #endif
-    terms.diffuse += incident * m.k_diffuse_specular_shininess_model.x * s.diffuse_color * f;
+    // The factors in the order of I k_d C f, the intensity moved last.
+    terms.diffuse += saturatedProduct(
+        intensity, (scale * m.k_diffuse_specular_shininess_model.x) * s.diffuse_color * f);
 #ifdef GBR_HAS_SPECULAR
     vec3 r = l - 2.0 * dot(s.normal, l) * s.normal;
-    float spec = safePow(max(dot(r, s.to_eye), 0.0), m.k_diffuse_specular_shininess_model.z);
+    float spec = powOfOneMinus(oneMinusCosBetween(r, s.to_eye),
+                               m.k_diffuse_specular_shininess_model.z);
 #ifdef GBR_HAS_TOON
     if (toon) spec = spec >= 0.5 ? 1.0 : 0.0;
 #endif
-    terms.specular += incident * m.k_diffuse_specular_shininess_model.y *
-                      m.specular_color_k_ambient.rgb * spec;
+    terms.specular += saturatedProduct(
+        intensity, (scale * m.k_diffuse_specular_shininess_model.y) *
+                       m.specular_color_k_ambient.rgb * spec);
 #endif
 }
 
@@ -107,14 +181,15 @@ void addPointOrSpot(GpuLight light, bool spot, Surface s, GpuMaterial m,
                     inout LightingTerms terms) {
     vec3 from_light = s.position - light.position_range.xyz;
     float d = length(from_light);
-    float falloff = distanceFalloff(light.attenuation_cos_inner.xyz, d);
+    if (lightOnThePoint(d, s.position)) d = 0.0;
+    float falloff = distanceFalloff(light.attenuation_one_minus_cos_inner.xyz, d);
     // 4.4: with a cutoff, the light is zero wherever max(intensity) / D(d) < EPS.
     vec3 intensity = light.intensity_exponent.rgb;
     if (falloff * max(intensity.r, max(intensity.g, intensity.b)) < u_params.x) return;
     vec3 l = travelDirection(from_light, d, s.normal);
-    vec3 incident = intensity * (falloff * rangeWindow(light.position_range.w, d));
-    if (spot) incident *= spotCone(light, l);
-    addDirectLight(l, incident, s, m, terms);
+    float scale = falloff * rangeWindow(light.position_range.w, d);
+    if (spot) scale *= spotCone(light, l);
+    addDirectLight(l, intensity, scale, s, m, terms);
 }
 
 // Lights u_lights[begin, end) of the light list, by type; a light-list strategy (tiled,
@@ -123,17 +198,20 @@ void addLight(uint index, Surface s, GpuMaterial m, inout LightingTerms terms) {
     GpuLight light = u_lights[index];
 #ifdef GBR_HAS_DIRECTIONAL
     if (index < u_light_ranges.x) {
-        addDirectLight(light.direction_cos_cutoff.xyz, light.intensity_exponent.rgb, s, m, terms);
+        addDirectLight(light.direction_one_minus_cos_cutoff.xyz, light.intensity_exponent.rgb,
+                       1.0, s, m, terms);
         return;
     }
 #endif
     addPointOrSpot(light, index >= u_light_ranges.y, s, m, terms);
 }
 
-// Ambient and emission: the terms that need no light.
+// Ambient and emission: the terms that need no light. The ambient is saturated first, as
+// the light intensities are when the light list is packed.
 LightingTerms unlitTerms(Surface s, GpuMaterial m) {
     LightingTerms terms;
-    terms.ambient = u_ambient.rgb * m.specular_color_k_ambient.w * s.diffuse_color;
+    terms.ambient = saturatedProduct(min(u_ambient.rgb, vec3(GBR_MAX_FLOAT)),
+                                     s.diffuse_color * m.specular_color_k_ambient.w);
     terms.diffuse = vec3(0.0);
     terms.specular = vec3(0.0);
     terms.emission = s.emission;
@@ -146,8 +224,8 @@ LightingTerms shadeAllLights(Surface s) {
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
     for (uint i = 0u; i < u_light_ranges.x; ++i)
-        addDirectLight(u_lights[i].direction_cos_cutoff.xyz, u_lights[i].intensity_exponent.rgb,
-                       s, m, terms);
+        addDirectLight(u_lights[i].direction_one_minus_cos_cutoff.xyz,
+                       u_lights[i].intensity_exponent.rgb, 1.0, s, m, terms);
 #endif
 #ifdef GBR_HAS_POINT
     for (uint i = u_light_ranges.x; i < u_light_ranges.y; ++i)
@@ -164,11 +242,11 @@ vec3 totalRadiance(LightingTerms t) {
     return t.emission + t.ambient + t.diffuse + t.specular;
 }
 
-// Saturate to the largest finite float so no pixel is ever Inf (4.3); NaN cannot arise from
-// the code above, but a NaN input is mapped to 0 rather than propagated.
+// Saturate to the largest finite float so no pixel is ever Inf (4.3): a sum of saturated
+// terms may still overflow to +Inf. NaN cannot arise from the code above, but a NaN input is
+// mapped to 0 rather than propagated.
 vec3 finiteRadiance(vec3 c) {
-    const float kMaxFloat = 3.4028234e38;
-    return vec3(isnan(c.r) ? 0.0 : min(c.r, kMaxFloat),
-                isnan(c.g) ? 0.0 : min(c.g, kMaxFloat),
-                isnan(c.b) ? 0.0 : min(c.b, kMaxFloat));
+    return vec3(isnan(c.r) ? 0.0 : min(c.r, GBR_MAX_FLOAT),
+                isnan(c.g) ? 0.0 : min(c.g, GBR_MAX_FLOAT),
+                isnan(c.b) ? 0.0 : min(c.b, GBR_MAX_FLOAT));
 }

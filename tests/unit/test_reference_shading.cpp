@@ -2,7 +2,7 @@
 // the formulas (never by calling engine/reference/shading.h). The reference is the yardstick
 // of the GL renderer, so it is held to 1e-12 relative: far below anything float can show,
 // far above double rounding of the handful of operations involved.
-#include "reference/reference_renderer.h"
+#include "reference_plane_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -11,97 +11,11 @@
 #include <numbers>
 
 using namespace gbr;
+using namespace gbr::test;
 
 namespace {
 
 constexpr double kRel = 1e-12;
-const double kDeg = std::numbers::pi / 180.0;
-
-const glm::dvec3 kColor{0.5, 0.6, 0.7};
-const glm::dvec3 kSpecColor{1.0, 0.9, 0.8};
-const glm::dvec3 kIntensity{1.0, 0.8, 0.6};
-
-// A 9x9 image whose centre pixel (4, 4) looks at the world origin, where a quad in the plane
-// y = 0 (normal +y, CCW seen from above) lies. The quad spans x in [-4, 12], z in [-8, 8]:
-// its diagonal misses the origin, and every coordinate is a small power-of-two multiple, so
-// the barycentric interpolation at the origin is exact.
-Scene planeScene() {
-    Scene s;
-    s.image.width = 9;
-    s.image.height = 9;
-    s.image.background = {0.01, 0.02, 0.03};
-    s.camera.projection = Projection::Orthographic;
-    s.camera.position = {0.0, 5.0, 0.0};
-    s.camera.forward = {0.0, -1.0, 0.0};
-    s.camera.up = {0.0, 0.0, -1.0};
-    s.camera.ortho_half_height = 1.0;
-    s.camera.near = 0.1;
-    s.camera.far = 100.0;
-    Material m;
-    m.color = kColor;
-    m.specular_color = kSpecColor;
-    m.k_ambient = 0.1;
-    m.k_diffuse = 0.6;
-    m.k_specular = 0.3;
-    m.shininess = 12.0;
-    s.materials.push_back(m);
-    Mesh quad;
-    quad.name = "quad";
-    const glm::vec3 n(0.0f, 1.0f, 0.0f);
-    for (glm::vec3 p : {glm::vec3(-4, 0, -8), glm::vec3(12, 0, -8), glm::vec3(12, 0, 8),
-                        glm::vec3(-4, 0, 8)})
-        quad.vertices.push_back(Vertex{.position = p, .normal = n});
-    quad.indices = {0, 2, 1, 0, 3, 2};
-    quad.material = 0;
-    s.meshes.push_back(quad);
-    s.instances.push_back(Instance{.mesh = 0, .object = 3});
-    return s;
-}
-
-// An orthographic camera whose view direction is tilted by `beta` from straight down towards
-// +x, still centred on the origin: v = (-sin beta, cos beta, 0).
-void tiltCamera(Scene& s, double beta) {
-    s.camera.forward = {std::sin(beta), -std::cos(beta), 0.0};
-    s.camera.position = -s.camera.forward * 5.0;
-    s.camera.up = {0.0, 0.0, -1.0};
-}
-
-Light directional(const glm::dvec3& travel, const glm::dvec3& intensity = kIntensity) {
-    Light l;
-    l.type = LightType::Directional;
-    l.direction = glm::normalize(travel);
-    l.intensity = intensity;
-    return l;
-}
-
-Light point(const glm::dvec3& position, const glm::dvec3& abc) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.attenuation = abc;
-    l.intensity = kIntensity;
-    return l;
-}
-
-// A spot 2 m above the origin, its axis tilted by `alpha` from straight down, so the origin
-// sees it at cos_phi = cos(alpha) and from distance 2 along -n.
-Light spot(double alpha, double cutoff_deg) {
-    Light l;
-    l.type = LightType::Spot;
-    l.position = {0.0, 2.0, 0.0};
-    l.direction = {std::sin(alpha), -std::cos(alpha), 0.0};
-    l.attenuation = {1.0, 0.0, 0.0};
-    l.cutoff_deg = cutoff_deg;
-    l.intensity = kIntensity;
-    return l;
-}
-
-ReferencePixel centre(const Scene& scene, ReferenceOptions options = {}) {
-    options.progress = false;
-    auto renderer = ReferenceRenderer::make(scene, options);
-    EXPECT_TRUE(renderer) << renderer.error().message;
-    return renderer->pixel(4, 4);
-}
 
 void expectRel(const glm::dvec3& got, const glm::dvec3& expected, const char* what) {
     for (int c = 0; c < 3; ++c) {
@@ -178,9 +92,14 @@ TEST(ReferenceShading, SpotExponentInsideAtAndOutsideTheCone) {
 
 TEST(ReferenceShading, SpotSmoothConeOfGltf) {
     const double cutoff = 30.0, inner = 20.0;
-    const double t_denominator = std::cos(inner * kDeg) - std::cos(cutoff * kDeg);
+    // cos(a) - cos(b) = 2 sin((b + a) / 2) sin((b - a) / 2), free of the cancellation that
+    // would cost 1e-8 relative at a = b - 1e-6 degrees.
+    auto cosDifference = [](double a_deg, double b_deg) {
+        return 2.0 * std::sin(0.5 * (b_deg + a_deg) * kDeg) * std::sin(0.5 * (b_deg - a_deg) * kDeg);
+    };
+    const double t_denominator = cosDifference(inner, cutoff);
     auto smooth = [&](double alpha_deg) {
-        const double t = (std::cos(alpha_deg * kDeg) - std::cos(cutoff * kDeg)) / t_denominator;
+        const double t = cosDifference(alpha_deg, cutoff) / t_denominator;
         const double clamped = std::clamp(t, 0.0, 1.0);
         return clamped * clamped;
     };
@@ -191,7 +110,16 @@ TEST(ReferenceShading, SpotSmoothConeOfGltf) {
         l.exponent = 50.0;  // ignored when inner_deg is set
         s.lights.push_back(l);
         SCOPED_TRACE(alpha);
-        expectRel(centre(s).diffuse, kIntensity * smooth(alpha) * 0.6 * kColor, "diffuse");
+        const glm::dvec3 expected = kIntensity * smooth(alpha) * 0.6 * kColor;
+        if (alpha < 29.5) {
+            expectRel(centre(s).diffuse, expected, "diffuse");
+            continue;
+        }
+        // 1e-6 degrees inside the edge, t = 5e-8 is the difference of two cone cosines (or
+        // 1 - cos) of ~0.13 with ~1e-17 rounding each, in any formula: ~2e-9 relative in t
+        // (measured), 1e-7 allowed for t^2.
+        const glm::dvec3 got = centre(s).diffuse;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1e-7 * expected[k]);
     }
     // Exactly at and beyond the outer cone the smooth falloff is 0 (continuous at the edge).
     for (double alpha : {cutoff, cutoff + 1e-6, 60.0}) {
