@@ -6,27 +6,6 @@
 
 namespace gbr {
 
-double lightReach(const Light& light, double eps) {
-    const double inf = std::numeric_limits<double>::infinity();
-    if (light.type == LightType::Directional) return inf;
-    double reach = inf;
-    const double peak = std::max({light.intensity.r, light.intensity.g, light.intensity.b});
-    if (eps > 0.0) {
-        // Solve a + b d + c d^2 = peak / eps for the positive root.
-        const double a = light.attenuation.x, b = light.attenuation.y, c = light.attenuation.z;
-        const double target = peak / eps;
-        if (target <= a) {
-            reach = 0.0;  // below the cutoff everywhere
-        } else if (c > 0.0) {
-            reach = (-b + std::sqrt(b * b + 4.0 * c * (target - a))) / (2.0 * c);
-        } else if (b > 0.0) {
-            reach = (target - a) / b;
-        }
-    }
-    if (light.range) reach = std::min(reach, *light.range);
-    return reach;
-}
-
 bool ViewFrustum::intersectsSphere(const glm::dvec3& centre, double radius) const {
     if (std::isinf(radius)) return true;
     for (const glm::dvec4& p : planes)
@@ -56,21 +35,30 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
     LightList list;
     list.total = lights.size();
     std::array<std::vector<GpuLight>, 3> by_type;
+    std::array<std::vector<LightBounds>, 3> bounds_by_type;
     const glm::dmat3 rotation(view);
     for (const Light& light : lights) {
         if (isZero(light.intensity) && !keep_zero_intensity) {
             ++list.dropped_zero;
             continue;
         }
-        const glm::dvec3 position = glm::dvec3(view * glm::dvec4(light.position, 1.0));
+        Light in_view = light;
+        in_view.position = glm::dvec3(view * glm::dvec4(light.position, 1.0));
+        in_view.direction = glm::normalize(rotation * light.direction);
+        const LightBounds bounds = lightBounds(in_view, cutoff);
+        // A light below the cutoff everywhere adds exactly nothing; it is tested as a point,
+        // so that keep_zero_intensity still keeps zero lights inside the view.
+        const BoundingSphere sphere =
+            bounds.reaches_nothing ? BoundingSphere{bounds.position, 0.0} : bounds.sphere;
         if (light.type != LightType::Directional &&
-            !frustum.intersectsSphere(position, lightReach(light, cutoff))) {
+            !frustum.intersectsSphere(sphere.centre, sphere.radius)) {
             ++list.dropped_outside;
             continue;
         }
+        const glm::dvec3& position = in_view.position;
+        const glm::dvec3& direction = in_view.direction;
         GpuLight g;
         g.position_range = glm::vec4(glm::vec3(position), float(light.range.value_or(0.0)));
-        const glm::dvec3 direction = glm::normalize(rotation * light.direction);
         g.direction_cos_cutoff =
             glm::vec4(glm::vec3(direction), float(std::cos(glm::radians(light.cutoff_deg))));
         g.intensity_exponent = glm::vec4(glm::vec3(light.intensity), float(light.exponent));
@@ -78,10 +66,12 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
             glm::vec3(light.attenuation),
             light.inner_deg ? float(std::cos(glm::radians(*light.inner_deg))) : kUseExponent);
         by_type[std::size_t(light.type)].push_back(g);
+        bounds_by_type[std::size_t(light.type)].push_back(bounds);
     }
     for (std::size_t t = 0; t < 3; ++t) {
         list.per_type[t] = by_type[t].size();
         list.lights.insert(list.lights.end(), by_type[t].begin(), by_type[t].end());
+        list.bounds.insert(list.bounds.end(), bounds_by_type[t].begin(), bounds_by_type[t].end());
     }
     list.directional_end = std::uint32_t(by_type[0].size());
     list.point_end = list.directional_end + std::uint32_t(by_type[1].size());

@@ -1,10 +1,11 @@
 // From the scene's lights to the list the shaders loop over: lights with zero intensity and
-// lights whose reach (range, or the radius of the cutoff of SPEC 4.4) misses the view frustum
-// are dropped, the rest are sorted by type (directional, point, spot) and moved into view
+// lights whose padded bounds (range, the cutoff radius of SPEC 4.4, spot cones; see
+// lighting/light_bounds.h) miss the view frustum are dropped, the rest are sorted by type (directional, point, spot) and moved into view
 // space, where the shaders light. Plain data: no GL.
 #pragma once
 
 #include "lighting/gpu_tables.h"
+#include "lighting/light_bounds.h"
 #include "scene/scene.h"
 
 #include <glm/glm.hpp>
@@ -15,10 +16,6 @@
 
 namespace gbr {
 
-// Distance beyond which max(intensity) / D(d) < eps (SPEC 4.4), capped by `range`.
-// +infinity when the light never falls below eps (eps = 0, or no distance falloff).
-double lightReach(const Light& light, double eps);
-
 // The six planes of a view volume in view space, as (n, d) with n.p + d >= 0 inside.
 struct ViewFrustum {
     std::vector<glm::dvec4> planes;
@@ -28,12 +25,15 @@ ViewFrustum frustumFromProjection(const glm::dmat4& projection);
 
 struct LightList {
     std::vector<GpuLight> lights;  // directional, then point, then spot
+    // Where each of `lights` can reach, in view space, padded (lighting/light_bounds.h): what
+    // tiled, clustered and volume culling test. Same order as `lights`.
+    std::vector<LightBounds> bounds;
     std::uint32_t directional_end = 0;
     std::uint32_t point_end = 0;
     std::uint32_t spot_end = 0;
     std::size_t total = 0;
     std::size_t dropped_zero = 0;     // zero intensity
-    std::size_t dropped_outside = 0;  // reach misses the frustum
+    std::size_t dropped_outside = 0;  // bounds miss the frustum
     std::array<std::size_t, 3> per_type{};  // kept lights by LightType
 };
 
