@@ -112,7 +112,7 @@ target_link_libraries(gbr_scene PUBLIC gbr_util gbr_image
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)
 
 gbr_module(gbr_lighting engine/lighting)
-target_link_libraries(gbr_lighting PUBLIC gbr_scene)
+target_link_libraries(gbr_lighting PUBLIC gbr_scene Threads::Threads)
 
 gbr_module(gbr_reference engine/reference)
 target_link_libraries(gbr_reference PUBLIC gbr_scene gbr_lighting gbr_image Threads::Threads)
