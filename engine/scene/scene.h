@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -134,6 +135,34 @@ struct Light {
     std::optional<double> inner_deg;  // spot: glTF smooth cone
 };
 
+// A `generate` entry of the scene file (SPEC 2), kept beside the lights it expanded to so
+// that a benchmark can regenerate it at any count (scene/light_generator.h expands it).
+struct LightGenerator {
+    // Every field of `prototype` except position and intensity is copied to each light
+    // (range and attenuation too, unless range_density / relative_attenuation replace them).
+    Light prototype;
+    std::size_t count = 0;
+    std::uint64_t seed = 0;
+    glm::dvec3 box_min{0.0};
+    glm::dvec3 box_max{0.0};
+    // Per-channel RGB in [intensity_min, intensity_max], or, with `hsv`, hue (degrees),
+    // saturation and value in [hsv_min, hsv_max] converted to RGB (saturated colours).
+    bool hsv = false;
+    glm::dvec3 intensity_min{1.0};  // equal to intensity_max for one fixed colour
+    glm::dvec3 intensity_max{1.0};
+    // `"range": {"lights_per_point": N, "floor_y": Y}`: the range is solved from the count
+    // so that on average N of these lights reach a point of the plane y = Y.
+    struct RangeDensity {
+        double lights_per_point = 32.0;
+        double floor_y = 0.0;
+    };
+    std::optional<RangeDensity> range_density;
+    // `"attenuation": {"relative_to_range": [a, b, c]}`: D(d) = a + b (d/range) + c (d/range)^2.
+    std::optional<glm::dvec3> relative_attenuation;
+    std::size_t first_light = 0;  // its lights are Scene::lights[first_light, + count)
+    std::size_t count_in_file = 0;  // the count as written: rescaling keeps these proportions
+};
+
 struct Vertex {
     glm::vec3 position{0.0f};
     glm::vec3 normal{0.0f};
@@ -174,6 +203,7 @@ struct Scene {
     glm::dvec3 ambient{0.0};
     std::vector<Material> materials;  // materials[0] is always the default material
     std::vector<Light> lights;        // generators already expanded
+    std::vector<LightGenerator> generators;  // the `generate` entries behind some of `lights`
     std::vector<Mesh> meshes;
     std::vector<Instance> instances;
     std::vector<Texture> textures;

@@ -62,9 +62,16 @@ Result<glm::dvec3> readAttenuation(const Node& node) {
     return abc;
 }
 
-// Direction, attenuation, range and cone of `light.type`; `direction_required` is false for
-// generators, whose lights all point down unless told otherwise.
-Result<void> readShape(const Node& node, Light& light, bool direction_required) {
+// Direction, attenuation, range and cone of `light.type`; `is_generator`: the direction is
+// optional (generated lights point down unless told otherwise), and an object as attenuation
+// or range is left to readGeneratorRange.
+Result<void> readShape(const Node& node, Light& light, bool is_generator) {
+    const bool direction_required = !is_generator;
+    const auto plain = [&](std::string_view key) -> std::optional<Node> {
+        auto value = node.find(key);
+        if (value && is_generator && value->json().is_object()) return std::nullopt;
+        return value;
+    };
     if (light.type == LightType::Spot) light.attenuation = {1.0, 0.0, 0.0};
     if (light.type != LightType::Point) {
         if (auto direction = node.find("direction")) {
@@ -77,10 +84,10 @@ Result<void> readShape(const Node& node, Light& light, bool direction_required) 
     }
     if (light.type == LightType::Directional) return {};
 
-    if (auto attenuation = node.find("attenuation")) {
+    if (auto attenuation = plain("attenuation")) {
         GBR_TRY_ASSIGN(light.attenuation, readAttenuation(*attenuation));
     }
-    if (auto range = node.find("range"); range && !range->json().is_null()) {
+    if (auto range = plain("range"); range && !range->json().is_null()) {
         GBR_TRY_ASSIGN(light.range, readNumber(*range, above(0.0)));
     }
     if (light.type != LightType::Spot) return {};
@@ -125,7 +132,7 @@ Result<void> readSingleLight(const Node& node, Scene& scene) {
     if (auto intensity = node.find("intensity")) {
         GBR_TRY_ASSIGN(light.intensity, readVec3(*intensity, atLeast(0.0)));
     }
-    GBR_TRY(readShape(node, light, /*direction_required=*/true));
+    GBR_TRY(readShape(node, light, /*is_generator=*/false));
     GBR_TRY(checkLightCount(node, scene.lights.size(), 1));
     scene.lights.push_back(light);
     return {};
@@ -161,6 +168,60 @@ Result<Bounds> readBounds(const Node& node, const Interval& components) {
     return bounds;
 }
 
+// hsv: { "min": [h, s, v], "max": [h, s, v] }: hue in degrees [0, 360], saturation in [0, 1],
+// value (the largest channel) >= 0.
+Result<Bounds> readHsvBounds(const Node& node) {
+    GBR_TRY_ASSIGN(const Bounds bounds, readBounds(node, atLeast(0.0)));
+    for (const char* key : {"min", "max"}) {
+        const glm::dvec3& hsv = std::string_view(key) == "min" ? bounds.min : bounds.max;
+        if (hsv.x > 360.0 || hsv.y > 1.0)
+            return errorAt(node.file(), node.childPath(key),
+                           "hue must be in [0, 360] degrees and saturation in [0, 1], got " +
+                               formatVec3(hsv));
+    }
+    return bounds;
+}
+
+// The generator-only forms: "range": {"lights_per_point": N, "floor_y": Y} solves the range
+// from the count (light_generator.h, rangeForDensity), and "attenuation":
+// {"relative_to_range": [a, b, c]} measures distances in units of the range.
+Result<void> readGeneratorRange(const Node& node, LightGenerator& generator,
+                                std::vector<std::string>& notes) {
+    auto range = node.find("range");
+    if (range && range->json().is_object()) {
+        GBR_TRY(checkObject(*range, {"lights_per_point", "floor_y"}));
+        GBR_TRY_ASSIGN(const Node per_point, range->require("lights_per_point"));
+        LightGenerator::RangeDensity density;
+        GBR_TRY_ASSIGN(density.lights_per_point, readNumber(per_point, above(0.0)));
+        if (auto floor_y = range->find("floor_y")) {
+            GBR_TRY_ASSIGN(density.floor_y, readNumber(*floor_y));
+        }
+        generator.range_density = density;
+        const auto solved = rangeForDensity(generator);
+        if (!solved)
+            return range->error("no range gives " + formatNumber(density.lights_per_point) +
+                                " lights per point of the plane y = " +
+                                formatNumber(density.floor_y) +
+                                " (the box needs an extent in x and z, and the lights must be "
+                                "able to reach the plane)");
+        const double reached = expectedLightsPerPoint(generator, *solved);
+        if (reached < density.lights_per_point * (1.0 - 1e-6))
+            notes.push_back(range->file() + ": " + range->path() + ": at " +
+                            std::to_string(generator.count) + " lights the cones cover at most " +
+                            formatNumber(std::round(reached * 100.0) / 100.0) +
+                            " lights per point; range " + formatNumber(*solved) + " covers that");
+    }
+    auto attenuation = node.find("attenuation");
+    if (attenuation && attenuation->json().is_object()) {
+        GBR_TRY(checkObject(*attenuation, {"relative_to_range"}));
+        GBR_TRY_ASSIGN(const Node relative, attenuation->require("relative_to_range"));
+        GBR_TRY_ASSIGN(generator.relative_attenuation, readAttenuation(relative));
+        if (!generator.range_density && !generator.prototype.range)
+            return attenuation->error("relative_to_range needs a range");
+    }
+    return {};
+}
+
 Result<void> readGenerator(const Node& node, Scene& scene) {
     GBR_TRY_ASSIGN(const Node generate, node.require("generate"));
     LightGenerator generator;
@@ -182,7 +243,14 @@ Result<void> readGenerator(const Node& node, Scene& scene) {
     generator.box_min = box.min;
     generator.box_max = box.max;
     if (auto intensity = node.find("intensity")) {
-        if (intensity->json().is_object()) {
+        if (intensity->json().is_object() && intensity->find("hsv")) {
+            GBR_TRY(checkObject(*intensity, {"hsv"}));
+            GBR_TRY_ASSIGN(const Node hsv, intensity->require("hsv"));
+            GBR_TRY_ASSIGN(const Bounds range, readHsvBounds(hsv));
+            generator.hsv = true;
+            generator.intensity_min = range.min;
+            generator.intensity_max = range.max;
+        } else if (intensity->json().is_object()) {
             GBR_TRY_ASSIGN(const Bounds range, readBounds(*intensity, atLeast(0.0)));
             generator.intensity_min = range.min;
             generator.intensity_max = range.max;
@@ -191,10 +259,14 @@ Result<void> readGenerator(const Node& node, Scene& scene) {
             generator.intensity_max = generator.intensity_min;
         }
     }
-    GBR_TRY(readShape(node, generator.prototype, /*direction_required=*/false));
+    GBR_TRY(readShape(node, generator.prototype, /*is_generator=*/true));
+    GBR_TRY(readGeneratorRange(node, generator, scene.notes));
 
+    generator.first_light = scene.lights.size();
+    generator.count_in_file = generator.count;
     std::vector<Light> lights = generateLights(generator);
     scene.lights.insert(scene.lights.end(), lights.begin(), lights.end());
+    scene.generators.push_back(generator);
     scene.notes.push_back(node.file() + ": " + node.path() + ": generated " +
                           std::to_string(generator.count) + " " + typeName(type) +
                           " lights from seed " + std::to_string(generator.seed));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -260,6 +261,41 @@ TEST(SceneJsonLights, GeneratorExpandsReproducibly) {
     EXPECT_EQ(other.lights[0].attenuation, glm::dvec3(1, 0, 1));
 }
 
+TEST(SceneJsonLights, GeneratorsKeepTheirDescription) {
+    const Scene scene = parseOk(R"("lights": [{"type": "point", "position": [0, 1, 0]},
+        {"generate": "point", "count": 50, "seed": 3, "box": {"min": [-5, 0.5, -5], "max": [5, 1.5, 5]},
+         "intensity": {"hsv": {"min": [0, 1, 0.5], "max": [360, 1, 1]}},
+         "range": {"lights_per_point": 6, "floor_y": 0}, "attenuation": {"relative_to_range": [1, 0, 16]}},
+        {"generate": "spot", "count": 20, "seed": 4, "box": {"min": [-5, 2, -5], "max": [5, 3, 5]}, "range": 4,
+         "attenuation": {"relative_to_range": [1, 2, 0]}}])");
+    ASSERT_EQ(scene.lights.size(), 71u);
+    ASSERT_EQ(scene.generators.size(), 2u);
+    const LightGenerator& points = scene.generators[0];
+    EXPECT_EQ(points.first_light, 1u);
+    EXPECT_EQ(points.count, 50u);
+    EXPECT_EQ(points.count_in_file, 50u);
+    EXPECT_EQ(points.seed, 3u);
+    EXPECT_TRUE(points.hsv);
+    ASSERT_TRUE(points.range_density.has_value());
+    EXPECT_EQ(points.range_density->lights_per_point, 6.0);
+    EXPECT_EQ(scene.generators[1].first_light, 51u);
+    // The solved range, and the attenuation in units of it: D(range) = 1 + 16.
+    const Light& first = scene.lights[1];
+    ASSERT_TRUE(first.range.has_value());
+    EXPECT_GT(*first.range, 0.5);
+    const double r = *first.range;
+    EXPECT_NEAR(first.attenuation.x + first.attenuation.y * r + first.attenuation.z * r * r, 17.0, 1e-9);
+    // Saturated colours: at saturation 1 the smallest channel is 0.
+    for (std::size_t i = 1; i <= 50; ++i) {
+        const glm::dvec3 c = scene.lights[i].intensity;
+        EXPECT_EQ(std::min({c.r, c.g, c.b}), 0.0);
+        EXPECT_GE(std::max({c.r, c.g, c.b}), 0.5);
+    }
+    const Light& spot = scene.lights[51];
+    EXPECT_EQ(*spot.range, 4.0);
+    EXPECT_EQ(spot.attenuation, glm::dvec3(1, 0.5, 0));
+}
+
 TEST(SceneJsonLights, TotalLightCountIsLimited) {
     const std::string message = errorOf(R"("lights": [{"type": "point", "position": [0, 0, 0]},
         {"generate": "point", "count": 1048576, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}}])");
@@ -458,6 +494,18 @@ const Rejection kRejections[] = {
     {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "attenuation": [0, 0, 0]}])", "lights[0].attenuation: coefficients must be >= 0 and not all zero"},
     {R"("lights": [{"generate": "spot", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "cutoff_deg": 91}])", "lights[0].cutoff_deg: must be in (0, 90], got 91"},
     {R"("lights": [{"generate": "directional", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "range": 3}])", "lights[0].range: does not apply to directional lights"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "range": {"lights_per_point": 0}}])", "lights[0].range.lights_per_point: must be > 0, got 0"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "range": {"per_point": 4}}])", "lights[0].range.per_point: unknown key"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "range": {"floor_y": 0}}])", "lights[0].range.lights_per_point: required key is missing"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [0, 1, 1]}, "range": {"lights_per_point": 4}}])", "lights[0].range: no range gives 4 lights per point of the plane y = 0"},
+    {R"("lights": [{"generate": "spot", "count": 9, "box": {"min": [0, 1, 0], "max": [1, 2, 1]}, "direction": [0, 1, 0], "range": {"lights_per_point": 4}}])", "lights[0].range: no range gives 4 lights per point of the plane y = 0"},
+    {R"("lights": [{"type": "point", "position": [0, 0, 0], "range": {"lights_per_point": 4}}])", "lights[0].range: expected a number, got object"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "attenuation": {"relative_to_range": [1, 0, 4]}}])", "lights[0].attenuation: relative_to_range needs a range"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "range": 2, "attenuation": {"relative_to_range": [0, 0, 0]}}])", "lights[0].attenuation.relative_to_range: coefficients must be >= 0 and not all zero"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "range": 2, "attenuation": {"scaled": [1, 0, 4]}}])", "lights[0].attenuation.scaled: unknown key"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "intensity": {"hsv": {"min": [0, 0, 0], "max": [400, 1, 1]}}}])", "lights[0].intensity.hsv.max: hue must be in [0, 360] degrees and saturation in [0, 1], got [400, 1, 1]"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "intensity": {"hsv": {"min": [0, 0, 0], "max": [360, 2, 1]}}}])", "lights[0].intensity.hsv.max: hue must be in [0, 360] degrees and saturation in [0, 1]"},
+    {R"("lights": [{"generate": "point", "count": 1, "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "intensity": {"hsv": {"min": [0, 0, 0], "max": [360, 1, 1]}, "min": [0, 0, 0]}}])", "lights[0].intensity.min: unknown key"},
     // objects
     {R"("objects": [{"material": "x"}])", "objects[0].mesh: required key is missing"},
     {R"("objects": [{"mesh": 3}])", "objects[0].mesh: expected a string, got number"},
