@@ -1,0 +1,45 @@
+// Moving lights for the viewer (and a benchmark that asks for them): each point and spot
+// light circles its spawn point in a horizontal plane, with its own period, phase and sense
+// drawn from a seed, so time t gives the same positions on every run and machine.
+// Plain data: no GL.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace gbr {
+
+struct LightOrbits {
+    double radius = 0.5;     // metres from the spawn point
+    double period_s = 8.0;   // mean time of one revolution; each light's is in [0.75, 1.25] x
+    std::uint64_t seed = 0;
+};
+
+struct Orbit {
+    glm::dvec3 centre{0.0};  // the spawn point
+    double radius = 0.0;
+    double period_s = 1.0;
+    double phase = 0.0;      // radians at t = 0, measured from +x towards +z
+    double sense = 1.0;      // +1: from +x towards +z; -1: the other way
+};
+
+// Light `index`'s orbit: its period, phase and sense come from splitmix64 seeded with
+// seed + index * 0x9e3779b97f4a7c15 (three draws), independent of every other light.
+Orbit orbitOf(const LightOrbits& orbits, std::size_t index, const glm::dvec3& spawn);
+
+// centre + radius (cos a, 0, sin a) with a = phase + sense * 2 pi fmod(t, period) / period;
+// t in seconds, any finite value (negative too).
+glm::dvec3 orbitPosition(const Orbit& orbit, double time_s);
+
+// `spawn` with every point and spot light moved to its orbit position at `time_s` (light i
+// has orbit orbitOf(orbits, i, spawn[i].position)); directional lights and every other field
+// unchanged. `out` is resized to spawn.size(), so a caller can reuse it frame after frame.
+void animateLights(const std::vector<Light>& spawn, const LightOrbits& orbits, double time_s,
+                   std::vector<Light>& out);
+
+}  // namespace gbr
