@@ -116,7 +116,7 @@ target_link_libraries(gbr_scene PUBLIC gbr_util gbr_resources
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)
 
 gbr_module(gbr_lighting engine/lighting)
-target_link_libraries(gbr_lighting PUBLIC gbr_scene)
+target_link_libraries(gbr_lighting PUBLIC gbr_scene Threads::Threads)
 
 # The frame plan, the pass graph, G-buffer layouts, shader variants and the view: GL-free.
 gbr_module(gbr_frame engine/frame)
