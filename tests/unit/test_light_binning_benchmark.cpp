@@ -54,11 +54,12 @@ double medianMs(int runs, bool cpu_time, const std::function<void()>& work) {
 bool oracle(const GpuLight& g, bool spot, const glm::dvec3& p) {
     const glm::dvec3 from = p - glm::dvec3(g.position_range);
     const double d = glm::length(from);
-    const glm::dvec3 abc(g.attenuation_cos_inner);
+    const glm::dvec3 abc(g.attenuation_one_minus_cos_inner);
     const double peak = std::max({g.intensity_exponent.r, g.intensity_exponent.g, g.intensity_exponent.b});
     if (peak / std::max(abc.x + abc.y * d + abc.z * d * d, 1e-8) < kEps) return false;
     if (g.position_range.w > 0.0f && d >= g.position_range.w) return false;
-    return !spot || d == 0.0 || glm::dot(from / d, glm::dvec3(g.direction_cos_cutoff)) >= g.direction_cos_cutoff.w;
+    return !spot || d == 0.0 ||
+           1.0 - glm::dot(from / d, glm::dvec3(g.direction_one_minus_cos_cutoff)) <= g.direction_one_minus_cos_cutoff.w;
 }
 
 struct Pixels {
