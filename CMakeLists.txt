@@ -140,6 +140,8 @@ target_link_libraries(gbr_render PUBLIC gbr_passes gbr_platform gbr_image)
 
 gbr_module(gbr_cli engine/cli)
 target_link_libraries(gbr_cli PUBLIC gbr_render gbr_reference CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+# gbr bench draws its plots with scripts/plot_bench.py from the source tree.
+target_compile_definitions(gbr_cli PRIVATE GBR_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
 
 add_executable(gbr engine/cli/main.cpp)
 target_link_libraries(gbr PRIVATE gbr_cli)

@@ -6,6 +6,9 @@ namespace gbr::binding {
 inline constexpr unsigned kLights = 0;
 inline constexpr unsigned kMaterials = 1;
 inline constexpr unsigned kFrame = 2;
+inline constexpr unsigned kLightCells = 3;
+inline constexpr unsigned kLightIndices = 4;
+inline constexpr unsigned kCounters = 5;
 inline constexpr unsigned kUnitBaseTexture = 3;
 inline constexpr unsigned kUnitEmissiveTexture = 6;
 inline constexpr unsigned kUnitNormalTexture = 8;

@@ -37,7 +37,17 @@ void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame) {
         const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, background);
         glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, zero);  // reversed-Z: 0 is far
+        // Every fragment that passes the depth test runs the shader over every light (early
+        // depth test: the shader writes no depth), so the samples passed are the shaded ones.
+        GLuint query = 0;
+        glCreateQueries(GL_SAMPLES_PASSED, 1, &query);
+        glBeginQuery(GL_SAMPLES_PASSED, query);
         drawSurfaces(*frame.resources, frame.view, **program, SurfaceSet::Opaque);
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 samples = 0;
+        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &samples);
+        glDeleteQueries(1, &query);
+        frame.readback->forward_fragments = samples;
         return {};
     };
     graph.addPass(std::move(pass));

@@ -6,6 +6,7 @@
 #include "frame/frame_plan.h"
 #include "frame/view.h"
 #include "gl/vertex_array.h"
+#include "passes/culled_lighting_pass.h"
 #include "passes/program_cache.h"
 #include "passes/readback_pass.h"
 #include "passes/scene_resources.h"
@@ -24,6 +25,7 @@ struct FrameContext {
     ProgramCache* programs = nullptr;
     const gl::VertexArray* fullscreen = nullptr;  // attribute-less, for fullscreen triangles
     FrameReadback* readback = nullptr;            // where the readback pass puts the images
+    LightCullingBuffers* culling = nullptr;       // tiled and clustered: the lists, across frames
 };
 
 }  // namespace gbr

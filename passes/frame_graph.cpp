@@ -3,6 +3,7 @@
 #include "passes/decode_pass.h"
 #include "passes/frame_context.h"
 #include "passes/geometry_pass.h"
+#include "passes/lighting_pass.h"
 #include "passes/lighting_strategies.h"
 #include "passes/outline_pass.h"
 #include "passes/readback_pass.h"
@@ -15,6 +16,7 @@ Result<PassGraph> buildFrameGraph(const FrameContext& frame) {
     PassGraph graph;
     graph.addInput(kOpaqueSurfaces, true);
     graph.addInput(kLights, true);
+    graph.addInput(kLightIndices, true);  // the renderer's growable list buffer (tiled, clustered)
     graph.addInput(kTransparentSurfaces, frame.plan.transparent_draws > 0 || frame.options.disable_skips,
                    "no transparent material");
     graph.addInput(kOutlineRequest, frame.image.outline.has_value(), "no outline requested");

@@ -24,12 +24,22 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
     if (!lights_ || lights_.size() < bytes)
         lights_ = gl::Buffer::create("light list", std::max(bytes, sizeof(GpuLight)), nullptr, true);
     if (bytes > 0) lights_.update(0, bytes, lights.lights.data());
+    const std::uint32_t zero[2] = {0, 0};
+    if (!counters_) counters_ = gl::Buffer::create("pixel-light pair counters", sizeof zero, nullptr, true);
+    counters_.update(0, sizeof zero, zero);
+}
+
+std::uint64_t FrameResources::evaluatedPairs() const {
+    std::uint32_t words[2] = {0, 0};
+    glGetNamedBufferSubData(counters_.id(), 0, sizeof words, words);
+    return (std::uint64_t(words[1]) << 32) | words[0];
 }
 
 void FrameResources::bind(const SceneResources& scene) const {
     lights_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLights);
     scene.materials.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kMaterials);
     uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
+    counters_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kCounters);
 }
 
 }  // namespace gbr

@@ -16,10 +16,13 @@ public:
     void update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
                 const glm::dvec3& background, double cutoff);
     void bind(const SceneResources& scene) const;
+    // The pixel-light pairs the lighting shaders counted this frame (zeroed by update()).
+    std::uint64_t evaluatedPairs() const;
 
 private:
     gl::Buffer lights_;
     gl::Buffer uniforms_;
+    gl::Buffer counters_;
 };
 
 }  // namespace gbr

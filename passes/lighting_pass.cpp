@@ -2,6 +2,7 @@
 
 #include "frame/gbuffer_layout.h"
 #include "passes/frame_context.h"
+#include "passes/bindings.h"
 #include "passes/pass_state.h"
 #include "passes/target_pool.h"
 
@@ -14,27 +15,37 @@ std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
     return out;
 }
 
-void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame) {
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists) {
     const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
     const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
     std::vector<std::string> reads;
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or depth-tested
     reads.push_back(resource::kLights);
+    if (light_lists > 0) {
+        reads.push_back(resource::kLightCells);
+        reads.push_back(resource::kLightIndices);
+    }
     const bool terms = frame.options.dump;
     const std::size_t lights = frame.plan.lights.lights.size();
+    const std::string what = light_lists == 0 ? "every pixel loops over all " + std::to_string(lights) + " light" +
+                                                    (lights == 1 ? "" : "s")
+                                              : std::string("every pixel loops over its ") +
+                                                    (light_lists == 1 ? "tile's" : "cluster's") + " list";
     PassDeclaration pass{
         .name = "lighting",
         .reads = reads,
         .writes = {resource::kRadiance},
         .creates = hdrTargetCreations(terms),
         .enabled = true,
-        .reason = "strategy deferred-naive, " + std::to_string(lights) + " light" + (lights == 1 ? "" : "s") +
+        .reason = "strategy " + std::string(strategyName(frame.plan.strategy)) + ": " + what +
                   ", background pixels not lit",
     };
     if (terms) pass.writes.push_back(resource::kTerms);
-    pass.execute = [&frame, present, terms](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, present, terms, light_lists](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
+        features.light_lists = light_lists;
+        features.tile_size = light_lists > 0 ? unsigned(frame.options.tile_size) : 0u;
         features.textures = false;  // textures were sampled by the geometry pass
         features.write_ids = false;
         features.write_terms = terms && res.has(resource::kTerms);
@@ -57,7 +68,19 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame) {
                         .viewport_width = res.width(), .viewport_height = res.height()});
         for (const GBufferAttachment& a : present)
             if (a.unit >= 0 && a.location >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
-        (*program)->use();
+        const gl::Program& p = **program;
+        if (light_lists > 0) {
+            const LightCullingBuffers& lists = *frame.culling;
+            res.buffer(resource::kLightCells).bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLightCells);
+            lists.indices.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLightIndices);
+            p.set("u_tile_count", glm::uvec2(unsigned(lists.tiles_x), unsigned(lists.tiles_y)));
+            if (light_lists == 2) {
+                p.set("u_slices", lists.slices);
+                p.set("u_slice_scale", float(lists.slice_scale));
+                p.set("u_slice_bias", float(lists.slice_bias));
+            }
+        }
+        p.use();
         frame.fullscreen->bind();
         glDrawArrays(GL_TRIANGLES, 0, 3);
         return {};

@@ -10,7 +10,14 @@ namespace gbr {
 
 struct FrameContext;
 
-void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame);
+// `light_lists`: 0 every light (deferred-naive), 1 per-tile, 2 per-cluster lists (then the
+// pass also reads light.cells and light.indices from the light-culling pass).
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists = 0);
+
+namespace resource {
+inline constexpr const char* kLightCells = "light.cells";
+inline constexpr const char* kLightIndices = "light.indices";
+}  // namespace resource
 
 // The HDR targets every lighting strategy creates: the radiance, and the five dump terms
 // (ambient, diffuse, specular, emission, light count) when the frame is dumped.

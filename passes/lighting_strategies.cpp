@@ -1,5 +1,6 @@
 #include "passes/lighting_strategies.h"
 
+#include "passes/culled_lighting_pass.h"
 #include "passes/forward_pass.h"
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
@@ -12,6 +13,8 @@ void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame) {
     switch (frame.plan.strategy) {
         case LightingStrategy::DeferredNaive: addDeferredLightingPass(graph, frame); return;
         case LightingStrategy::Forward: addForwardOpaquePass(graph, frame); return;
+        case LightingStrategy::Tiled: addTiledPasses(graph, frame); return;
+        case LightingStrategy::Clustered: addClusteredPasses(graph, frame); return;
         case LightingStrategy::Auto: break;
     }
     throw std::logic_error("frame graph: the plan's strategy is unresolved");

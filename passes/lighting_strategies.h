@@ -8,7 +8,8 @@ namespace gbr {
 
 struct FrameContext;
 
-// deferred-naive: the lighting pass; forward: forward-opaque.
+// deferred-naive: the lighting pass; forward: forward-opaque; tiled and clustered: light
+// culling, then the lighting pass over the lists.
 void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame);
 
 }  // namespace gbr

@@ -12,6 +12,8 @@ PACKAGES=(
   nlohmann-json3-dev libstb-dev libcli11-dev
   # tests: GoogleTest, offline GLSL validation, third-party EXR readers, a display for the viewer
   libgtest-dev glslang-tools openexr openimageio-tools xvfb xauth
+  # gbr bench: the plots (scripts/plot_bench.py)
+  python3-matplotlib
 )
 
 missing=()

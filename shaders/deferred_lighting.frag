@@ -1,8 +1,12 @@
-// Lighting pass, strategy deferred-naive: every covered pixel loops over every light.
+// Lighting pass of the deferred strategies: deferred-naive loops over every light; tiled and
+// clustered (GBR_LIGHT_LISTS 1 or 2) over their cell's list (common/light_lists.glsl).
 #include "common/bindings.glsl"
 #include "common/scene_data.glsl"
 #include "common/shading.glsl"
 #include "common/gbuffer.glsl"
+#ifdef GBR_LIGHT_LISTS
+#include "common/light_lists.glsl"
+#endif
 
 layout(location = 0) out vec4 o_radiance;
 #ifdef GBR_WRITE_TERMS
@@ -15,16 +19,32 @@ layout(location = 4) out vec4 o_emission;
 layout(location = 5) out vec4 o_light_count;
 #endif
 
+// Pixel-light pairs evaluated, summed over the frame: a 64-bit count in two words (a wrap of
+// the low word carries into the high one), for --stats and the benchmark.
+layout(std430, binding = GBR_BINDING_COUNTERS) buffer Counters {
+    uint u_pairs_lo;
+    uint u_pairs_hi;
+};
+
 void main() {
     Surface s;
-    if (!readGBuffer(ivec2(gl_FragCoord.xy), s)) discard;  // no geometry: keeps the background, never lit
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    if (!readGBuffer(pixel, s)) discard;  // no geometry: keeps the background, never lit
+#ifdef GBR_LIGHT_LISTS
+    uint evaluated;
+    LightingTerms terms = shadeListedLights(s, lightCell(pixel, distanceAlongViewAxis(s.position)), evaluated);
+#else
     LightingTerms terms = shadeAllLights(s);
+    uint evaluated = u_light_ranges.z;  // every light, every pixel
+#endif
+    uint before = atomicAdd(u_pairs_lo, evaluated);
+    if (before + evaluated < before) atomicAdd(u_pairs_hi, 1u);
     o_radiance = vec4(finiteRadiance(totalRadiance(terms)), 1.0);
 #ifdef GBR_WRITE_TERMS
     o_ambient = vec4(finiteRadiance(terms.ambient), 1.0);
     o_diffuse = vec4(finiteRadiance(terms.diffuse), 1.0);
     o_specular = vec4(finiteRadiance(terms.specular), 1.0);
     o_emission = vec4(finiteRadiance(terms.emission), 1.0);
-    o_light_count = vec4(float(u_light_ranges.z), 0.0, 0.0, 1.0);  // every pixel loops over all
+    o_light_count = vec4(float(evaluated), 0.0, 0.0, 1.0);
 #endif
 }

@@ -27,8 +27,8 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
         ->capture_default_str();
     // Only what is built is offered (volumes, tiled, clustered and the compact layout of
     // SPEC 5 are later work), so --help tells the truth.
-    command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive")
-        ->check(CLI::IsMember({"auto", "forward", "deferred-naive"}))
+    command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive, tiled, clustered")
+        ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "tiled", "clustered"}))
         ->capture_default_str();
     command.add_option("--gbuffer", o.gbuffer, "G-buffer layout: full (32-bit float positions and normals)")
         ->check(CLI::IsMember({"full"}))
@@ -110,10 +110,8 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
 
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     RenderOptions r;
-    if (o.lighting == "forward") r.strategy = LightingStrategy::Forward;
-    else if (o.lighting == "deferred-naive") r.strategy = LightingStrategy::DeferredNaive;
-    else if (o.lighting != "auto")
-        return badInput("--lighting " + o.lighting + ": not implemented yet (available: auto, forward, deferred-naive)");
+    if (auto strategy = strategyFromName(o.lighting)) r.strategy = *strategy;
+    else return badInput("--lighting " + o.lighting + ": unknown strategy (available: auto, forward, deferred-naive, tiled, clustered)");
     if (o.gbuffer != "full")
         return badInput("--gbuffer " + o.gbuffer + ": not implemented yet (available: full)");
     if (!(o.cutoff >= 0.0) || o.cutoff > 1e30)

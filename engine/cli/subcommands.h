@@ -29,6 +29,7 @@ std::unique_ptr<Subcommand> makeInfoCommand();
 std::unique_ptr<Subcommand> makeReferenceCommand();
 std::unique_ptr<Subcommand> makeDiffCommand();
 std::unique_ptr<Subcommand> makeDumpCommand();
+std::unique_ptr<Subcommand> makeBenchCommand();
 
 inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
     std::vector<std::unique_ptr<Subcommand>> all;
@@ -36,6 +37,7 @@ inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
     all.push_back(makeDumpCommand());
     all.push_back(makeReferenceCommand());
     all.push_back(makeDiffCommand());
+    all.push_back(makeBenchCommand());
     all.push_back(makeInfoCommand());
     return all;
 }

@@ -1,5 +1,7 @@
 #include "frame/frame_plan.h"
 
+#include "frame/strategy_choice.h"
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -11,8 +13,17 @@ const char* strategyName(LightingStrategy s) {
         case LightingStrategy::Auto: return "auto";
         case LightingStrategy::Forward: return "forward";
         case LightingStrategy::DeferredNaive: return "deferred-naive";
+        case LightingStrategy::Tiled: return "tiled";
+        case LightingStrategy::Clustered: return "clustered";
     }
     return "?";
+}
+
+std::optional<LightingStrategy> strategyFromName(std::string_view name) {
+    if (name == "auto") return LightingStrategy::Auto;
+    for (LightingStrategy s : kStrategies)
+        if (name == strategyName(s)) return s;
+    return std::nullopt;
 }
 
 bool strategyUsesGBuffer(LightingStrategy s) { return s != LightingStrategy::Forward; }
@@ -95,12 +106,16 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
 
 FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightList lights) {
     FramePlan plan;
-    // Auto: with the strategies built so far, deferred-naive is never slower than forward
-    // once there is overdraw, and equal without it; tiled/clustered will join the choice.
-    plan.strategy = options.strategy == LightingStrategy::Auto ? LightingStrategy::DeferredNaive
-                                                              : options.strategy;
     plan.layout = options.gbuffer;
     plan.lights = std::move(lights);
+    if (options.strategy == LightingStrategy::Auto) {
+        const StrategyChoice choice = chooseStrategy(plan.lights, scene.image.width, scene.image.height);
+        plan.strategy = choice.strategy;
+        plan.strategy_reason = "auto: " + choice.reason;
+    } else {
+        plan.strategy = options.strategy;
+        plan.strategy_reason = "asked for (--lighting)";
+    }
     for (const Instance& i : scene.instances) {
         plan.triangles += scene.meshes[std::size_t(i.mesh)].triangle_count();
         const int m = i.material(scene.meshes);
@@ -165,7 +180,8 @@ std::string FramePlan::explain() const {
         return out.empty() ? std::string("-") : out;
     };
     std::ostringstream out;
-    out << "plan: strategy " << strategyName(strategy) << ", g-buffer " << gbufferLayoutName(layout) << "\n";
+    out << "plan: strategy " << strategyName(strategy) << " (" << strategy_reason << "), g-buffer "
+        << gbufferLayoutName(layout) << "\n";
     out << "passes:\n";
     for (const PlannedPass& p : passes) {
         out << "  " << (p.runs ? "run " : "skip") << "  " << p.name << ": " << p.reason << "\n";

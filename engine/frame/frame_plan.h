@@ -11,14 +11,21 @@
 #include "lighting/light_list.h"
 #include "scene/scene.h"
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gbr {
 
-enum class LightingStrategy { Auto, Forward, DeferredNaive };
+enum class LightingStrategy { Auto, Forward, DeferredNaive, Tiled, Clustered };
+
+// Every strategy that renders (not Auto), in SPEC 5's order.
+inline constexpr LightingStrategy kStrategies[] = {LightingStrategy::Forward, LightingStrategy::DeferredNaive,
+                                                   LightingStrategy::Tiled, LightingStrategy::Clustered};
 
 const char* strategyName(LightingStrategy s);
+std::optional<LightingStrategy> strategyFromName(std::string_view name);  // "auto" too
 // Whether the strategy shades from a G-buffer (and so has a geometry pass).
 bool strategyUsesGBuffer(LightingStrategy s);
 
@@ -26,6 +33,9 @@ struct RenderOptions {
     LightingStrategy strategy = LightingStrategy::Auto;
     GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;
     double cutoff = 1e-3;    // SPEC 4.4
+    int tile_size = 16;      // tiled and clustered: pixels per tile side
+    int cluster_slices = 24; // clustered: exponential depth slices
+    bool oracle = false;     // count the pairs that reach the cutoff (benchmark; CPU work)
     bool write_ids = false;  // object/primitive ids (dumps, coverage comparison)
     bool dump = false;       // keep every G-buffer layer and lighting term (gbr dump)
     bool png_output = true;  // the caller tonemaps the radiance for a PNG (on the CPU)
@@ -73,6 +83,7 @@ struct FramePlan {
     std::size_t triangles = 0;
     std::size_t transparent_draws = 0;
     std::vector<std::string> warnings;
+    std::string strategy_reason;  // why auto chose it, or "asked for"
 
     // Whether the named pass runs; an unknown name throws std::logic_error.
     bool runs(const std::string& pass) const;

@@ -78,7 +78,10 @@ Result<void> PassGraph::compile() {
     // A resource may have alternative creators (the G-buffer's depth or forward's own), of
     // which at most one may be enabled.
     std::set<std::string> pass_names, declared, created, created_enabled;
-    for (const Input& in : inputs_) declared.insert(in.name);
+    for (const Input& in : inputs_) {
+        declared.insert(in.name);
+        created.insert(in.name);  // an input exists from the start; a pass may update it
+    }
     for (const GraphPass& p : passes_) {
         const PassDeclaration& d = p.declaration;
         if (!pass_names.insert(d.name).second) return declarationError(d.name, "declared twice");

@@ -21,7 +21,11 @@ constexpr Flag kFlags[] = {
     {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},
 };
 constexpr GBufferLayoutKind kLayouts[] = {GBufferLayoutKind::Full};
-constexpr unsigned kTileSizes[] = {0, 16};
+struct ListVariant {
+    unsigned lists;
+    unsigned tile;
+};
+constexpr ListVariant kListVariants[] = {{0, 0}, {1, 16}, {2, 16}};
 }  // namespace
 
 std::vector<std::string> ShaderFeatures::defines() const {
@@ -35,6 +39,7 @@ std::vector<std::string> ShaderFeatures::preludeDefines() const {
     std::vector<std::string> out = defines();
     for (std::string& d : gbufferLayout(gbuffer).defines()) out.push_back(std::move(d));
     if (tile_size > 0) out.push_back("GBR_TILE_SIZE " + std::to_string(tile_size));
+    if (light_lists > 0) out.push_back("GBR_LIGHT_LISTS " + std::to_string(light_lists));
     return out;
 }
 
@@ -46,6 +51,7 @@ std::string ShaderFeatures::describe() const {
     if (gbuffer != GBufferLayoutKind::Full)
         out += (out.empty() ? "" : " ") + std::string("gbuffer=") + gbufferLayoutName(gbuffer);
     if (tile_size > 0) out += (out.empty() ? "" : " ") + std::string("tile=") + std::to_string(tile_size);
+    if (light_lists > 0) out += (out.empty() ? "" : " ") + std::string(light_lists == 1 ? "tiled" : "clustered");
     return out.empty() ? "(none)" : out;
 }
 
@@ -64,10 +70,11 @@ std::vector<ShaderFeatures> representativeShaderFeatures() {
     }
     std::vector<ShaderFeatures> out;
     for (GBufferLayoutKind layout : kLayouts)
-        for (unsigned tile : kTileSizes)
+        for (const ListVariant& v : kListVariants)
             for (ShaderFeatures f : flag_sets) {
                 f.gbuffer = layout;
-                f.tile_size = tile;
+                f.tile_size = v.tile;
+                f.light_lists = v.lists;
                 out.push_back(f);
             }
     return out;

@@ -25,6 +25,7 @@ struct ShaderFeatures {
     // Enumerated values.
     GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;  // the layout's defines (gbuffer_layout.h)
     unsigned tile_size = 0;    // GBR_TILE_SIZE N for tiled/clustered shaders; 0 = none
+    unsigned light_lists = 0;  // GBR_LIGHT_LISTS: 0 every light, 1 per-tile lists, 2 per-cluster
 
     // The flags only (GBR_HAS_*, GBR_WRITE_*), as --stats lists them.
     std::vector<std::string> defines() const;

@@ -102,7 +102,7 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
 
     FrameResult result;
     const FrameContext context{scene, f.view, input.image, f.plan, options,
-                               &*resources_, &programs_, &fullscreen_, &result};
+                               &*resources_, &programs_, &fullscreen_, &result, &culling_};
     auto graph = compileInto(f.plan, context);
     if (!graph) return std::unexpected(graph.error());
     if (auto ok = pool_.allocate(*graph, input.image.width, input.image.height); !ok)
@@ -131,7 +131,16 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
                                   "at its largest finite value");
     for (std::size_t i = 0; i < result.radiance.pixels.size(); i += 4)
         if (result.radiance.pixels[i + 3] > 0.0f) ++result.covered_pixels;
-    result.pixel_light_pairs = std::uint64_t(result.covered_pixels) * f.plan.lights.lights.size();
+    // Measured, not computed: the lighting shaders count what they evaluated; forward's
+    // occlusion query counts the fragments it shaded, each over every light.
+    result.pixel_light_pairs = f.plan.strategy == LightingStrategy::Forward
+                                   ? result.forward_fragments * f.plan.lights.lights.size()
+                                   : frame_buffers_.evaluatedPairs();
+    if (f.plan.strategy == LightingStrategy::Tiled || f.plan.strategy == LightingStrategy::Clustered) {
+        result.culling = culling_.stats;
+        result.oracle_pairs = culling_.stats.oracle_pairs;
+        result.oracle_counted = culling_.stats.oracle_counted;
+    }
     result.plan = std::move(f.plan);
     result.total_ms = msSince(frame_start);
     return result;

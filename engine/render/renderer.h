@@ -7,6 +7,7 @@
 
 #include "frame/frame_plan.h"
 #include "gl/vertex_array.h"
+#include "passes/culled_lighting_pass.h"
 #include "passes/frame_resources.h"
 #include "passes/program_cache.h"
 #include "passes/readback_pass.h"
@@ -33,7 +34,10 @@ struct FrameResult : FrameReadback {
     double total_ms = 0.0;            // the frame: planning, per-frame uploads, every pass
     double upload_ms = 0.0;           // the scene upload that preceded it (render() only)
     std::size_t covered_pixels = 0;
-    std::uint64_t pixel_light_pairs = 0;  // lights evaluated, summed over covered pixels
+    std::uint64_t pixel_light_pairs = 0;  // lights evaluated, counted by the shaders (forward: overdraw)
+    std::uint64_t oracle_pairs = 0;       // with RenderOptions::oracle: pairs reaching the cutoff
+    bool oracle_counted = false;
+    LightCullingStats culling;            // tiled and clustered
     std::size_t target_bytes = 0;         // what the frame's pooled targets take
 };
 
@@ -76,6 +80,7 @@ private:
     gl::VertexArray fullscreen_;
     TargetPool pool_;
     FrameResources frame_buffers_;
+    LightCullingBuffers culling_;
     const Scene* scene_ = nullptr;
     std::optional<SceneResources> resources_;
     double upload_ms_ = 0.0;

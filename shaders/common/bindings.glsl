@@ -8,3 +8,6 @@
 #define GBR_UNIT_BASE_TEXTURE 3     // texture units
 #define GBR_UNIT_EMISSIVE_TEXTURE 6
 #define GBR_UNIT_NORMAL_TEXTURE 8
+#define GBR_BINDING_LIGHT_CELLS 3   // SSBO: uvec2 (offset, count) per tile or cluster
+#define GBR_BINDING_LIGHT_INDICES 4 // SSBO: uint light indices, every list in cell order
+#define GBR_BINDING_COUNTERS 5      // SSBO: evaluated pixel-light pairs (lo, hi words)

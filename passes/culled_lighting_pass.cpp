@@ -1,0 +1,181 @@
+#include "passes/culled_lighting_pass.h"
+
+#include "frame/gbuffer_layout.h"
+#include "passes/frame_context.h"
+#include "passes/lighting_pass.h"
+#include "passes/target_pool.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gbr {
+
+namespace {
+
+// The view-axis distance of reversed-Z depth d (> 0) under `projection`, in double: the
+// inverse projection of (0, 0, d) gives z / w.
+double viewDistanceOfDepth(const glm::dmat4& inverse_projection, double d) {
+    const glm::dvec4 v = inverse_projection * glm::dvec4(0.0, 0.0, d, 1.0);
+    return -v.z / v.w;
+}
+
+struct TileDepths {
+    std::vector<DepthRange> tiles;  // view-axis distance bounds per tile (empty: background)
+    DepthRange visible;             // over every covered pixel
+    std::vector<float> depth;       // the raw depth, bottom-up, for the oracle
+};
+
+TileDepths tileDepthBounds(const gl::Texture2D& depth_texture, const TileGrid& grid, const glm::dmat4& projection) {
+    TileDepths out;
+    const int w = depth_texture.width(), h = depth_texture.height();
+    out.depth.resize(std::size_t(w) * std::size_t(h));
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(depth_texture.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(out.depth.size() * 4),
+                      out.depth.data());
+    // Raw depth bounds per tile first (reversed-Z: larger is nearer), then two conversions.
+    std::vector<float> lo(grid.tileCount(), 2.0f), hi(grid.tileCount(), -1.0f);
+    const int tx_count = grid.tilesX();
+    for (int y = 0; y < h; ++y) {
+        const int ty = y / grid.tile_size;
+        for (int x = 0; x < w; ++x) {
+            const float d = out.depth[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+            if (!(d > 0.0f)) continue;  // background
+            const std::size_t t = std::size_t(ty) * std::size_t(tx_count) + std::size_t(x / grid.tile_size);
+            lo[t] = std::min(lo[t], d);
+            hi[t] = std::max(hi[t], d);
+        }
+    }
+    const glm::dmat4 inverse = glm::inverse(projection);
+    out.tiles.resize(grid.tileCount());
+    for (std::size_t t = 0; t < out.tiles.size(); ++t) {
+        if (hi[t] < 0.0f) continue;
+        // Nearest surface = largest reversed-Z depth; farthest = smallest.
+        out.tiles[t].include(viewDistanceOfDepth(inverse, hi[t]));
+        out.tiles[t].include(viewDistanceOfDepth(inverse, lo[t]));
+        out.visible.include(out.tiles[t].min);
+        out.visible.include(out.tiles[t].max);
+    }
+    return out;
+}
+
+// SPEC 9's oracle at one point (view space): the light's incident intensity reaches the
+// cutoff, inside its range and cone. Evaluated only for lights in the point's cell list,
+// which culling guarantees to hold every light that reaches the cell.
+bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
+    const glm::dvec3 from = p - glm::dvec3(g.position_range);
+    const double d = glm::length(from);
+    const glm::dvec3 abc(g.attenuation_one_minus_cos_inner);
+    const double peak = std::max({double(g.intensity_exponent.r), double(g.intensity_exponent.g),
+                                  double(g.intensity_exponent.b)});
+    if (peak / std::max(abc.x + abc.y * d + abc.z * d * d, 1e-8) < eps) return false;
+    if (g.position_range.w > 0.0f && d >= g.position_range.w) return false;
+    if (!spot || d == 0.0) return true;
+    return 1.0 - glm::dot(from / d, glm::dvec3(g.direction_one_minus_cos_cutoff)) <= g.direction_one_minus_cos_cutoff.w;
+}
+
+void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered) {
+    const int tile = frame.options.tile_size;
+    const TileGrid grid{frame.view.width, frame.view.height, tile};
+    const std::size_t cells = grid.tileCount() * std::size_t(clustered ? frame.options.cluster_slices : 1);
+    const std::size_t lights = frame.plan.lights.lights.size() - frame.plan.lights.directional_end;
+    PassDeclaration pass{
+        .name = "light-culling",
+        .reads = {kDepthAttachment, resource::kLights},
+        .writes = {resource::kLightCells, resource::kLightIndices},
+        .creates = {{resource::kLightCells, BufferDesc{2 * sizeof(std::uint32_t), std::max<std::size_t>(cells, 1)}}},
+        .enabled = true,
+        .reason = "on the CPU: " + std::to_string(lights) + " point and spot light" + (lights == 1 ? "" : "s") +
+                  " binned into " + std::to_string(cells) + " " + (clustered ? "clusters (" : "tiles (") +
+                  std::to_string(tile) + " px" +
+                  (clustered ? " x " + std::to_string(frame.options.cluster_slices) + " depth slices)" : ")") +
+                  " from the depth buffer's bounds",
+    };
+    pass.execute = [&frame, grid, clustered](PassResources& res) -> Result<void> {
+        const FramePlan& plan = frame.plan;
+        const TileDepths depths = tileDepthBounds(res.texture(kDepthAttachment), grid, frame.view.projection);
+        // Directional lights are never listed (every pixel evaluates them).
+        const std::size_t first = plan.lights.directional_end;
+        const std::span<const LightBounds> bounds(plan.lights.bounds.data() + first, plan.lights.bounds.size() - first);
+        LightCullingBuffers& out = *frame.culling;
+        out.tiles_x = grid.tilesX();
+        out.tiles_y = grid.tilesY();
+        Result<LightBins> bins = std::unexpected(Error{});
+        ClusterGrid clusters{grid, frame.options.cluster_slices, 1.0, 2.0};
+        if (clustered) {
+            // Slices span the visible geometry's depth, not the camera's (possibly infinite) far.
+            if (!depths.visible.empty()) {
+                clusters.near = std::max(depths.visible.min, 1e-6);
+                clusters.far = std::max(depths.visible.max, clusters.near * (1.0 + 1e-6));
+            }
+            bins = binLightsToClusters(bounds, frame.view.projection, clusters, depths.tiles);
+            out.slices = clusters.slices;
+            out.slice_scale = clusters.sliceScale();
+            out.slice_bias = clusters.sliceBias();
+        } else {
+            bins = binLightsToTiles(bounds, frame.view.projection, grid, depths.tiles);
+            out.slices = 1;
+        }
+        if (!bins) return std::unexpected(bins.error());
+        // Indices refer to the full light list (the bins index the span after the directionals).
+        std::vector<std::uint32_t> indices(bins->indices);
+        for (std::uint32_t& i : indices) i += std::uint32_t(first);
+        std::vector<std::uint32_t> table(2 * bins->cellCount());
+        LightCullingStats& stats = out.stats;
+        stats = {};
+        stats.cells = bins->cellCount();
+        std::size_t occupied = 0;
+        for (std::size_t c = 0; c < bins->cellCount(); ++c) {
+            table[2 * c] = bins->offsets[c];
+            table[2 * c + 1] = bins->counts[c];
+            stats.listed_pairs += bins->counts[c];
+            stats.max_list = std::max<std::size_t>(stats.max_list, bins->counts[c]);
+            occupied += bins->counts[c] > 0;
+        }
+        stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
+        res.buffer(resource::kLightCells).update(0, table.size() * 4, table.data());
+        const std::size_t bytes = std::max<std::size_t>(indices.size(), 1) * 4;
+        if (!out.indices || out.indices.size() < bytes)
+            out.indices = gl::Buffer::create("light.indices", bytes + bytes / 2, nullptr, true);
+        if (!indices.empty()) out.indices.update(0, indices.size() * 4, indices.data());
+
+        if (frame.options.oracle) {
+            // Pairs whose incident intensity reaches the cutoff, from the depth buffer in double.
+            const glm::dmat4 inverse = glm::inverse(frame.view.projection);
+            const int w = grid.width, h = grid.height;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const double d = depths.depth[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+                    if (!(d > 0.0)) continue;
+                    const glm::dvec4 ndc(2.0 * (x + 0.5) / w - 1.0, 2.0 * (y + 0.5) / h - 1.0, d, 1.0);
+                    const glm::dvec4 v = inverse * ndc;
+                    const glm::dvec3 p = glm::dvec3(v) / v.w;
+                    std::size_t cell = std::size_t(y / grid.tile_size) * std::size_t(grid.tilesX()) +
+                                       std::size_t(x / grid.tile_size);
+                    if (clustered) cell += std::size_t(clusters.sliceOf(-p.z)) * grid.tileCount();
+                    stats.oracle_pairs += plan.lights.directional_end;
+                    for (std::uint32_t i : bins->list(cell)) {
+                        const std::size_t index = first + i;
+                        stats.oracle_pairs += reaches(plan.lights.lights[index], index >= plan.lights.point_end, p,
+                                                      frame.options.cutoff);
+                    }
+                }
+            stats.oracle_counted = true;
+        }
+        return {};
+    };
+    graph.addPass(std::move(pass));
+}
+
+}  // namespace
+
+void addTiledPasses(PassGraph& graph, const FrameContext& frame) {
+    addCullingPass(graph, frame, false);
+    addDeferredLightingPass(graph, frame, 1);
+}
+
+void addClusteredPasses(PassGraph& graph, const FrameContext& frame) {
+    addCullingPass(graph, frame, true);
+    addDeferredLightingPass(graph, frame, 2);
+}
+
+}  // namespace gbr

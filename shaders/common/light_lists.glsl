@@ -1,0 +1,57 @@
+// Per-tile or per-cluster light lists (strategies tiled and clustered): the lists the CPU
+// culler built (engine/lighting/light_binning.h), compacted with a prefix sum so no list can
+// overflow, and the loop that shades a surface with its cell's list. Directional lights reach
+// everything and are never listed: every pixel evaluates them first.
+// Needs common/shading.glsl. GBR_LIGHT_LISTS is 1 (tiled) or 2 (clustered).
+
+layout(std430, binding = GBR_BINDING_LIGHT_CELLS) readonly buffer LightCells {
+    uvec2 u_light_cells[];  // (offset, count) into u_light_indices, one per cell
+};
+layout(std430, binding = GBR_BINDING_LIGHT_INDICES) readonly buffer LightIndices {
+    uint u_light_indices[];
+};
+
+uniform uvec2 u_tile_count;  // tiles in x and y
+#if GBR_LIGHT_LISTS == 2
+uniform int u_slices;
+uniform float u_slice_scale;  // slice = floor(log(depth) * scale + bias), clamped
+uniform float u_slice_bias;
+#endif
+
+// The view-axis distance of a shading-space position (the eye looks down -z from the
+// origin of the shading space).
+float distanceAlongViewAxis(vec3 p) { return -p.z; }
+
+// The cell of a pixel whose surface lies at view-axis distance `depth` (clusters only).
+uint lightCell(ivec2 pixel, float depth) {
+    uvec2 tile = uvec2(pixel) / uint(GBR_TILE_SIZE);
+    uint cell = tile.y * u_tile_count.x + tile.x;
+#if GBR_LIGHT_LISTS == 2
+    int slice = clamp(int(floor(log(depth) * u_slice_scale + u_slice_bias)), 0, u_slices - 1);
+    cell += uint(slice) * u_tile_count.x * u_tile_count.y;
+#endif
+    return cell;
+}
+
+// shadeAllLights with the cell's list instead of every light; `evaluated` counts the lights
+// actually evaluated (the dump's light-count channel, the --stats pair count).
+LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
+    GpuMaterial m = u_materials[s.material];
+    LightingTerms terms = unlitTerms(s, m);
+    evaluated = 0u;
+#ifdef GBR_HAS_DIRECTIONAL
+    for (uint i = 0u; i < u_light_ranges.x; ++i)
+        addDirectLight(u_lights[i].direction_one_minus_cos_cutoff.xyz,
+                       u_lights[i].intensity_exponent.rgb, 1.0, s, m, terms);
+    evaluated += u_light_ranges.x;
+#endif
+#if defined(GBR_HAS_POINT) || defined(GBR_HAS_SPOT)
+    uvec2 list = u_light_cells[cell];
+    for (uint k = 0u; k < list.y; ++k) {
+        uint index = u_light_indices[list.x + k];
+        addPointOrSpot(u_lights[index], index >= u_light_ranges.y, s, m, terms);
+    }
+    evaluated += list.y;
+#endif
+    return terms;
+}
