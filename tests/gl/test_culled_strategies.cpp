@@ -1,0 +1,143 @@
+// Strategies tiled and clustered against deferred-naive with the same cutoff (SPEC 5: all
+// strategies give the same image up to float rounding): culling may drop a light only where
+// it contributes less than the cutoff, which deferred-naive's shader also treats as zero, so
+// the images agree to float rounding of a different summation order. Bound: 1e-5 of the peak
+// linear radiance (the bound). Scenes: many mixed lights, the camera inside a light's
+// reach, a light whose reach crosses the near plane, lights behind the camera, spot cones
+// seen edge-on. Counts: the pairs a strategy evaluates are at least the oracle's.
+#include "support/gl_test_support.h"
+
+#include "scene/scene_loader.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace gbr::test {
+namespace {
+
+double peakOf(const ImageRGBA& image) {
+    double peak = 0.0;
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+        for (int c = 0; c < 3; ++c) peak = std::max(peak, double(image.pixels[i + c]));
+    return peak;
+}
+
+void expectAgreesWithNaive(const Scene& scene, const char* what) {
+    const RenderOptions naive_options{.strategy = LightingStrategy::DeferredNaive, .cutoff = 1e-3};
+    const FrameResult naive = renderOrFail(scene, naive_options);
+    const double peak = peakOf(naive.radiance);
+    ASSERT_GT(peak, 0.0) << what;
+    for (LightingStrategy strategy : {LightingStrategy::Tiled, LightingStrategy::Clustered}) {
+        RenderOptions o = naive_options;
+        o.strategy = strategy;
+        o.oracle = true;
+        const FrameResult culled = renderOrFail(scene, o);
+        ASSERT_EQ(culled.radiance.pixels.size(), naive.radiance.pixels.size());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < naive.radiance.pixels.size(); ++i)
+            worst = std::max(worst, double(std::abs(culled.radiance.pixels[i] - naive.radiance.pixels[i])));
+        EXPECT_LE(worst, 1e-5 * peak) << what << ", " << strategyName(strategy) << ": peak " << peak;
+        EXPECT_EQ(culled.covered_pixels, naive.covered_pixels) << what;
+        // Culled lists evaluate no more than every light, and at least what reaches.
+        EXPECT_LE(culled.pixel_light_pairs, naive.pixel_light_pairs) << what << ", " << strategyName(strategy);
+        ASSERT_TRUE(culled.oracle_counted);
+        EXPECT_GE(culled.pixel_light_pairs, culled.oracle_pairs) << what << ", " << strategyName(strategy);
+    }
+}
+
+Scene floorScene(int width, int height) {
+    Scene s = emptyScene(width, height);
+    Material m;
+    m.name = "shiny";
+    m.k_specular = 0.35;
+    m.k_diffuse = 0.55;
+    const int mat = addMaterial(s, m);
+    addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(12, 1, 12)), mat);
+    addInstance(s, addMesh(s, PrimitiveKind::Sphere), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.5, 0)), mat);
+    addInstance(s, addMesh(s, PrimitiveKind::Torus), glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0.3, 0.5)), 0);
+    s.ambient = glm::dvec3(0.05);
+    return s;
+}
+
+Light pointLight(glm::dvec3 position, double intensity) {
+    Light l;
+    l.type = LightType::Point;
+    l.position = position;
+    l.intensity = glm::dvec3(intensity);
+    return l;
+}
+
+TEST(CulledStrategies, ManyMixedLightsAgreeWithDeferredNaive) {
+    Scene s = floorScene(128, 72);
+    lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
+    for (int k = 0; k < 300; ++k) {
+        Light l;
+        l.type = k % 7 == 0 ? LightType::Directional : (k % 2 ? LightType::Point : LightType::Spot);
+        const double a = k * 0.37;
+        l.position = glm::dvec3(5.0 * std::cos(a) * (0.2 + 0.003 * k), 0.2 + 0.01 * (k % 50), 5.0 * std::sin(a) * (0.2 + 0.003 * k));
+        l.direction = glm::normalize(glm::dvec3(-std::cos(a), -1.0, -std::sin(a)));
+        l.intensity = glm::dvec3(0.02 + 0.01 * (k % 5), 0.03, 0.02);
+        if (l.type == LightType::Directional) l.intensity *= 0.1;
+        l.attenuation = k % 3 ? glm::dvec3(1, 0, 4) : glm::dvec3(0, 0, 1);
+        if (k % 5 == 0) l.range = 1.5;
+        if (k % 4 == 0) l.inner_deg = 15.0;
+        l.cutoff_deg = 35.0;
+        s.lights.push_back(l);
+    }
+    expectAgreesWithNaive(s, "300 mixed lights");
+}
+
+TEST(CulledStrategies, CameraInsideALightsReachAndReachAcrossTheNearPlane) {
+    Scene s = floorScene(96, 54);
+    lookAt(s, {0, 1.0, 2.5}, {0, 0.3, 0});
+    s.lights.push_back(pointLight({0, 1.0, 2.4}, 2.0));    // just in front of the eye: the eye is inside
+    s.lights.push_back(pointLight({0.3, 1.0, 2.55}, 1.0));  // behind the near plane, reaching forward
+    s.lights.push_back(pointLight({0, 0.8, 5.0}, 3.0));     // behind the camera
+    s.lights.push_back(pointLight({-1, 0.2, 0}, 0.5));
+    expectAgreesWithNaive(s, "camera inside a light");
+}
+
+TEST(CulledStrategies, SpotConesSeenEdgeOn) {
+    Scene s = floorScene(96, 54);
+    lookAt(s, {0, 0.6, 3.0}, {0, 0.4, 0});
+    for (int k = 0; k < 8; ++k) {
+        Light l;
+        l.type = LightType::Spot;
+        l.position = glm::dvec3(-1.4 + 0.4 * k, 0.6, 1.0);  // beside the view axis, pointing across it
+        l.direction = glm::normalize(glm::dvec3(k % 2 ? 1.0 : -1.0, -0.05, -0.2));
+        l.cutoff_deg = 10.0 + 5.0 * k;
+        l.intensity = glm::dvec3(0.8);
+        l.attenuation = {1, 0, 1};
+        s.lights.push_back(l);
+    }
+    expectAgreesWithNaive(s, "edge-on spots");
+}
+
+TEST(CulledStrategies, TheDumpsLightChannelIsWhatTheStrategyEvaluated) {
+    Scene s = floorScene(64, 36);
+    lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
+    for (int k = 0; k < 40; ++k) {
+        Light l = pointLight({-3.0 + 0.15 * k, 0.3, (k % 5) - 2.0}, 0.05);
+        l.attenuation = {1, 0, 25};  // reach sqrt(0.05 / 1e-3 - 1) / 5 = 1.4 m: a few per pixel
+        s.lights.push_back(l);
+    }
+    for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Tiled, LightingStrategy::Clustered}) {
+        const FrameResult f = renderOrFail(s, {.strategy = strategy, .dump = true});
+        ASSERT_TRUE(f.dump) << strategyName(strategy);
+        double sum = 0.0, max_count = 0.0;
+        for (std::size_t i = 0; i < f.dump->light_count.size(); i += 4) {
+            if (f.radiance.pixels[i + 3] == 0.0f) continue;
+            sum += f.dump->light_count[i];
+            max_count = std::max(max_count, double(f.dump->light_count[i]));
+        }
+        // Two measurements of the same loop: the per-pixel channel and the shader's counter.
+        EXPECT_EQ(std::uint64_t(sum), f.pixel_light_pairs) << strategyName(strategy);
+        if (strategy == LightingStrategy::DeferredNaive) {
+            EXPECT_EQ(max_count, 40.0);
+        } else {
+            EXPECT_LT(max_count, 40.0) << strategyName(strategy) << ": culling left every light everywhere";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace gbr::test
