@@ -146,6 +146,12 @@ Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& 
     auto frame = renderer.render(scene, render_options);
     if (!frame) return std::unexpected(frame.error());
     for (const std::string& w : frame->plan.warnings) printWarning(options, w);
+    // The lists exist only once the frame ran: --explain's light counts per cell come after it.
+    if (options.explain && frame->culling.cells > 0)
+        std::printf("light lists (this frame): %zu cells, %zu listed pairs, %.2f lights per occupied cell on "
+                    "average, at most %zu; %llu pixel-light pairs evaluated\n",
+                    frame->culling.cells, frame->culling.listed_pairs, frame->culling.average_list,
+                    frame->culling.max_list, (unsigned long long)frame->pixel_light_pairs);
     return RenderedFrame{std::move(*context), std::move(*frame)};
 }
 

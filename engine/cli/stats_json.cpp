@@ -36,6 +36,7 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
         {"gl_renderer", gl.renderer},
         {"image", {{"width", frame.radiance.width}, {"height", frame.radiance.height}}},
         {"strategy", strategyName(plan.strategy)},
+        {"strategy_reason", plan.strategy_reason},
         {"pass_ms", timings},
         {"frame_ms", frame.total_ms},
         {"upload_ms", frame.upload_ms},
@@ -53,6 +54,11 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
                     {"dropped_outside_view", plan.lights.dropped_outside}}},
         {"covered_pixels", frame.covered_pixels},
         {"pixel_light_pairs", frame.pixel_light_pairs},
+        {"evaluated_pixel_light_pairs", frame.pixel_light_pairs},
+        {"light_lists", {{"cells", frame.culling.cells},
+                         {"listed_pairs", frame.culling.listed_pairs},
+                         {"average_per_occupied_cell", frame.culling.average_list},
+                         {"max_per_cell", frame.culling.max_list}}},
         {"triangles", plan.triangles},
     };
     const std::string text = stats.dump(2) + "\n";
