@@ -1,7 +1,5 @@
 #include "scene/gltf_file.h"
 
-#include "scene/file_read.h"
-
 #include <nlohmann/json.hpp>
 
 #include <cctype>
@@ -26,7 +24,7 @@ std::string oneLine(const std::string& text) {
     return out;
 }
 
-std::uint32_t le32(const std::string& bytes, std::size_t at) {
+std::uint32_t le32(std::string_view bytes, std::size_t at) {
     std::uint32_t v = 0;
     std::memcpy(&v, bytes.data() + at, 4);
     return v;
@@ -34,7 +32,7 @@ std::uint32_t le32(const std::string& bytes, std::size_t at) {
 
 // tinygltf checks the GLB header too, but with messages that name neither the field nor the
 // sizes; this says which and how much.
-Result<void> checkGlbHeader(const std::string& file, const std::string& bytes) {
+Result<void> checkGlbHeader(const std::string& file, std::string_view bytes) {
     const auto bad = [&](const std::string& what) {
         return badInput(file + ": GLB header: " + what);
     };
@@ -87,7 +85,7 @@ std::string percentDecoded(const std::string& uri) {
 
 // External buffers, checked before tinygltf reads them, so the message names `buffers[i]`.
 Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json& doc,
-                                  const std::filesystem::path& base_dir) {
+                                  const FileSet& files) {
     if (!doc.is_object() || !doc.contains("buffers") || !doc["buffers"].is_array()) return {};
     const auto& buffers = doc["buffers"];
     for (std::size_t i = 0; i < buffers.size(); ++i) {
@@ -96,14 +94,11 @@ Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json&
         const std::string uri = b["uri"].get<std::string>();
         if (uri.starts_with("data:")) continue;
         const std::string element = file + ": buffers[" + std::to_string(i) + "]: ";
-        const std::filesystem::path path = base_dir / percentDecoded(uri);
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec))
-            return badInput(element + "file '" + uri + "' not found");
-        const auto size = std::filesystem::file_size(path, ec);
-        if (!ec && b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
-            size < b["byteLength"].get<std::uint64_t>())
-            return badInput(element + "file '" + uri + "' has " + std::to_string(size) +
+        const auto size = files.size(percentDecoded(uri));
+        if (!size) return badInput(element + "file '" + uri + "' not found");
+        if (b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
+            *size < b["byteLength"].get<std::uint64_t>())
+            return badInput(element + "file '" + uri + "' has " + std::to_string(*size) +
                             " bytes, byteLength says " +
                             std::to_string(b["byteLength"].get<std::uint64_t>()));
     }
@@ -138,10 +133,17 @@ bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err,
     return true;
 }
 
-// External buffers and images go through the same size cap as the main file, so a `uri` naming
-// /dev/zero or a huge file is refused rather than read.
-bool readCapped(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-    auto bytes = readFileCapped(path, kMaxGltfFileBytes);
+// tinygltf's file-system callbacks, pointed at a FileSet. It asks for a uri as given and as
+// "./uri" (the base folder we pass is empty); the FileSet resolves both to the same file.
+bool fileExists(const std::string& name, void* files) {
+    return static_cast<const FileSet*>(files)->size(name).has_value();
+}
+
+std::string expandNothing(const std::string& name, void*) { return name; }
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& name,
+                   void* files) {
+    auto bytes = static_cast<const FileSet*>(files)->read(name);
     if (!bytes) {
         if (err) *err += bytes.error().message;
         return false;
@@ -150,40 +152,45 @@ bool readCapped(std::vector<unsigned char>* out, std::string* err, const std::st
     return true;
 }
 
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "gbr never writes glTF files";
+    return false;
+}
+
 }  // namespace
 
-Result<void> readModel(const std::filesystem::path& path, tinygltf::Model& model,
-                       std::vector<std::string>& warnings) {
-    const std::string file = path.string();
-    auto bytes = readFileCapped(path, kMaxGltfFileBytes);
-    if (!bytes) return std::unexpected(std::move(bytes.error()));
-
-    const bool glb = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0;
-    if (!glb && path.extension() == ".glb")
+Result<void> readModel(std::string_view bytes, const std::string& file, const FileSet& files,
+                       tinygltf::Model& model, std::vector<std::string>& warnings) {
+    if (bytes.size() > kMaxGltfFileBytes)
+        return badInput(file + ": file is larger than the limit of " +
+                        std::to_string(kMaxGltfFileBytes >> 20) + " MiB");
+    const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    if (!glb && std::filesystem::path(file).extension() == ".glb")
         return badInput(file + ": GLB header: the file does not start with the magic 'glTF'");
     if (glb) {
-        if (auto r = checkGlbHeader(file, *bytes); !r) return r;
+        if (auto r = checkGlbHeader(file, bytes); !r) return r;
     }
     const std::size_t json_start = glb ? 20 : 0;
-    const std::size_t json_size = glb ? le32(*bytes, 12) : bytes->size();
+    const std::size_t json_size = glb ? le32(bytes, 12) : bytes.size();
     auto doc =
-        parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes->data() + json_start, json_size);
+        parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes.data() + json_start, json_size);
     if (!doc) return std::unexpected(std::move(doc.error()));
-    if (auto r = checkExternalBuffers(file, *doc, path.parent_path()); !r) return r;
+    if (auto r = checkExternalBuffers(file, *doc, files); !r) return r;
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keepEncodedImage, &model);
-    loader.SetFsCallbacks(tinygltf::FsCallbacks{&tinygltf::FileExists, &tinygltf::ExpandFilePath,
-                                                &readCapped, &tinygltf::WriteWholeFile, nullptr});
+    loader.SetFsCallbacks(tinygltf::FsCallbacks{&fileExists, &expandNothing, &readWholeFile,
+                                                &refuseWrite,
+                                                const_cast<void*>(static_cast<const void*>(&files))});
     std::string err, warn;
-    const std::string base_dir = path.parent_path().string();
+    const std::string base_dir;  // uris are resolved by `files`
     bool ok = false;
     try {
         ok = glb ? loader.LoadBinaryFromMemory(
-                       &model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes->data()),
-                       static_cast<unsigned int>(bytes->size()), base_dir)
-                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(),
-                                              static_cast<unsigned int>(bytes->size()), base_dir);
+                       &model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                       static_cast<unsigned int>(bytes.size()), base_dir)
+                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                              static_cast<unsigned int>(bytes.size()), base_dir);
     } catch (const std::bad_alloc&) {
         return runtimeError(file + ": glTF: out of memory while parsing");
     } catch (const std::exception& e) {

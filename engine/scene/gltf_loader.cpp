@@ -8,6 +8,7 @@
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_primitives.h"
+#include "util/file_read.h"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -368,17 +369,17 @@ struct SceneSizes {
 }  // namespace
 }  // namespace gltf
 
-Result<void> appendGltf(Scene& scene, const std::filesystem::path& file,
-                        const GltfImportOptions& options) {
+Result<void> appendGltfFromMemory(Scene& scene, std::string_view bytes, const std::string& name,
+                                  const gltf::FileSet& files, const GltfImportOptions& options) {
     const gltf::SceneSizes before(scene);
     Result<void> result;
     try {
         tinygltf::Model model;
         std::vector<std::string> warnings;
-        result = gltf::readModel(file, model, warnings);
+        result = gltf::readModel(bytes, name, files, model, warnings);
         if (result) {
-            gltf::Context ctx{model, scene, options, file.string(), file.filename().string(),
-                              {},    {}};
+            gltf::Context ctx{model, scene, options, name,
+                              std::filesystem::path(name).filename().string(), {}, {}};
             gltf::Importer importer(ctx);
             result = importer.run();
             if (result)
@@ -387,12 +388,25 @@ Result<void> appendGltf(Scene& scene, const std::filesystem::path& file,
                     warnings.begin(), warnings.end());
         }
     } catch (const std::bad_alloc&) {
-        result = runtimeError(file.string() + ": out of memory while importing the glTF file");
+        result = runtimeError(name + ": out of memory while importing the glTF file");
     } catch (const std::exception& e) {
-        result = badInput(file.string() + ": glTF: " + e.what());
+        result = badInput(name + ": glTF: " + e.what());
     }
     if (!result) before.restore(scene);
     return result;
+}
+
+Result<void> appendGltf(Scene& scene, const std::filesystem::path& file,
+                        const GltfImportOptions& options) {
+    Result<std::string> bytes;
+    try {
+        bytes = readFileCapped(file, gltf::kMaxGltfFileBytes);
+    } catch (const std::bad_alloc&) {
+        return runtimeError(file.string() + ": out of memory while reading the glTF file");
+    }
+    if (!bytes) return std::unexpected(std::move(bytes.error()));
+    return appendGltfFromMemory(scene, *bytes, file.string(), gltf::FolderFileSet(file.parent_path()),
+                                options);
 }
 
 }  // namespace gbr

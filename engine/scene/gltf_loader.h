@@ -1,10 +1,13 @@
 // glTF 2.0 (.gltf, .glb) import through tinygltf (SPEC 3).
 #pragma once
 
+#include "scene/gltf_file_set.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 namespace gbr {
 
@@ -26,5 +29,11 @@ struct GltfImportOptions {
 // `as_scene`, its camera and lights). Errors name the file and the glTF element, exit 2.
 Result<void> appendGltf(Scene& scene, const std::filesystem::path& file,
                         const GltfImportOptions& options);
+
+// The same for a .gltf/.glb held in `bytes`: `name` is the file name used in messages (its
+// extension .glb requires GLB content), and external buffers and images come from `files`.
+// On error `scene` is left as it was.
+Result<void> appendGltfFromMemory(Scene& scene, std::string_view bytes, const std::string& name,
+                                  const gltf::FileSet& files, const GltfImportOptions& options);
 
 }  // namespace gbr

@@ -1,7 +1,7 @@
 // Loading a scene file by its extension, and the built-in showcase scene.
 #include "scene/scene_loader.h"
 
-#include "scene/file_read.h"
+#include "util/file_read.h"
 #include "scene/gltf_loader.h"
 #include "util/resources.h"
 
@@ -38,17 +38,24 @@ Result<Scene> loadScene(const std::filesystem::path& path, const LoadOptions& op
     }
     if (extension == ".gltf" || extension == ".glb") {
         if (!std::filesystem::exists(path, ec)) return badInput(name + ": glTF file not found");
-        Scene scene;
-        scene.source = name;
-        scene.materials.push_back(defaultMaterial());
-        GltfImportOptions gltf;
-        gltf.as_scene = true;
-        if (auto imported = appendGltf(scene, path, gltf); !imported)
-            return std::unexpected(std::move(imported.error()));
-        return scene;
+        auto bytes = readFileCapped(path, gltf::kMaxGltfFileBytes);
+        if (!bytes) return std::unexpected(std::move(bytes.error()));
+        return loadGltfSceneFromMemory(*bytes, name, gltf::FolderFileSet(path.parent_path()));
     }
     return badInput(name + ": unknown scene file type '" + extension +
                     "' (expected .json, .gltf or .glb)");
+}
+
+Result<Scene> loadGltfSceneFromMemory(std::string_view bytes, const std::string& name,
+                                      const gltf::FileSet& files) {
+    Scene scene;
+    scene.source = name;
+    scene.materials.push_back(defaultMaterial());
+    GltfImportOptions gltf;
+    gltf.as_scene = true;
+    if (auto imported = appendGltfFromMemory(scene, bytes, name, files, gltf); !imported)
+        return std::unexpected(std::move(imported.error()));
+    return scene;
 }
 
 Scene builtinShowcaseScene() {

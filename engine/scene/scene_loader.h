@@ -1,6 +1,7 @@
 // Loading scenes from files: gbr-scene/1 JSON (SPEC 2) and glTF (SPEC 3).
 #pragma once
 
+#include "scene/gltf_file_set.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
@@ -22,6 +23,11 @@ Result<Scene> loadScene(const std::filesystem::path& path, const LoadOptions& op
 // resolve against `base_dir`.
 Result<Scene> parseSceneJson(std::string_view text, const std::string& source_name,
                              const std::filesystem::path& base_dir, const LoadOptions& options);
+
+// A .gltf/.glb held in memory as a scene of its own (what loadScene does for such a file):
+// `name` is used in messages, external buffers and images come from `files`.
+Result<Scene> loadGltfSceneFromMemory(std::string_view bytes, const std::string& name,
+                                      const gltf::FileSet& files);
 
 // The built-in showcase scene (scenes/showcase.json compiled into the binary).
 Scene builtinShowcaseScene();

@@ -1,4 +1,4 @@
-#include "scene/file_read.h"
+#include "util/file_read.h"
 
 #include <cerrno>
 #include <cstdio>

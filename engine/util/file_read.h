@@ -12,6 +12,8 @@ namespace gbr {
 
 inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(256) << 20;    // JSON
 inline constexpr std::size_t kMaxTextureFileBytes = std::size_t(1024) << 20;  // PNG/JPEG
+// PNG read by `gbr diff` (stb decodes from memory with an int length, so below 2 GiB).
+inline constexpr std::size_t kMaxPngFileBytes = (std::size_t(2) << 30) - 1;
 
 // The file's bytes, or a BadInput error "PATH: problem" when it cannot be opened, is not a
 // regular file, or is larger than `max_bytes`.
