@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gbr {
@@ -81,5 +82,9 @@ std::size_t countSaturatedFloats(const std::vector<float>& values);
 Result<ImageRGBA> readImage(const std::filesystem::path& path);
 // Every channel as float, plus the string and M44f (and M44d, narrowed) attributes.
 Result<ChannelImage> readExrChannels(const std::filesystem::path& path);
+
+// The same two readers over a file's bytes held in memory; `name` starts every message.
+Result<ImageRGBA> readImageFromMemory(std::string_view bytes, const std::string& name);
+Result<ChannelImage> readExrChannelsFromMemory(std::string_view bytes, const std::string& name);
 
 }  // namespace gbr

@@ -1,11 +1,13 @@
 #include "image/png_io.h"
 
 #include "image/image_limits.h"
+#include "image/stb_failure.h"
 #include "util/atomic_file.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <climits>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -46,11 +48,6 @@ struct StbFree {
     void operator()(void* p) const { stbi_image_free(p); }
 };
 
-std::string stbReason() {
-    const char* reason = stbi_failure_reason();
-    return reason ? reason : "unknown failure";
-}
-
 // Converts decoded samples of `channels` components (grey, grey+alpha, RGB, RGBA) to linear
 // RGBA: colour through the inverse sRGB curve, alpha as stored (PNG alpha is linear).
 template <class Sample>
@@ -77,22 +74,27 @@ ImageRGBA toLinear(const Sample* samples, int width, int height, int channels, d
 
 }  // namespace
 
-Result<ImageRGBA> readPng(const std::filesystem::path& path) {
-    const std::string name = path.string();
+Result<ImageRGBA> decodePng(std::string_view bytes, const std::string& name) {
+    // stb takes the length as an int; the readers cap files below 2 GiB.
+    if (bytes.size() > std::size_t(INT_MAX))
+        return badInput(name + ": PNG data is larger than 2 GiB");
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int length = int(bytes.size());
     int width = 0, height = 0, channels = 0;
     // The header alone first, so an absurd size is refused before anything is allocated.
-    if (stbi_info(name.c_str(), &width, &height, &channels) == 0)
-        return badInput(name + ": not a readable PNG: " + stbReason());
-    if (auto ok = checkImageSize(path, width, height); !ok) return std::unexpected(ok.error());
-    if (stbi_is_16_bit(name.c_str())) {
-        std::unique_ptr<stbi_us, StbFree> data(
-            stbi_load_16(name.c_str(), &width, &height, &channels, 0));
-        if (!data) return badInput(name + ": corrupt or truncated PNG: " + stbReason());
-        return toLinear(data.get(), width, height, channels, 65535.0);
+    if (stbi_info_from_memory(data, length, &width, &height, &channels) == 0)
+        return badInput(name + ": not a readable PNG: " + stbFailureReason());
+    if (auto ok = checkImageSize(name, width, height); !ok) return std::unexpected(ok.error());
+    if (stbi_is_16_bit_from_memory(data, length)) {
+        std::unique_ptr<stbi_us, StbFree> pixels(
+            stbi_load_16_from_memory(data, length, &width, &height, &channels, 0));
+        if (!pixels) return badInput(name + ": corrupt or truncated PNG: " + stbFailureReason());
+        return toLinear(pixels.get(), width, height, channels, 65535.0);
     }
-    std::unique_ptr<stbi_uc, StbFree> data(stbi_load(name.c_str(), &width, &height, &channels, 0));
-    if (!data) return badInput(name + ": corrupt or truncated PNG: " + stbReason());
-    return toLinear(data.get(), width, height, channels, 255.0);
+    std::unique_ptr<stbi_uc, StbFree> pixels(
+        stbi_load_from_memory(data, length, &width, &height, &channels, 0));
+    if (!pixels) return badInput(name + ": corrupt or truncated PNG: " + stbFailureReason());
+    return toLinear(pixels.get(), width, height, channels, 255.0);
 }
 
 }  // namespace image_detail

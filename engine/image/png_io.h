@@ -3,8 +3,12 @@
 
 #include "image/image.h"
 
+#include <string>
+#include <string_view>
+
 namespace gbr::image_detail {
 
-Result<ImageRGBA> readPng(const std::filesystem::path& path);
+// Decodes a PNG held in memory; `name` starts every message.
+Result<ImageRGBA> decodePng(std::string_view bytes, const std::string& name);
 
 }  // namespace gbr::image_detail

@@ -1,6 +1,8 @@
 #include "scene/texture_io.h"
 
-#include "scene/file_read.h"
+#include "image/signatures.h"
+#include "image/stb_failure.h"
+#include "util/file_read.h"
 
 #include <stb_image.h>
 
@@ -15,9 +17,13 @@ struct StbiFree {
     void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
 };
 
-std::string failureReason() {
-    const char* reason = stbi_failure_reason();
-    return reason ? reason : "unknown reason";
+// The formats textures may have (SPEC 2, glTF's image/png and image/jpeg). stb_image reads
+// more (HDR, PSD, GIF, TGA, BMP, PNM, PIC), but those decoders are not needed and not
+// hardened: its Radiance decoder loops forever on some run lengths (found by fuzzing,
+// tests/data/fuzz-regressions/image/radiance-hdr-rle-endless-loop.hdr).
+bool isPngOrJpeg(const unsigned char* data, std::size_t size) {
+    const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+    return image_signature::isPng(bytes) || image_signature::isJpeg(bytes);
 }
 
 }  // namespace
@@ -27,18 +33,20 @@ Result<Texture> decodeTextureMemory(const unsigned char* data, std::size_t size,
     if (size == 0) return badInput(name + ": image is empty");
     if (size > std::size_t(INT_MAX)) return badInput(name + ": image data is larger than 2 GiB");
     const int length = static_cast<int>(size);
+    if (!isPngOrJpeg(data, size))
+        return badInput(name + ": cannot decode image (not PNG or JPEG data)");
 
     // Check the header before decoding, so an absurd size is refused, not allocated.
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(data, length, &width, &height, &channels))
-        return badInput(name + ": cannot decode image (" + failureReason() + ")");
+        return badInput(name + ": cannot decode image (" + stbFailureReason() + ")");
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
         return badInput(name + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
                         ", sides must be 1.." + std::to_string(kMaxImageSide));
 
     std::unique_ptr<stbi_uc, StbiFree> pixels(
         stbi_load_from_memory(data, length, &width, &height, &channels, 4));
-    if (!pixels) return badInput(name + ": cannot decode image (" + failureReason() + ")");
+    if (!pixels) return badInput(name + ": cannot decode image (" + stbFailureReason() + ")");
 
     Texture texture;
     texture.name = std::move(name);

@@ -15,7 +15,7 @@ namespace gbr {
 Result<Texture> loadTextureFile(const std::filesystem::path& path, bool srgb);
 
 // Decodes an image held in memory (a glTF buffer view, a data: URI); `name` is used in
-// messages and becomes Texture::name.
+// messages and becomes Texture::name. Only PNG and JPEG are accepted (by signature).
 Result<Texture> decodeTextureMemory(const unsigned char* data, std::size_t size, std::string name,
                                     bool srgb);
 
