@@ -8,6 +8,7 @@ option(GBR_WITH_OSMESA "Build the OSMesa headless backend" ON)
 option(GBR_BUILD_TESTS "Build the test suite" ON)
 option(GBR_WERROR "Treat compiler warnings as errors" OFF)
 set(GBR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(GBR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only: the `fuzz` preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 23)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,6 +48,22 @@ endif()
 if(GBR_SANITIZE)
   target_compile_options(gbr_compile_flags INTERFACE -fsanitize=${GBR_SANITIZE} -fno-omit-frame-pointer)
   target_link_options(gbr_compile_flags INTERFACE -fsanitize=${GBR_SANITIZE})
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # GCC 12's libstdc++ offers <expected> only when __cpp_concepts >= 202002L, which clang 16
+  # reports as 201907L although it compiles that code (PLATFORM.md, "Fuzzing").
+  target_compile_options(gbr_compile_flags INTERFACE
+    $<$<COMPILE_LANGUAGE:CXX>:-D__cpp_concepts=202002L -Wno-builtin-macro-redefined
+      -Wno-macro-redefined>)
+endif()
+if(GBR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GBR_FUZZ needs clang's libFuzzer: use the `fuzz` preset")
+  endif()
+  # Coverage feedback in every library the fuzz targets link; undefined behaviour aborts, so
+  # libFuzzer sees it as a finding instead of a line on stderr.
+  target_compile_options(gbr_compile_flags INTERFACE -fsanitize=fuzzer-no-link
+    -fno-sanitize-recover=undefined)
 endif()
 target_include_directories(gbr_compile_flags INTERFACE
   ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR})
@@ -140,4 +157,7 @@ target_link_libraries(gbr PRIVATE gbr_cli)
 if(GBR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GBR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package gbr needs to build, test and run headless.
 # Idempotent: a machine that already has them only pays for one dpkg query.
+# --fuzz adds the toolchain of scripts/fuzz.sh (clang 16 with libFuzzer and the sanitizer
+# runtimes, llvm-symbolizer for readable reports).
 set -euo pipefail
 
 PACKAGES=(
@@ -13,6 +15,14 @@ PACKAGES=(
   # tests: GoogleTest, offline GLSL validation, third-party EXR readers, a display for the viewer
   libgtest-dev glslang-tools openexr openimageio-tools xvfb xauth
 )
+
+FUZZ_PACKAGES=(clang-16 libclang-rt-16-dev llvm-16)
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) PACKAGES+=("${FUZZ_PACKAGES[@]}") ;;
+    *) echo "install-deps: unknown option $arg (known: --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${PACKAGES[@]}"; do

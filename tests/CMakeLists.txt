@@ -23,6 +23,8 @@ foreach(file ${GBR_UNIT_TESTS})
   gbr_test_executable(${file} "gbr_reference;gbr_scene;gbr_image")
   gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 endforeach()
+# The fuzz findings replay through the fuzz targets' own entry points and property checks.
+target_sources(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.cpp)
 
 # Tier 2: GL tests, run once per headless backend (GBR_TEST_BACKEND selects it).
 file(GLOB GBR_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
