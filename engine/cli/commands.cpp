@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <new>
+#include <stdexcept>
 
 namespace gbr {
 
@@ -15,6 +17,23 @@ int cli::Subcommand::run() {
     if (ok) return 0;
     cli::printError(ok.error());
     return cli::exitCode(ok.error());
+}
+
+// SPEC 11: running out of memory anywhere in a command is an error (exit 1), not a crash.
+// Sizes that depend on the input are checked before they are allocated; what remains is, for
+// example, a process limit (ulimit -v) below what the scene or image size needs.
+static int runGuarded(cli::Subcommand& command) {
+    const char* problem = nullptr;
+    try {
+        return command.run();
+    } catch (const std::bad_alloc&) {
+        problem = "out of memory: the scene, image size or sample count needs more memory than "
+                  "this process may use";
+    } catch (const std::length_error&) {
+        problem = "out of memory: an allocation beyond the largest possible size";
+    }
+    cli::printError(Error{ExitCode::Runtime, problem});
+    return int(ExitCode::Runtime);
 }
 
 static std::string versionText() {
@@ -60,7 +79,7 @@ int runCli(int argc, char** argv) {
         return int(ExitCode::BadInput);  // SPEC 1: bad usage exits 2
     }
     for (auto& c : commands)
-        if (c->parsed()) return c->run();
+        if (c->parsed()) return runGuarded(*c);
     return int(ExitCode::BadInput);
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "scene/gltf_loader.h"
+#include "util/printable.h"
 
 #include <tiny_gltf.h>
 
@@ -25,11 +26,13 @@ struct Context {
     std::map<std::pair<int, bool>, int> textures;  // (glTF texture, srgb) -> Scene::textures
 
     // "FILE: ELEMENT: problem", the one-line form of SPEC 1.
+    // Problems may quote the file's strings (uris, extension names): printable() keeps each
+    // message on one line.
     Error error(const std::string& element, const std::string& problem) const {
-        return Error{ExitCode::BadInput, file + ": " + element + ": " + problem};
+        return Error{ExitCode::BadInput, file + ": " + element + ": " + printable(problem)};
     }
     void warn(const std::string& element, const std::string& problem) const {
-        scene.warnings.push_back(file + ": " + element + ": " + problem);
+        scene.warnings.push_back(file + ": " + element + ": " + printable(problem));
     }
     void note(const std::string& problem) const { scene.notes.push_back(file + ": " + problem); }
 };

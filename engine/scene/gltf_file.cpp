@@ -1,5 +1,7 @@
 #include "scene/gltf_file.h"
 
+#include "util/printable.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cctype>
@@ -10,6 +12,8 @@
 namespace gbr::gltf {
 namespace {
 
+// tinygltf's and nlohmann's messages, several lines each, as one line; what they quote from
+// the file (names, uris) is made printable.
 std::string oneLine(const std::string& text) {
     std::string out;
     std::size_t start = 0;
@@ -21,7 +25,7 @@ std::string oneLine(const std::string& text) {
         if (!line.empty()) out += (out.empty() ? "" : "; ") + line;
         start = end + 1;
     }
-    return out;
+    return printable(out);
 }
 
 std::uint32_t le32(std::string_view bytes, std::size_t at) {
@@ -95,10 +99,10 @@ Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json&
         if (uri.starts_with("data:")) continue;
         const std::string element = file + ": buffers[" + std::to_string(i) + "]: ";
         const auto size = files.size(percentDecoded(uri));
-        if (!size) return badInput(element + "file '" + uri + "' not found");
+        if (!size) return badInput(element + "file '" + printable(uri) + "' not found");
         if (b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
             *size < b["byteLength"].get<std::uint64_t>())
-            return badInput(element + "file '" + uri + "' has " + std::to_string(*size) +
+            return badInput(element + "file '" + printable(uri) + "' has " + std::to_string(*size) +
                             " bytes, byteLength says " +
                             std::to_string(b["byteLength"].get<std::uint64_t>()));
     }

@@ -1,5 +1,7 @@
 #include "scene/scene_json_reader.h"
 
+#include "util/printable.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -75,7 +77,8 @@ std::unexpected<Error> errorAt(const std::string& file, const std::string& path,
                                std::string_view problem) {
     std::string message = file + ": ";
     if (!path.empty()) message += path + ": ";
-    message += problem;
+    // Problems quote the file's strings (a model name, a path), which may hold a newline.
+    message += printable(problem);
     return badInput(std::move(message));
 }
 

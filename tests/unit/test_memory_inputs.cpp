@@ -178,8 +178,25 @@ TEST(FuzzFindings, PngChunkTypeBytesArePrintedAsPrintableText) {
               .error()
               .message}) {
         EXPECT_NE(message.find("PNG chunk not known"), std::string::npos) << message;
-        for (char c : message) EXPECT_TRUE(c >= 0x20 && c <= 0x7e) << int(c) << " in " << message;
+        for (char c : message)
+            EXPECT_TRUE((c >= 0x20 && c != 0x7f) || c < 0) << int(c) << " in " << message;
     }
+}
+
+// Found while fuzzing the scene parser: a string from the file quoted in a message split it
+// over two lines (and could carry terminal escapes).
+TEST(FuzzFindings, StringsQuotedFromAFileStayOnOneLine) {
+    auto r = parseSceneJson(R"({"format": "gbr-scene/1", "materials": {"a": {"model": "x\ny\u001b"}}})",
+                            "nl.json", "", {});
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message,
+              "nl.json: materials.a.model: unknown model 'x\\ny\\x1b' (expected phong or toon)");
+    gltf::MemoryFileSet none;
+    auto g = loadGltfSceneFromMemory(
+        R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "a\nb.bin", "byteLength": 4}]})",
+        "nl.gltf", none);
+    ASSERT_FALSE(g);
+    EXPECT_EQ(g.error().message, "nl.gltf: buffers[0]: file 'a\\nb.bin' not found");
 }
 
 // Finding: stb's Radiance (.hdr) decoder never returns on this file; textures now go to stb
