@@ -30,9 +30,12 @@ struct FloatArray {
     }
 };
 
-// Elements made of more bytes than this without a buffer behind them (an accessor with no
-// bufferView, or sparse) are refused: such a count cannot be checked against any data.
-inline constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 25;
+// Accessors without a bufferView (all zeros, then their sparse values) with more elements than
+// this are refused: such a count cannot be checked against any data, so a 300-byte file could
+// otherwise ask for anything up to the limit (2^25 POSITIONs took 5 GB and a minute). A
+// million elements, some 90 MB once decoded, is beyond what such accessors are used for
+// (sparse morph targets of modest meshes).
+inline constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 20;
 
 // Reads a float attribute. `where` names the user ("meshes[0].primitives[1]"), `semantic` the
 // attribute ("POSITION"); `types` lists the allowed TINYGLTF_TYPE_* values. Non-finite values

@@ -199,6 +199,18 @@ TEST(FuzzFindings, StringsQuotedFromAFileStayOnOneLine) {
     EXPECT_EQ(g.error().message, "nl.gltf: buffers[0]: file 'a\\nb.bin' not found");
 }
 
+// Found while triaging the glTF fuzzer's slow inputs: a 300-byte file whose POSITION accessor
+// has no bufferView and 2^25 elements decoded to 5 GB of zero vertices in a minute.
+TEST(FuzzFindings, AccessorsWithoutDataHaveASmallCountLimit) {
+    const std::string bytes =
+        readFile(kRegressions / "gltf/position-accessor-without-data-2e25.gltf");
+    auto r = loadGltfSceneFromMemory(bytes, "zeros.gltf", gltf::MemoryFileSet{});
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message,
+              "zeros.gltf: meshes[0].primitives[0]: accessors[0] (POSITION): count 33554432 "
+              "without a bufferView is absurd (limit 1048576)");
+}
+
 // Finding: stb's Radiance (.hdr) decoder never returns on this file; textures now go to stb
 // only when they are PNG or JPEG.
 TEST(FuzzFindings, TexturesOtherThanPngOrJpegAreRefusedUndecoded) {
