@@ -27,6 +27,13 @@ private:
     std::uint64_t position_ = 0;
 };
 
+// Checks an EXR's headers (every part) before OpenEXR reads them, since OpenEXR 3.1 allocates
+// from their values first: each attribute's declared size must fit in the file
+// (`file_bytes` long), each part's data window and tile size must be within 1..16384 per
+// side, and deep (non-image) data is refused. Leaves the stream at its start.
+Result<void> checkExrHeader(Imf::IStream& stream, std::uint64_t file_bytes,
+                            const std::string& name);
+
 // `file_bytes` is the stream's length (the header's sizes are checked against it before
 // OpenEXR allocates them); `name` starts every message.
 Result<ImageRGBA> readExrRGBA(Imf::IStream& stream, std::uint64_t file_bytes,

@@ -34,56 +34,9 @@ struct OpenedExr {
     int height = 0;
 };
 
-// Reads a NUL-terminated attribute or type name (at most 255 bytes, OpenEXR's long-name
-// limit); returns its length.
-std::size_t skipName(Imf::IStream& stream) {
-    char c = 0;
-    for (std::size_t length = 0; length <= 255; ++length) {
-        stream.read(&c, 1);
-        if (c == 0) return length;
-    }
-    throw Iex::InputExc("header: a name is longer than 255 bytes");
-}
-
-// OpenEXR 3.1 allocates each header attribute at the size the file declares for it before
-// reading it, so a 400-byte file can ask for a 2 GiB string. Walks the headers first and
-// refuses an attribute that claims more bytes than the file has left. Leaves the stream at 0.
-Result<void> checkHeaderSizes(Imf::IStream& stream, std::uint64_t file_bytes,
-                              const std::string& name) {
-    char preamble[8];
-    stream.read(preamble, 8);  // magic number, version and flags
-    const bool multipart = (preamble[5] & 0x10) != 0;
-    for (int part = 0;; ++part) {
-        for (int attribute = 0;; ++attribute) {
-            if (skipName(stream) == 0) break;  // an empty name ends a header
-            skipName(stream);                  // type
-            char size_bytes[4];
-            stream.read(size_bytes, 4);
-            std::int32_t size = 0;
-            std::memcpy(&size, size_bytes, 4);  // little-endian, as is every EXR field
-            const std::uint64_t position = stream.tellg();
-            if (size < 0 || position > file_bytes || std::uint64_t(size) > file_bytes - position)
-                return badInput(name + ": EXR header: attribute " + std::to_string(attribute) +
-                                " of part " + std::to_string(part) + " declares " +
-                                std::to_string(size) + " bytes, more than the file holds (" +
-                                std::to_string(file_bytes) + " bytes in all)");
-            stream.seekg(position + std::uint64_t(size));
-        }
-        if (!multipart) break;
-        // In a multi-part file the headers end with an empty header (a lone NUL).
-        const std::uint64_t next = stream.tellg();
-        char c = 0;
-        stream.read(&c, 1);
-        if (c == 0) break;
-        stream.seekg(next);
-    }
-    stream.seekg(0);
-    return {};
-}
-
 // Opens and checks the header; the size limit is enforced before any pixel is allocated.
 Result<OpenedExr> openExr(Imf::IStream& stream, std::uint64_t file_bytes, const std::string& name) {
-    if (auto ok = checkHeaderSizes(stream, file_bytes, name); !ok)
+    if (auto ok = image_detail::checkExrHeader(stream, file_bytes, name); !ok)
         return std::unexpected(ok.error());
     OpenedExr exr;
     exr.file = std::make_unique<Imf::InputFile>(stream);

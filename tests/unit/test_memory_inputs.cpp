@@ -166,6 +166,16 @@ TEST(FuzzFindings, ExrAttributeLargerThanTheFileIsRefusedBeforeAllocation) {
     EXPECT_NE(channels.error().message.find("more than the file holds"), std::string::npos);
 }
 
+// Finding: OpenEXR 3.1 sizes its line buffers by the data window before gbr could check it; a
+// window 2 million pixels wide (in 583 bytes) took 10 s of allocating under ASan.
+TEST(FuzzFindings, ExrDataWindowIsCheckedBeforeOpenExrOpensTheFile) {
+    const std::string bytes = readFile(kRegressions / "image/exr-data-window-2-million-wide.exr");
+    auto r = readImageFromMemory(bytes, "wide.exr");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message,
+              "wide.exr: image size 2097165x7 is outside 1..16384 per side (dataWindow of part 0)");
+}
+
 // Finding: stb copies an unknown PNG chunk's raw type bytes into its failure reason; one was
 // a newline, which split the error message.
 TEST(FuzzFindings, PngChunkTypeBytesArePrintedAsPrintableText) {
