@@ -5,15 +5,18 @@
 # fuzzers (scripts/fuzz.sh). Each stage prints its wall-clock seconds; the first failing
 # stage ends the run.
 #   GBR_STAGES="ci sanitize fuzz"  the stages to run (default: all three, in this order)
-#   GBR_SANITIZE_TESTS=REGEX       CTest tests of the sanitizer stage (default below)
+#   GBR_SANITIZE_TESTS=REGEX       CTest tests of the sanitizer stage, and
+#   GBR_SANITIZE_EXCLUDE=REGEX     those it leaves out (defaults below)
 #   FUZZ_SECONDS=N                 seconds per fuzz target (default 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The sanitizer stage runs every unit and CLI test and the GL tests on one backend (EGL):
-# the OSMesa runs repeat the same gbr code through another context front end, and running
-# both doubles the stage's time (docs/hardening.md has the measurements).
+# The sanitizer stage runs every unit and CLI test and the GL tests on one backend (EGL): the
+# OSMesa runs repeat the same gbr code through another context front end and would add about
+# half again to the stage. Also left out: the shader-variant test, whose time (150 s under
+# ASan) goes to running glslangValidator, not gbr code. docs/hardening.md has the timings.
 export GBR_SANITIZE_TESTS="${GBR_SANITIZE_TESTS:-^(unit|egl|cli)\.}"
+export GBR_SANITIZE_EXCLUDE="${GBR_SANITIZE_EXCLUDE:-ShaderVariants\.EveryVariantCompilesWithGlslangValidator}"
 
 STAGES=(${GBR_STAGES:-ci sanitize fuzz})
 TIMES=()
