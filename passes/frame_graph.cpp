@@ -7,6 +7,10 @@
 #include "passes/outline_pass.h"
 #include "passes/readback_pass.h"
 #include "passes/transparency_pass.h"
+// gbr view: the frame ends on the GPU.
+#include "passes/debug_view_pass.h"
+#include "passes/present_pass.h"
+#include "passes/tonemap_pass.h"
 
 namespace gbr {
 
@@ -24,7 +28,13 @@ Result<PassGraph> buildFrameGraph(const FrameContext& frame) {
     addTransparencyPass(graph, frame);
     addOutlinePass(graph, frame);
     addDecodePass(graph, frame);
-    addReadbackPass(graph, frame);
+    if (frame.options.display) {  // to a window: tonemap or a debug view, presented
+        addTonemapPass(graph, frame);
+        addDebugViewPass(graph, frame);
+        addPresentPass(graph, frame);
+    } else {
+        addReadbackPass(graph, frame);
+    }
     // disable_skips writes the ids although nothing reads them (to show they change nothing).
     if (frame.options.disable_skips && frame.plan.features.write_ids &&
         strategyUsesGBuffer(frame.plan.strategy))

@@ -1,7 +1,8 @@
 // The frame's graph, put together in one place: the scene's inputs, then the geometry pass,
-// the lighting strategy's passes, transparency, outline, decode and the readback, each added
-// by its own file's add function. Building needs no GL context (gbr info, --explain plan
-// with it); executing does.
+// the lighting strategy's passes, transparency, outline, decode and the readback (for a
+// window instead: the tonemap or a debug view, then the present), each added by its own
+// file's add function. Building needs no GL context (gbr info, --explain plan with it);
+// executing does.
 #pragma once
 
 #include "frame/pass_graph.h"

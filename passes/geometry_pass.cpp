@@ -24,7 +24,12 @@ void addGeometryPass(PassGraph& graph, const FrameContext& frame) {
         pass.writes.push_back(a.resource());
         pass.creates.push_back({a.resource(), TextureDesc{a.format}, a.presence == AttachmentPresence::WithIds});
     }
-    pass.execute = [&frame, present](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, declared = present](PassResources& res) -> Result<void> {
+        // The ids are created only if read: a frame that keeps the other dump layers but
+        // reads no ids (the viewer's debug views) has none allocated.
+        std::vector<GBufferAttachment> allocated;
+        for (const GBufferAttachment& a : declared)
+            if (res.has(a.resource())) allocated.push_back(a);
         ShaderFeatures features = frame.plan.features;
         features.write_terms = false;  // the lighting pass writes those
         auto program = frame.programs->get("geometry.vert", "geometry.frag", features);
@@ -33,7 +38,7 @@ void addGeometryPass(PassGraph& graph, const FrameContext& frame) {
         // this frame (ids, emission) gets an unused placeholder slot, so locations stay fixed.
         std::vector<std::string> colors;
         std::string depth;
-        for (const GBufferAttachment& a : present) {
+        for (const GBufferAttachment& a : allocated) {
             if (a.location < 0) depth = a.resource();
             else colors.push_back(a.resource());
         }
@@ -44,7 +49,7 @@ void addGeometryPass(PassGraph& graph, const FrameContext& frame) {
         std::vector<GLenum> draw(8, GL_NONE);
         int max_location = -1;
         int attachment = 0;
-        for (const GBufferAttachment& a : present) {
+        for (const GBufferAttachment& a : allocated) {
             if (a.location < 0) continue;
             draw[std::size_t(a.location)] = GL_COLOR_ATTACHMENT0 + GLenum(attachment++);
             max_location = std::max(max_location, a.location);
@@ -55,7 +60,7 @@ void addGeometryPass(PassGraph& graph, const FrameContext& frame) {
                         .viewport_width = res.width(), .viewport_height = res.height()});
         const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         const GLuint zero_ids[4] = {0, 0, 0, 0};
-        for (const GBufferAttachment& a : present) {
+        for (const GBufferAttachment& a : allocated) {
             if (a.location < 0) continue;
             if (isIntegerFormat(a.format)) glClearNamedFramebufferuiv(target.id(), GL_COLOR, a.location, zero_ids);
             else glClearNamedFramebufferfv(target.id(), GL_COLOR, a.location, zero);

@@ -1,7 +1,7 @@
 // Readback (the frame's explicit output to the CPU): the linear HDR radiance, and for dumps
 // and coverage comparisons the decoded G-buffer, the lighting terms and the ids, rows
 // flipped to top-down. A side-effect pass: it runs although no pass reads what it makes.
-// The viewer presents on the GPU instead and has no readback.
+// The viewer presents on the GPU instead and has no readback (passes/present_pass.h).
 #pragma once
 
 #include "frame/pass_graph.h"
@@ -25,6 +25,8 @@ struct DumpBuffers {
 
 struct FrameReadback {
     ImageRGBA radiance;  // linear, top-down; A = 1 on surfaces, 0 on background
+    // With RenderOptions::display and capture: the presented 8-bit pixels (present pass).
+    ImageRGBA8 display;
     // object and primitive ids of the visible opaque surface (-1 = background), when asked.
     std::vector<float> object_ids;
     std::vector<float> primitive_ids;

@@ -5,6 +5,7 @@
 // Plain data: no GL.
 #pragma once
 
+#include "frame/display_view.h"
 #include "frame/gbuffer_layout.h"
 #include "frame/pass_graph.h"
 #include "frame/shader_variant.h"
@@ -35,6 +36,9 @@ struct RenderOptions {
     // lights kept), so a test can check that skipping changes no pixel and a benchmark can
     // measure what the skips save. Passes that would change the image (outline) stay as asked.
     bool disable_skips = false;
+    // Set: the frame ends on the GPU (gbr view) with the tonemap or a debug view into an
+    // 8-bit target, presented to the window, instead of the readback to the CPU.
+    std::optional<DisplayOutput> display;
 };
 
 struct PlannedPass {

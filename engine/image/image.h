@@ -11,6 +11,7 @@
 #include "util/error.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -25,6 +26,14 @@ struct ImageRGBA {
     std::vector<float> pixels;  // width * height * 4
     float* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * 4]; }
     const float* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * 4]; }
+};
+
+// 8-bit display values (already tonemapped and encoded), RGBA, rows top to bottom: what a
+// window shows (gbr view's screenshots).
+struct ImageRGBA8 {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels;  // width * height * 4
 };
 
 // One named float channel of a multi-channel EXR ("R", "albedo.R", "Z", "object", ...).
@@ -58,6 +67,8 @@ struct WriteReport {
 // RGB, 8 bits per channel, tonemapped and sRGB-encoded by encodeDisplay8 (alpha is dropped).
 Result<void> writePng(const std::filesystem::path& path, const ImageRGBA& image,
                       const PngEncoding& encoding);
+// RGB of already-encoded 8-bit pixels, stored as they are (alpha is dropped).
+Result<void> writePng(const std::filesystem::path& path, const ImageRGBA8& image);
 // Linear R, G, B, A, FLOAT (or HALF when `half`), ZIP. Values are made finite (see WriteReport).
 Result<WriteReport> writeExr(const std::filesystem::path& path, const ImageRGBA& image,
                              bool half);

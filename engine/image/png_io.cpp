@@ -14,29 +14,51 @@ namespace gbr {
 
 using image_detail::checkImageSize;
 
-Result<void> writePng(const std::filesystem::path& path, const ImageRGBA& image,
-                      const PngEncoding& encoding) {
-    if (auto ok = checkImageSize(path, image.width, image.height); !ok) return ok;
-    const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
-    if (image.pixels.size() != count * 4)
-        return badInput(path.string() + ": image holds " + std::to_string(image.pixels.size()) +
-                        " floats, expected " + std::to_string(count * 4));
-    std::vector<std::uint8_t> rgb(count * 3);
-    for (std::size_t i = 0; i < count; ++i)
-        for (int c = 0; c < 3; ++c)
-            rgb[i * 3 + c] = encodeDisplay8(image.pixels[i * 4 + c], encoding);
-    // Encoded in memory, then written by the atomic writer, which checks every write, the
-    // fsync and the close: stb's own file writer ignores short writes (a full disk would
-    // leave a truncated PNG and report success).
+namespace {
+
+// Encodes 8-bit RGB rows (top row first, as PNG stores them) in memory, then writes them
+// with the atomic writer, which checks every write, the fsync and the close: stb's own file
+// writer ignores short writes (a full disk would leave a truncated PNG and report success).
+Result<void> writeRgb8Png(const std::filesystem::path& path, int width, int height,
+                          const std::vector<std::uint8_t>& rgb) {
     std::string encoded;
     auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
     };
-    // Memory row 0 is the top row, which is what PNG stores first: no flip.
-    if (stbi_write_png_to_func(append, &encoded, image.width, image.height, 3, rgb.data(),
-                               image.width * 3) == 0)
+    if (stbi_write_png_to_func(append, &encoded, width, height, 3, rgb.data(), width * 3) == 0)
         return runtimeError(path.string() + ": cannot encode the PNG data");
     return writeFileAtomically(path, encoded);
+}
+
+Result<void> checkPixelCount(const std::filesystem::path& path, std::size_t got, std::size_t expected,
+                             const char* what) {
+    if (got == expected) return {};
+    return badInput(path.string() + ": image holds " + std::to_string(got) + " " + what + ", expected " +
+                    std::to_string(expected));
+}
+
+}  // namespace
+
+Result<void> writePng(const std::filesystem::path& path, const ImageRGBA& image,
+                      const PngEncoding& encoding) {
+    if (auto ok = checkImageSize(path, image.width, image.height); !ok) return ok;
+    const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
+    if (auto ok = checkPixelCount(path, image.pixels.size(), count * 4, "floats"); !ok) return ok;
+    std::vector<std::uint8_t> rgb(count * 3);
+    for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < 3; ++c)
+            rgb[i * 3 + c] = encodeDisplay8(image.pixels[i * 4 + c], encoding);
+    return writeRgb8Png(path, image.width, image.height, rgb);
+}
+
+Result<void> writePng(const std::filesystem::path& path, const ImageRGBA8& image) {
+    if (auto ok = checkImageSize(path, image.width, image.height); !ok) return ok;
+    const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
+    if (auto ok = checkPixelCount(path, image.pixels.size(), count * 4, "bytes"); !ok) return ok;
+    std::vector<std::uint8_t> rgb(count * 3);
+    for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = image.pixels[i * 4 + c];
+    return writeRgb8Png(path, image.width, image.height, rgb);
 }
 
 namespace image_detail {

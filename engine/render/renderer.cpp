@@ -97,7 +97,8 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
     const auto frame_start = Clock::now();
     const Scene& scene = *scene_;
     PlannedFrame f = decide(scene, input, options);
-    if (options.dump && !strategyUsesGBuffer(f.plan.strategy))
+    // A window's debug view falls back to the final image instead (passes/tonemap_pass.h).
+    if (options.dump && !options.display && !strategyUsesGBuffer(f.plan.strategy))
         return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
 
     FrameResult result;

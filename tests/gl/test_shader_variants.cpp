@@ -33,6 +33,7 @@ constexpr Stage kStages[] = {
     {"geometry.vert", "vert"}, {"geometry.frag", "frag"}, {"fullscreen.vert", "vert"},
     {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
     {"transparent.frag", "frag"}, {"outline.frag", "frag"}, {"gbuffer_decode.frag", "frag"},
+    {"tonemap.frag", "frag"}, {"debug_view.frag", "frag"},
 };
 
 TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {

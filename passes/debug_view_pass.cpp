@@ -1,0 +1,76 @@
+#include "passes/debug_view_pass.h"
+
+#include "passes/display_target.h"
+#include "passes/frame_context.h"
+#include "passes/target_pool.h"
+
+#include <algorithm>
+
+namespace gbr {
+
+namespace {
+
+struct ViewSource {
+    const char* resource;
+    int layer;  // of hdr.terms
+};
+
+ViewSource sourceOf(DisplayView view) {
+    switch (view) {
+        case DisplayView::Albedo: return {resource::kDecodedAlbedo, 0};
+        case DisplayView::Normals: return {resource::kDecodedNormal, 0};
+        case DisplayView::Positions:
+        case DisplayView::Depth: return {resource::kDecodedPosition, 0};
+        case DisplayView::Ambient: return {resource::kTerms, 0};
+        case DisplayView::Diffuse: return {resource::kTerms, 1};
+        case DisplayView::Specular: return {resource::kTerms, 2};
+        case DisplayView::LightCount: return {resource::kTerms, 4};
+        case DisplayView::Final: break;
+    }
+    return {resource::kRadiance, 0};
+}
+
+}  // namespace
+
+void addDebugViewPass(PassGraph& graph, const FrameContext& frame) {
+    const auto& display = frame.options.display;
+    const DisplayView view = display ? display->view : DisplayView::Final;
+    const bool deferred = strategyUsesGBuffer(frame.plan.strategy);
+    const ViewSource source = sourceOf(view);
+    std::string reason = std::string("view ") + displayViewName(view) + " from " + source.resource;
+    if (!display) reason = "no window to present to";
+    else if (view == DisplayView::Final) reason = "the final image is shown";
+    else if (!deferred) reason = std::string("strategy ") + strategyName(frame.plan.strategy) + " has no G-buffer";
+    PassDeclaration pass{
+        .name = "debug-view",
+        .reads = {source.resource},
+        .writes = {resource::kDisplayColor},
+        .creates = {{resource::kDisplayColor, TextureDesc{PixelFormat::RGBA8}}},
+        .enabled = display && view != DisplayView::Final && deferred,
+        .reason = reason,
+    };
+    pass.execute = [&frame, view, source](PassResources& res) -> Result<void> {
+        auto program = beginDisplayPass(res, frame, "debug_view.frag", res.texture(source.resource, source.layer));
+        if (!program) return std::unexpected(program.error());
+        const int w = res.width(), h = res.height();
+        const DisplayMapping& m = frame.options.display->mapping;
+        const gl::Program& p = **program;
+        p.set("u_view", int(view));
+        p.set("u_exposure", float(frame.image.exposure));
+        p.set("u_tonemap", int(frame.image.tonemap));
+        p.set("u_box_min", glm::vec4(glm::vec3(m.box_min), 0.0f));
+        p.set("u_box_extent", glm::vec4(glm::vec3(m.box_max - m.box_min), 0.0f));
+        p.set("u_depth_range", glm::vec4(float(m.depth_near), float(m.depth_far), 0.0f, 0.0f));
+        p.set("u_light_scale", float(std::max(1.0, m.light_scale)));
+        p.set("u_legend", view == DisplayView::LightCount && w >= kLegendMinWidth && h >= kLegendMinHeight ? 1 : 0);
+        p.set("u_size", glm::vec4(float(w), float(h), 0.0f, 0.0f));
+        p.set("u_legend_box", glm::vec4(float(kLegendHeight), float(kLegendMargin), float(kLegendBarBottom),
+                                        float(kLegendBarHeight)));
+        p.set("u_label_bottom", float(kLegendLabelBottom));
+        drawDisplay(p, frame);
+        return {};
+    };
+    graph.addPass(std::move(pass));
+}
+
+}  // namespace gbr
