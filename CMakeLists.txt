@@ -5,6 +5,7 @@ project(gbr VERSION 0.1.0 LANGUAGES C CXX)
 # Options
 option(GBR_WITH_EGL "Build the EGL headless backends (device, surfaceless)" ON)
 option(GBR_WITH_OSMESA "Build the OSMesa headless backend" ON)
+option(GBR_WITH_GLFW "Build gbr view's window (GLFW 3.3)" ON)
 option(GBR_BUILD_TESTS "Build the test suite" ON)
 option(GBR_WERROR "Treat compiler warnings as errors" OFF)
 set(GBR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
@@ -31,6 +32,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(GBR_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
+if(GBR_WITH_GLFW)
+  find_package(glfw3 3.3 REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
@@ -55,6 +59,7 @@ target_compile_definitions(gbr_compile_flags INTERFACE
   GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
   $<$<BOOL:${GBR_WITH_EGL}>:GBR_WITH_EGL=1>
   $<$<BOOL:${GBR_WITH_OSMESA}>:GBR_WITH_OSMESA=1>
+  $<$<BOOL:${GBR_WITH_GLFW}>:GBR_WITH_GLFW=1>
   $<$<CONFIG:Debug>:GBR_GL_DEBUG=1>)
 
 # ---------------------------------------------------------------------------------------------
@@ -130,7 +135,8 @@ target_link_libraries(gbr_gl PUBLIC gbr_util gbr_resources gbr_glad)
 
 gbr_module(gbr_platform engine/platform)
 target_link_libraries(gbr_platform PUBLIC gbr_gl PRIVATE OpenGL::EGL
-  $<$<BOOL:${GBR_WITH_OSMESA}>:PkgConfig::OSMESA>)
+  $<$<BOOL:${GBR_WITH_OSMESA}>:PkgConfig::OSMESA>
+  $<$<BOOL:${GBR_WITH_GLFW}>:glfw>)
 
 gbr_module(gbr_passes passes)
 target_link_libraries(gbr_passes PUBLIC gbr_gl gbr_frame gbr_image)
@@ -138,8 +144,12 @@ target_link_libraries(gbr_passes PUBLIC gbr_gl gbr_frame gbr_image)
 gbr_module(gbr_render engine/render)
 target_link_libraries(gbr_render PUBLIC gbr_passes gbr_platform gbr_image)
 
+# gbr view's loop and input: over the renderer and platform/window.h.
+gbr_module(gbr_viewer engine/viewer)
+target_link_libraries(gbr_viewer PUBLIC gbr_render)
+
 gbr_module(gbr_cli engine/cli)
-target_link_libraries(gbr_cli PUBLIC gbr_render gbr_reference CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gbr_cli PUBLIC gbr_render gbr_viewer gbr_reference CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(gbr engine/cli/main.cpp)
 target_link_libraries(gbr PRIVATE gbr_cli)

@@ -44,3 +44,13 @@ foreach(script ${GBR_CLI_TESTS})
     COMMAND bash ${script} $<TARGET_FILE:gbr> ${CMAKE_SOURCE_DIR} ${GBR_GLTF_SAMPLES})
   set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2")
 endforeach()
+
+# Tier 4: the viewer. Its input handling needs no window; the command itself runs under a
+# virtual display of its own (run_under_xvfb.sh; skipped when xvfb-run is missing).
+gbr_test_executable(${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_state.cpp "gbr_viewer")
+gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60)
+gbr_test_executable(${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_view_command.cpp "gbr_cli")
+add_dependencies(${GBR_LAST_TEST} gbr)
+add_test(NAME viewer.command
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_under_xvfb.sh $<TARGET_FILE:${GBR_LAST_TEST}>)
+set_tests_properties(viewer.command PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2")

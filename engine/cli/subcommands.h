@@ -29,6 +29,7 @@ std::unique_ptr<Subcommand> makeInfoCommand();
 std::unique_ptr<Subcommand> makeReferenceCommand();
 std::unique_ptr<Subcommand> makeDiffCommand();
 std::unique_ptr<Subcommand> makeDumpCommand();
+std::unique_ptr<Subcommand> makeViewCommand();
 
 inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
     std::vector<std::unique_ptr<Subcommand>> all;
@@ -37,6 +38,7 @@ inline std::vector<std::unique_ptr<Subcommand>> makeSubcommands() {
     all.push_back(makeReferenceCommand());
     all.push_back(makeDiffCommand());
     all.push_back(makeInfoCommand());
+    all.push_back(makeViewCommand());
     return all;
 }
 
