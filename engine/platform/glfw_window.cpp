@@ -67,6 +67,9 @@ public:
             self(w)->events_.push_back({.kind = InputEvent::Kind::Scroll, .dy = dy});
         });
         glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { self(w)->cursorMoved(x, y); });
+        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) {
+            self(w)->events_.push_back({.kind = InputEvent::Kind::Refresh});
+        });
         glfwGetCursorPos(window_, &cursor_x_, &cursor_y_);
     }
     ~GlfwWindow() override {

@@ -20,7 +20,9 @@ enum class Key { Other, Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, 
 enum class MouseButton { Left, Right, Middle };
 
 struct InputEvent {
-    enum class Kind { KeyPress, Drag, Scroll };
+    // Refresh: the window system lost what the window showed (uncovered, resized) and asks
+    // for the frame again.
+    enum class Kind { KeyPress, Drag, Scroll, Refresh };
     Kind kind = Kind::KeyPress;
     Key key = Key::Other;                    // KeyPress (repeats included)
     MouseButton button = MouseButton::Left;  // Drag: the button held

@@ -92,22 +92,30 @@ Result<ViewerReport> runViewer(const Scene& scene, Window& window, const ViewerO
     auto previous = Clock::now();
     auto title_at = previous - std::chrono::seconds(1);
 
+    PixelSize shown{};  // the size of the last frame drawn
     for (int frame = 1; options.frames == 0 || frame <= options.frames; ++frame) {
         const auto loop_start = Clock::now();
         for (const ResizeStep& step : options.resizes)
             if (step.frame == frame) resizeAndWait(window, step, options);
-        for (const InputEvent& event : window.pollEvents())
+        const std::vector<InputEvent> events = window.pollEvents();
+        for (const InputEvent& event : events)
             if (auto message = state.handle(event, window.framebufferSize())) {
                 options.warn(*message);
                 status = *message;
             }
         if (window.closeRequested() || state.quitRequested()) break;
         const PixelSize size = window.framebufferSize();
-        if (size.width <= 0 || size.height <= 0) {  // minimised: nothing to draw into
-            window.waitEvents(0.1);
+        // Interactive and nothing changed: the last frame still stands, so wait for input
+        // instead of rendering it again (a software rasteriser would burn both cores).
+        const bool unchanged = events.empty() && !state.animating() && size.width == shown.width &&
+                               size.height == shown.height;
+        if (size.width <= 0 || size.height <= 0 || (options.frames == 0 && frame > 1 && unchanged)) {
+            window.waitEvents(0.5);
+            previous = Clock::now();
             --frame;
             continue;
         }
+        shown = size;
 
         const auto now = Clock::now();
         if (state.animating()) animation_s += secondsBetween(previous, now);

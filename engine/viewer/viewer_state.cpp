@@ -91,6 +91,7 @@ std::optional<std::string> ViewerState::handle(const InputEvent& e, PixelSize fr
         case InputEvent::Kind::Scroll:
             zoomCamera(camera_, pivot_, e.dy, box_.radius());
             return std::nullopt;
+        case InputEvent::Kind::Refresh: return std::nullopt;  // the loop draws again
         case InputEvent::Kind::KeyPress: break;
     }
     const Key key = e.key;
