@@ -4,14 +4,14 @@
 #include "scene/light_generator.h"
 
 #include <algorithm>
+#include <iterator>
 #include <string_view>
 
 namespace gbr {
 
 std::vector<LightingStrategy> knownStrategies() {
-    std::vector<LightingStrategy> out;
-    for (int i = 0; i < 64 && std::string_view(strategyName(LightingStrategy(i))) != "?"; ++i)
-        out.push_back(LightingStrategy(i));
+    std::vector<LightingStrategy> out = {LightingStrategy::Auto};
+    out.insert(out.end(), std::begin(kStrategies), std::end(kStrategies));
     return out;
 }
 

@@ -17,8 +17,8 @@
 
 namespace gbr {
 
-// Every strategy and layout strategyName / gbufferLayoutName know, in enum order (Auto
-// first), so a new one joins the S and G cycles by itself.
+// The S and G cycles: auto, then every strategy that renders (frame_plan.h's kStrategies);
+// every layout gbufferLayoutName knows, in enum order. A new one joins by itself.
 std::vector<LightingStrategy> knownStrategies();
 std::vector<GBufferLayoutKind> knownLayouts();
 

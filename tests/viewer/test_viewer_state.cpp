@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace gbr {
 namespace {
 
@@ -94,8 +96,10 @@ TEST(ViewerState, SCyclesEveryStrategyAndGEveryLayout) {
         EXPECT_EQ(state.renderOptions().strategy, state.strategy());
     }
     EXPECT_EQ(seen.back(), LightingStrategy::Forward) << "a full cycle comes back";
+    std::vector<LightingStrategy> sorted = all;
     std::sort(seen.begin(), seen.end());
-    EXPECT_EQ(seen, all) << "each strategy once";
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(seen, sorted) << "each strategy once";
     const GBufferLayoutKind layout = state.layout();
     for (std::size_t i = 0; i < knownLayouts().size(); ++i) state.handle(key(Key::G), kFramebuffer);
     EXPECT_EQ(state.layout(), layout);
