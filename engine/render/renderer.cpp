@@ -5,6 +5,7 @@
 #include "passes/frame_context.h"
 #include "passes/frame_graph.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace gbr {
@@ -113,8 +114,12 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
 
     // Every pass the graph kept, in order, each timed with a wall clock around glFinish: GL
     // timer queries are meaningless on software rasterisers (PLATFORM.md).
+    const auto running = std::size_t(std::count_if(graph->passes().begin(), graph->passes().end(),
+                                                   [](const GraphPass& p) { return p.runs; }));
+    std::size_t index = 0;
     for (const GraphPass& pass : graph->passes()) {
         if (!pass.runs) continue;
+        if (pass_observer_) pass_observer_(pass.declaration.name, index++, running);
         const auto start = Clock::now();
         PassResources resources(pool_, pass.declaration);
         auto ok = pass.declaration.execute(resources);

@@ -15,6 +15,8 @@
 #include "scene/scene.h"
 #include "util/error.h"
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -67,6 +69,12 @@ public:
     // setScene(scene), then one frame with the scene's own camera, image and lights.
     Result<FrameResult> render(const Scene& scene, const RenderOptions& options);
 
+    // Called before each pass that runs, with its name, its place among the passes that run
+    // and their count: what a progress line shows during a long frame. Empty: not called.
+    using PassObserver =
+        std::function<void(const std::string& pass, std::size_t index, std::size_t count)>;
+    void setPassObserver(PassObserver observer) { pass_observer_ = std::move(observer); }
+
     const ProgramCache& programs() const { return programs_; }
     const TargetPool& targets() const { return pool_; }
     double lastUploadMs() const { return upload_ms_; }
@@ -79,6 +87,7 @@ private:
     const Scene* scene_ = nullptr;
     std::optional<SceneResources> resources_;
     double upload_ms_ = 0.0;
+    PassObserver pass_observer_;
 };
 
 }  // namespace gbr

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <chrono>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -429,27 +430,103 @@ std::string readBack(std::FILE* f) {
     return s;
 }
 
-TEST(Progress, PrintsPercentagesAndEndsTheLine) {
+// A clock the test moves by hand, so that the elapsed time and the estimate are exact.
+struct FakeClock {
+    double now = 0.0;
+    ProgressReporter::Options options(double delay_s = 0.0) {
+        return {.delay_s = delay_s, .tick_s = 0.0, .clock = [this] { return now; }};
+    }
+};
+
+TEST(Progress, PrintsPercentageBarAndEstimateAndEndsTheLine) {
     std::FILE* f = std::tmpfile();
     ASSERT_NE(f, nullptr);
+    FakeClock clock;
     {
-        ProgressReporter progress("reference", 200, f, true);
-        progress.advance(1);    // 0%: nothing new
-        progress.advance(99);   // 50%
-        progress.advance(100);  // 100%
+        ProgressReporter progress("reference", 1000, f, true, clock.options());
+        clock.now = 0.004;
+        progress.advance(1);    // 0%: 999 more units at 4 ms each
+        progress.advance(1);    // still 0%: nothing new
+        clock.now = 1.0;
+        progress.advance(498);  // 50% after 1 s: as much again to go
+        clock.now = 2.0;
+        progress.advance(500);  // 100%
     }
-    EXPECT_EQ(readBack(f), "\rreference: 0%\rreference: 50%\rreference: 100%\rreference: 100%\n");
+    EXPECT_EQ(readBack(f),
+              "\rreference: 0% [                    ] 0.0 s, about 4.0 s left\x1b[K"
+              "\rreference: 50% [##########          ] 1.0 s, about 1.0 s left\x1b[K"
+              "\rreference: 100% [####################] 2.0 s\x1b[K"
+              "\rreference: 100% [####################] 2.0 s\x1b[K\n");
+    std::fclose(f);
+}
+
+TEST(Progress, WorkShorterThanTheDelayPrintsNothing) {
+    std::FILE* f = std::tmpfile();
+    FakeClock clock;
+    {
+        ProgressReporter progress("render", 10, f, true, clock.options(1.0));
+        clock.now = 0.9;
+        progress.advance(5);
+        progress.step(8, 10, "readback pass");
+        clock.now = 0.95;
+        progress.advance(2);
+    }
+    EXPECT_EQ(readBack(f), "");
+    std::fclose(f);
+}
+
+TEST(Progress, StepsNameTheStageAndTheTotalMayGrow) {
+    std::FILE* f = std::tmpfile();
+    FakeClock clock;
+    {
+        ProgressReporter progress("render", 0, f, true, clock.options(1.0));
+        clock.now = 0.5;
+        progress.step(0, 7, "loading the scene");  // before the delay: not shown
+        clock.now = 2.0;
+        progress.step(1, 7, "uploading the scene");
+        clock.now = 4.0;
+        progress.step(2, 5, "lighting pass");  // the frame turned out to have fewer passes
+        progress.step(5, 5, "");
+    }
+    EXPECT_EQ(readBack(f),
+              "\rrender: 14% [##                  ] uploading the scene, 2.0 s, about 12 s left\x1b[K"
+              "\rrender: 40% [########            ] lighting pass, 4.0 s, about 6.0 s left\x1b[K"
+              "\rrender: 100% [####################] 4.0 s\x1b[K"
+              "\rrender: 100% [####################] 4.0 s\x1b[K\n");
     std::fclose(f);
 }
 
 TEST(Progress, StoppedWorkEndsAtItsShare) {
     std::FILE* f = std::tmpfile();
+    FakeClock clock;
     {
-        ProgressReporter progress("bench", 4, f, true);
+        ProgressReporter progress("bench", 4, f, true, clock.options());
+        clock.now = 3.0;
         progress.advance();
     }
-    EXPECT_EQ(readBack(f), "\rbench: 25%\rbench: 25%\n");
+    EXPECT_EQ(readBack(f), "\rbench: 25% [#####               ] 3.0 s, about 9.0 s left\x1b[K"
+                           "\rbench: 25% [#####               ] 3.0 s\x1b[K\n");
     std::fclose(f);
+}
+
+TEST(Progress, DurationsReadAsAUserWouldSayThem) {
+    EXPECT_EQ(ProgressReporter::formatLine("x", 1, 2, "", 0.42, 0.42, false),
+              "x: 50% [##########          ] 0.4 s, about 0.4 s left");
+    EXPECT_EQ(ProgressReporter::formatLine("x", 1, 2, "", 42.4, 42.4, false),
+              "x: 50% [##########          ] 42 s, about 42 s left");
+    EXPECT_EQ(ProgressReporter::formatLine("x", 1, 3, "", 92.4, 92.4, false),
+              "x: 33% [######              ] 92 s, about 3 min 05 s left");
+    EXPECT_EQ(ProgressReporter::formatLine("x", 0, 3, "geometry pass", 0.0, 1.3, false),
+              "x: 0% [                    ] geometry pass, 1.3 s");
+}
+
+// During one long step the estimate made when the step began counts down, and is dropped
+// once the step outlasts it.
+TEST(Progress, EstimateCountsDownAndIsDroppedWhenOverrun) {
+    EXPECT_EQ(ProgressReporter::formatLine("x", 1, 2, "lighting pass", 2.0, 3.5, false),
+              "x: 50% [##########          ] lighting pass, 3.5 s, about 0.5 s left");
+    EXPECT_EQ(ProgressReporter::formatLine("x", 1, 2, "lighting pass", 2.0, 4.5, false),
+              "x: 50% [##########          ] lighting pass, 4.5 s");
 }
 
 TEST(Progress, DisabledPrintsNothing) {
@@ -458,12 +535,29 @@ TEST(Progress, DisabledPrintsNothing) {
         ProgressReporter progress("quiet", 10, f, false);
         EXPECT_FALSE(progress.enabled());
         progress.advance(10);
+        progress.step(1, 2, "x");
         progress.finish();
     }
     EXPECT_EQ(readBack(f), "");
     std::fclose(f);
     // --quiet wins even on a terminal.
     EXPECT_FALSE(ProgressReporter("x", 1, /*quiet=*/true).enabled());
+}
+
+// A ticker redraws the line during one long step, so the time moves on screen.
+TEST(Progress, TickerRedrawsDuringALongStep) {
+    std::FILE* f = std::tmpfile();
+    {
+        ProgressReporter progress("render", 4, f, true, {.delay_s = 0.0, .tick_s = 0.01, .clock = {}});
+        progress.step(1, 4, "lighting pass");
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    const std::string out = readBack(f);
+    std::size_t lines = 0;
+    for (std::size_t pos = 0; (pos = out.find("lighting pass", pos)) != std::string::npos; ++pos) ++lines;
+    EXPECT_GE(lines, 3u) << out;  // one from step(), the rest from the ticker (about 20)
+    EXPECT_EQ(out.back(), '\n');
+    std::fclose(f);
 }
 
 TEST(Progress, ThreadsAdvanceTogether) {
@@ -478,7 +572,7 @@ TEST(Progress, ThreadsAdvanceTogether) {
         for (auto& t : threads) t.join();
     }
     std::string out = readBack(f);
-    EXPECT_NE(out.find("tiles: 100%\n"), std::string::npos);
+    EXPECT_NE(out.find("tiles: 100% [####################] "), std::string::npos);
     EXPECT_EQ(out.back(), '\n');
     // Percentages never go backwards on screen.
     int previous = -1;
