@@ -10,24 +10,29 @@ namespace {
 
 bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
 
-void applyAspect(Context& ctx, double aspect, const std::string& camera) {
-    if (!finitePositive(aspect)) return;
-    const double width = std::round(ctx.scene.image.height * aspect);
-    ctx.scene.image.width = static_cast<int>(std::clamp(width, 1.0, double(kMaxImageSide)));
-    ctx.note("image width " + std::to_string(ctx.scene.image.width) +
-             " follows the aspect ratio of " + camera + " (--size overrides it)");
-}
-
 }  // namespace
 
-Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world,
-                          const std::string& node) {
+void applyCameraAspect(Context& ctx, const SceneCamera& camera) {
+    if (!camera.aspect || !finitePositive(*camera.aspect)) return;
+    const double width = std::round(ctx.scene.image.height * *camera.aspect);
+    ctx.scene.image.width = static_cast<int>(std::clamp(width, 1.0, double(kMaxImageSide)));
+    ctx.note("image width " + std::to_string(ctx.scene.image.width) +
+             " follows the aspect ratio of " + indexed("cameras", std::size_t(camera.index)) +
+             " (--size overrides it)");
+}
+
+Result<SceneCamera> importCamera(const Context& ctx, int index, const glm::dmat4& world,
+                                 int node_index) {
+    const std::string node = indexed("nodes", static_cast<std::size_t>(node_index));
     if (index < 0 || static_cast<std::size_t>(index) >= ctx.model.cameras.size())
         return std::unexpected(
             ctx.error(node + ".camera", "camera " + std::to_string(index) + " does not exist"));
     const auto& c = ctx.model.cameras[static_cast<std::size_t>(index)];
     const std::string element = indexed("cameras", static_cast<std::size_t>(index));
-    Camera cam;
+    SceneCamera out;
+    out.index = index;
+    out.name = !c.name.empty() ? c.name : ctx.model.nodes[static_cast<std::size_t>(node_index)].name;
+    Camera& cam = out.camera;
     const glm::dvec3 position(world[3]);
     const glm::dvec3 forward = -glm::dvec3(world[2]);
     const glm::dvec3 up = glm::dvec3(world[1]);
@@ -56,7 +61,7 @@ Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world,
         cam.fov_y_deg = p.yfov * 180.0 / std::numbers::pi;
         cam.near = p.znear;
         cam.far = p.zfar == 0.0 ? std::numeric_limits<double>::infinity() : p.zfar;
-        applyAspect(ctx, p.aspectRatio, element);
+        if (finitePositive(p.aspectRatio)) out.aspect = p.aspectRatio;
     } else if (c.type == "orthographic") {
         const auto& o = c.orthographic;
         if (!finitePositive(std::abs(o.ymag)) || !finitePositive(std::abs(o.xmag)))
@@ -70,34 +75,12 @@ Result<void> importCamera(Context& ctx, int index, const glm::dmat4& world,
         cam.ortho_half_height = std::abs(o.ymag);
         cam.near = o.znear;
         cam.far = o.zfar;
-        applyAspect(ctx, std::abs(o.xmag / o.ymag), element);
+        if (finitePositive(std::abs(o.xmag / o.ymag))) out.aspect = std::abs(o.xmag / o.ymag);
     } else {
         return std::unexpected(
             ctx.error(element + ".type", "'" + c.type + "' is not perspective or orthographic"));
     }
-    ctx.scene.camera = cam;
-    return {};
-}
-
-void frameBounds(Scene& scene, const glm::dvec3& lo, const glm::dvec3& hi) {
-    constexpr double kFovDeg = 45.0;
-    const glm::dvec3 centre = 0.5 * (lo + hi);
-    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
-    const double distance = radius / std::sin(0.5 * kFovDeg * std::numbers::pi / 180.0);
-    Camera cam;
-    cam.projection = Projection::Perspective;
-    cam.fov_y_deg = kFovDeg;
-    // From the front and a little above (about 20 degrees), so that a model lying in the XZ
-    // plane (TwoSidedPlane) is not seen exactly edge-on.
-    const glm::dvec3 from = glm::normalize(glm::dvec3(0.0, 0.35, 1.0));
-    cam.position = centre + from * distance;
-    cam.forward = -from;
-    cam.up = glm::dvec3(0.0, 1.0, 0.0);
-    // The sphere spans [distance - radius, distance + radius] in depth; keep a margin on both
-    // sides (reversed-Z float depth keeps the precision of a small near plane).
-    cam.near = std::max(0.5 * (distance - radius), 1e-3 * radius);
-    cam.far = 2.0 * (distance + radius);
-    scene.camera = cam;
+    return out;
 }
 
 }  // namespace gbr::gltf

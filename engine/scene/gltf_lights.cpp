@@ -76,20 +76,4 @@ Result<void> importLight(Context& ctx, const tinygltf::Value& ext, const glm::dm
     return {};
 }
 
-void addDefaultLighting(Context& ctx) {
-    const Camera& cam = ctx.scene.camera;
-    const glm::dvec3 right = glm::normalize(glm::cross(cam.forward, cam.up));
-    // Travelling away from the viewer, downwards and to the right: a key light from the upper
-    // left behind the camera, so whatever the camera sees is lit.
-    Light key;
-    key.type = LightType::Directional;
-    key.direction = glm::normalize(1.0 * cam.forward - 0.7 * cam.up + 0.4 * right);
-    key.intensity = glm::dvec3(1.0);
-    ctx.scene.lights.push_back(key);
-    ctx.scene.ambient = glm::dvec3(kDefaultAmbient);
-    ctx.note(
-        "no KHR_lights_punctual light: added a directional light of intensity 1 from the "
-        "upper left behind the camera and an ambient of 1 (x k_ambient 0.1 = 0.1 x base colour)");
-}
-
 }  // namespace gbr::gltf

@@ -1,4 +1,4 @@
-// KHR_lights_punctual -> gbr::Light, and the default lighting of files without lights.
+// KHR_lights_punctual -> gbr::Light (files without lights get scene/default_rig.h).
 #pragma once
 
 #include "scene/gltf_context.h"
@@ -9,11 +9,5 @@ namespace gbr::gltf {
 // world transform (position = origin, direction = local -Z).
 Result<void> importLight(Context& ctx, const tinygltf::Value& node_extension,
                          const glm::dmat4& world, const std::string& node);
-
-// One directional light from above-left-behind the current camera plus an ambient term, for a
-// file without lights; recorded in Scene::notes.
-void addDefaultLighting(Context& ctx);
-
-inline constexpr double kDefaultAmbient = 1.0;  // times each glTF material's k_ambient 0.1
 
 }  // namespace gbr::gltf

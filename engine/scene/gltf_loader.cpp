@@ -2,6 +2,8 @@
 // instances, and (as_scene) camera and lights. The pieces live in gltf_*.cpp.
 #include "scene/gltf_loader.h"
 
+#include "scene/default_rig.h"
+#include "scene/framing.h"
 #include "scene/gltf_camera.h"
 #include "scene/gltf_context.h"
 #include "scene/gltf_extensions.h"
@@ -72,11 +74,6 @@ Result<glm::dmat4> localTransform(const Context& ctx, const tinygltf::Node& n,
     return t * r * s;
 }
 
-struct MeshBounds {
-    glm::dvec3 lo{std::numeric_limits<double>::infinity()};
-    glm::dvec3 hi{-std::numeric_limits<double>::infinity()};
-};
-
 // The importer's walk, with what it gathers on the way.
 class Importer {
 public:
@@ -88,26 +85,22 @@ private:
     Result<std::vector<int>> roots(std::string& scene_name);
     Result<void> visit(int node, const glm::dmat4& world);
     Result<const std::vector<int>*> sceneMeshes(int mesh);
-    void expand(int mesh, const glm::dmat4& world);
 
     static constexpr int kUnvisited = -2;  // parent_ value of a node not reached yet (-1: root)
 
     Context& ctx_;
     std::vector<int> parent_;
     std::map<int, std::vector<int>> meshes_;  // glTF mesh -> Scene::meshes (one per primitive)
-    std::map<int, MeshBounds> bounds_;        // Scene::meshes -> local box
     std::set<std::string> skipped_modes_;
     std::vector<std::string> skipped_prims_;
-    MeshBounds world_bounds_;
     int next_object_ = 0;
     std::size_t first_instance_ = 0;
     bool warned_skin_ = false, warned_morph_ = false;
     struct CameraNode {
-        int camera;
         glm::dmat4 world;
-        std::string node;
+        int node;
     };
-    std::optional<CameraNode> camera_;
+    std::map<int, CameraNode> cameras_;  // glTF camera -> the first node that places it
     struct LightNode {
         const tinygltf::Value* ext;
         glm::dmat4 world;
@@ -173,13 +166,7 @@ Result<const std::vector<int>*> Importer::sceneMeshes(int mesh) {
                       "morph targets are not supported; the base shape is drawn");
             warned_morph_ = true;
         }
-        MeshBounds b;
-        for (const Vertex& v : (*built)->vertices) {
-            b.lo = glm::min(b.lo, glm::dvec3(v.position));
-            b.hi = glm::max(b.hi, glm::dvec3(v.position));
-        }
         out.push_back(static_cast<int>(ctx_.scene.meshes.size()));
-        bounds_[out.back()] = b;
         ctx_.scene.meshes.push_back(std::move(**built));
     }
     return &(meshes_[mesh] = std::move(out));
@@ -250,29 +237,16 @@ Result<void> Importer::visit(int root, const glm::dmat4& parent_world) {
                     inst.material_override = ctx_.options.material_override;
                     inst.object = object;
                     ctx_.scene.instances.push_back(inst);
-                    expand(mesh, world);
                 }
             }
         }
-        if (g.camera >= 0 && (!camera_ || g.camera < camera_->camera))
-            camera_ = CameraNode{g.camera, world, node};
+        if (g.camera >= 0 && !cameras_.contains(g.camera)) cameras_[g.camera] = CameraNode{world, n};
         if (const auto it = g.extensions.find("KHR_lights_punctual"); it != g.extensions.end())
             lights_.push_back(LightNode{&it->second, world, node});
         for (auto c = g.children.rbegin(); c != g.children.rend(); ++c)
             stack.push_back(Item{*c, n, world, item.depth + 1});
     }
     return {};
-}
-
-void Importer::expand(int mesh, const glm::dmat4& world) {
-    const MeshBounds& b = bounds_[mesh];
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 p((corner & 1) ? b.hi.x : b.lo.x, (corner & 2) ? b.hi.y : b.lo.y,
-                           (corner & 4) ? b.hi.z : b.lo.z);
-        const glm::dvec3 w(world * glm::dvec4(p, 1.0));
-        world_bounds_.lo = glm::min(world_bounds_.lo, w);
-        world_bounds_.hi = glm::max(world_bounds_.hi, w);
-    }
 }
 
 Result<void> Importer::run() {
@@ -307,17 +281,33 @@ Result<void> Importer::run() {
             ctx_.error(scene_name, "nothing would render: no node with a triangle mesh"));
     if (!ctx_.options.as_scene) return {};
 
-    if (camera_) {
-        if (auto r = importCamera(ctx_, camera_->camera, camera_->world, camera_->node); !r)
-            return r;
+    // Every camera a node places can be chosen with --camera; the lowest-numbered one is the
+    // default.
+    for (const auto& [camera, placed] : cameras_) {
+        auto imported = importCamera(ctx_, camera, placed.world, placed.node);
+        if (!imported) return std::unexpected(imported.error());
+        scene.cameras.push_back(std::move(*imported));
+    }
+    if (!scene.cameras.empty()) {
+        scene.camera = scene.cameras.front().camera;
+        scene.active_camera = 0;
+        applyCameraAspect(ctx_, scene.cameras.front());
     } else {
-        frameBounds(scene, world_bounds_.lo, world_bounds_.hi);
-        ctx_.note("no camera: a 45 degree camera on +Z frames the model's bounds");
+        scene.camera = framingCamera(scene, double(scene.image.width) / scene.image.height);
+        scene.framing_camera = true;
+        ctx_.note("no camera: the framing camera looks at the model from the front and above "
+                  "(--camera auto)");
     }
     const std::size_t first_light = scene.lights.size();
     for (const LightNode& l : lights_)
         if (auto r = importLight(ctx_, *l.ext, l.world, l.node); !r) return r;
-    if (scene.lights.size() == first_light) addDefaultLighting(ctx_);
+    if (scene.lights.size() == first_light) {
+        applyDefaultRig(scene);
+        ctx_.note("no KHR_lights_punctual light: the default rig lights the model, " +
+                  describeDefaultRig() + " (x k_ambient 0.1 of the glTF materials)");
+    }
+    scene.image.background = glm::dvec3(kGltfBackground);
+    ctx_.note("background: neutral grey " + num(kGltfBackground) + " (linear)");
     return {};
 }
 
@@ -331,9 +321,13 @@ struct SceneSizes {
           textures(s.textures.size()),
           warnings(s.warnings.size()),
           notes(s.notes.size()),
+          cameras(s.cameras.size()),
+          active_camera(s.active_camera),
           camera(s.camera),
           image(s.image),
-          ambient(s.ambient) {}
+          ambient(s.ambient),
+          framing_camera(s.framing_camera),
+          default_lights(s.default_lights) {}
     void restore(Scene& s) const {
         s.materials.resize(materials);
         s.lights.resize(lights);
@@ -342,14 +336,20 @@ struct SceneSizes {
         s.textures.resize(textures);
         s.warnings.resize(warnings);
         s.notes.resize(notes);
+        s.cameras.resize(cameras);
+        s.active_camera = active_camera;
         s.camera = camera;
         s.image = image;
         s.ambient = ambient;
+        s.framing_camera = framing_camera;
+        s.default_lights = default_lights;
     }
-    std::size_t materials, lights, meshes, instances, textures, warnings, notes;
+    std::size_t materials, lights, meshes, instances, textures, warnings, notes, cameras;
+    int active_camera;
     Camera camera;
     ImageSettings image;
     glm::dvec3 ambient;
+    bool framing_camera, default_lights;
 };
 
 }  // namespace

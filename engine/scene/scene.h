@@ -48,6 +48,14 @@ struct Camera {
     double far = 1000.0;            // may be +infinity
 };
 
+// A camera the file defines, for `--camera NAME|INDEX` (scene/camera_choice.h).
+struct SceneCamera {
+    std::string name;  // glTF: the camera's name, else the name of the node placing it; may be ""
+    int index = 0;     // glTF: its index in `cameras`; a scene file's one camera: 0
+    Camera camera;     // placed by its node's world transform
+    std::optional<double> aspect;  // width / height the camera asks for (glTF aspectRatio, xmag/ymag)
+};
+
 enum class ShadingModel { Phong, Toon };
 enum class AlphaMode { Opaque, Mask, Blend };
 
@@ -209,10 +217,22 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<std::string> warnings;  // non-fatal problems found while loading, shown once each
     std::vector<std::string> notes;     // decisions taken for the user, shown with --verbose
+
+    // What `--camera` chooses from (scene/camera_choice.h). A glTF scene lists every camera a
+    // node places (the lowest index is Scene::camera); a scene file lists none, its `camera`
+    // being the only one.
+    std::vector<SceneCamera> cameras;
+    int active_camera = -1;       // Scene::camera is cameras[active_camera]; -1: it is not one of them
+    bool framing_camera = false;  // Scene::camera is the framing camera (scene/framing.h)
+    bool default_lights = false;  // lights and ambient are the default rig (scene/default_rig.h),
+                                  // which follows the camera when another is chosen
 };
 
 // Limits of SPEC section 11.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::size_t kMaxLights = 1u << 20;
+// --samples N (N x N per pixel): 256 samples per pixel at most, the reference already takes
+// hundreds of times longer there.
+inline constexpr int kMaxSamples = 16;
 
 }  // namespace gbr

@@ -59,16 +59,17 @@ struct Bounds {
 // 4212 triangles over ~1450 pixels put an edge near most pixel centres.
 constexpr Bounds kUntexturedBounds{1e-5, 1e-4, 0.005};
 
-// MetalRoughSpheresNoTextures has 1.04 million triangles and at 160x90 covers ~6000 pixels:
+// MetalRoughSpheresNoTextures has 1.04 million triangles and at 160x90 covers ~6900 pixels:
 // over a hundred triangles per pixel, so many pixel centres lie within a rasteriser snapping
 // step of some interior edge, and which of two adjacent triangles of the same sphere is
-// "visible" there is decided by that snapping, not by shading. Measured: 1.6% of the pixels,
-// of which 0.1% differ in the object (sphere silhouettes). Bound: 4% (2.5x) for the triangle,
+// "visible" there is decided by that snapping, not by shading. Measured: 1.4% of the pixels,
+// of which 0.05% differ in the object (sphere silhouettes). Bound: 4% (3x) for the triangle,
 // the usual 0.5% for the object. Shading: its rough-to-smooth rows map to shininess up to
 // 1024 (docs/gltf.md), and pow(r.v, n) multiplies the float error of r.v (~1.5e-7 from the
 // interpolated normal and position) by n, so the worst highlight pixel is allowed
-// 1024 * 1.5e-7 ~ 1.6e-4, bounded at 2.5e-4 of the peak (measured 1.7e-4 from the default
-// camera 20 degrees above the model); relative RMSE, an average, keeps the 1e-5 bound.
+// 1024 * 1.5e-7 ~ 1.6e-4, bounded at 2.5e-4 of the peak (measured 1.7e-4 with the framing
+// and the single light of an earlier loader, 1.0e-5 with today's, whose highlights fall on
+// rougher spheres); relative RMSE, an average, keeps the 1e-5 bound.
 constexpr Bounds kSubPixelTriangleBounds{1e-5, 2.5e-4, 0.04, 0.005};
 
 // Toon materials (materials.json): ceil(f N) / N and s >= 0.5 are discontinuous, so a pixel
@@ -106,7 +107,8 @@ constexpr Bounds kNormalMappedBaseLevelBounds{2e-2, 3e-2, 0.005};
 // orientation or colour space would give relative RMSE of order 1.
 constexpr Bounds kMipmappedCheckerBounds{0.5, 1.0, 0.005};
 constexpr Bounds kMipmappedGltfBounds{0.2, 1.0, 0.005};
-// DamagedHelmet: 2048^2 textures on ~5000 pixels, minified ~20x; measured 0.36.
+// DamagedHelmet: 2048^2 textures on ~10000 pixels, minified ~15x; measured 0.27 (0.36 with
+// an earlier loader's framing, farther away).
 constexpr Bounds kMipmappedHelmetBounds{0.75, 1.0, 0.005};
 
 // ----------------------------------------------------------------------------------------
@@ -312,16 +314,16 @@ std::optional<Scene> gltfSample(const std::string& relative) {
     Scene scene = loadOrFail(path);
     scene.image.width = 160;
     scene.image.height = 90;
-    // The loader frames the model's bounding sphere in 45 degrees, which leaves a small model
-    // on ~600 pixels at 160x90, where one edge pixel is 0.17% of the coverage; 25 degrees
-    // from the same eye crops to the middle of the model and gives it ~3x the pixels.
+    // The framing camera (45 degrees) fits the model to 90% of the frame; 25 degrees from the
+    // same eye crops to the middle of the model and gives it ~3x the pixels, so that one
+    // edge pixel weighs less in the coverage share.
     scene.camera.fov_y_deg = 25.0;
     return scene;
 }
 
-// The glTF samples come with no lights (the loader adds one directional light and a small
-// ambient). A point and a spot light near the camera add the other light types and a
-// highlight, placed relative to the framed camera so they suit every model's size.
+// The glTF samples come with no lights (the loader adds its default rig: three directional
+// lights and an ambient). A point and a spot light near the camera add the other light types
+// and a highlight, placed relative to the framed camera so they suit every model's size.
 void addCameraLights(Scene& scene) {
     const Camera& c = scene.camera;
     const glm::dvec3 right = glm::normalize(glm::cross(c.forward, c.up));
@@ -549,7 +551,7 @@ TEST(Accuracy, GltfDuck) {
 }
 
 // Base colour, emissive and normal textures of 2048^2 on a model ~90 pixels high: minified
-// ~20x, so mipmapping dominates the difference (the metallic-roughness texture enters only
+// ~15x, so mipmapping dominates the difference (the metallic-roughness texture enters only
 // through its mean, at load time).
 TEST(Accuracy, GltfDamagedHelmet) {
     measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedHelmetBounds,

@@ -259,18 +259,29 @@ TEST(GltfSamples, MetalRoughSpheresSpanTheMetallicRange) {
     EXPECT_GT(hi, 0.9);
 }
 
-TEST(GltfSamples, FileWithoutLightsGetsTheDefaultLightAndSaysSo) {
+TEST(GltfSamples, FileWithoutLightsGetsTheDefaultRigAndSaysSo) {
     GBR_REQUIRE_SAMPLES();
     const Scene s = load("Box", "Box.glb", true);
-    ASSERT_EQ(s.lights.size(), 1u);
+    ASSERT_EQ(s.lights.size(), 3u);  // key, fill, rim (tests/unit/test_default_view.cpp)
+    EXPECT_TRUE(s.default_lights);
     EXPECT_EQ(s.lights[0].type, LightType::Directional);
     EXPECT_GT(s.ambient.r, 0.0);
+    EXPECT_GT(s.image.background.r, 0.0) << "a neutral grey, not black";
+    EXPECT_EQ(s.image.background.r, s.image.background.b);
     EXPECT_FALSE(s.notes.empty());
-    // The framing camera sees the whole box: its bounding sphere inside the vertical fov.
-    const double half = s.camera.fov_y_deg * std::numbers::pi / 360.0;
-    const double dist = glm::length(s.camera.position);  // the box is centred on the origin
-    EXPECT_GE(std::asin(std::min(1.0, std::sqrt(3.0) * 0.5 / dist)), 0.0);
-    EXPECT_LE(std::sqrt(3.0) * 0.5 / dist, std::sin(half) + 1e-9);
+    // The framing camera sees the whole box: every corner in front of the eye, inside the
+    // vertical field of view.
+    EXPECT_TRUE(s.framing_camera);
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
+    const glm::dvec3 up = glm::cross(right, s.camera.forward);
+    const double tan_half = std::tan(s.camera.fov_y_deg * std::numbers::pi / 360.0);
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner((c & 1) ? 0.5 : -0.5, (c & 2) ? 0.5 : -0.5, (c & 4) ? 0.5 : -0.5);
+        const glm::dvec3 d = corner - s.camera.position;
+        const double depth = glm::dot(d, s.camera.forward);
+        EXPECT_GT(depth, s.camera.near);
+        EXPECT_LE(std::abs(glm::dot(d, up)), tan_half * depth);
+    }
     EXPECT_GT(glm::dot(s.lights[0].direction, s.camera.forward), 0.0);  // lights what is seen
 }
 

@@ -1,0 +1,77 @@
+#include "scene/camera_choice.h"
+
+#include "scene/default_rig.h"
+#include "scene/framing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gbr {
+
+std::string describeCamera(const SceneCamera& c) {
+    std::string text = "cameras[" + std::to_string(c.index) + "]";
+    if (!c.name.empty()) text += " '" + c.name + "'";
+    return text;
+}
+
+namespace {
+
+// "cameras[0] 'Front', cameras[1], auto (the framing camera)": what a user may write instead.
+std::string available(const Scene& scene) {
+    std::string text;
+    for (const SceneCamera& c : scene.cameras) text += describeCamera(c) + ", ";
+    if (scene.cameras.empty() && !scene.framing_camera) text += "0 (the scene's camera), ";
+    return text + "auto (the framing camera)";
+}
+
+bool isIndex(const std::string& s) {
+    return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](char c) {
+        return c >= '0' && c <= '9';
+    });
+}
+
+void useFraming(Scene& scene) {
+    scene.camera = framingCamera(scene, double(scene.image.width) / scene.image.height);
+    scene.framing_camera = true;
+    scene.active_camera = -1;
+}
+
+}  // namespace
+
+Result<void> chooseCamera(Scene& scene, const std::string& choice, bool keep_size) {
+    const SceneCamera* chosen = nullptr;
+    if (choice.empty()) {
+        if (!scene.framing_camera) return {};
+        useFraming(scene);  // fitted to the final size
+    } else if (choice == "auto") {
+        useFraming(scene);
+        scene.notes.push_back("--camera auto: the framing camera looks at the model from the "
+                              "front and above");
+    } else {
+        for (const SceneCamera& c : scene.cameras)
+            if (isIndex(choice) ? c.index == std::stoi(choice) : c.name == choice) {
+                chosen = &c;
+                break;
+            }
+        if (!chosen && choice == "0" && scene.cameras.empty() && !scene.framing_camera)
+            return {};  // a scene file's one camera
+        if (!chosen)
+            return badInput("--camera " + choice + ": the scene has no camera " +
+                            (isIndex(choice) ? "with that index" : "of that name") +
+                            "; choose one of " + available(scene));
+        scene.camera = chosen->camera;
+        scene.framing_camera = false;
+        scene.active_camera = int(chosen - scene.cameras.data());
+        if (!keep_size && chosen->aspect) {
+            const double width = std::round(scene.image.height * *chosen->aspect);
+            scene.image.width = int(std::clamp(width, 1.0, double(kMaxImageSide)));
+        }
+        scene.notes.push_back("--camera " + choice + ": " + describeCamera(*chosen) + ", image " +
+                              std::to_string(scene.image.width) + "x" +
+                              std::to_string(scene.image.height));
+    }
+    if (scene.default_lights) applyDefaultRig(scene);
+    return {};
+}
+
+}  // namespace gbr
