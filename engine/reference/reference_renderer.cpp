@@ -176,7 +176,11 @@ Result<ReferenceRenderer> ReferenceRenderer::make(const Scene& scene,
                                                   const ReferenceOptions& options) {
     if (!(options.cutoff >= 0.0) || !std::isfinite(options.cutoff))
         return badInput(message("reference: cutoff ", options.cutoff, " must be finite and >= 0"));
-    auto camera = CameraRays::make(scene.camera, scene.image.width, scene.image.height);
+    if (options.samples < 1 || options.samples > kMaxSamples)
+        return badInput(message("reference: samples ", options.samples, " outside 1..", kMaxSamples));
+    // Rays through the pixel centres of the image `samples` times larger: the sample positions.
+    auto camera = CameraRays::make(scene.camera, scene.image.width * options.samples,
+                                   scene.image.height * options.samples);
     if (!camera) return std::unexpected(camera.error());
     const auto start = std::chrono::steady_clock::now();
     auto geometry = buildSceneGeometry(scene);
@@ -199,9 +203,43 @@ std::size_t ReferenceRenderer::bvhTriangles() const {
     return state_->geometry.bvh.triangles().size();
 }
 
+namespace {
+
+// The mean of the pixel's N x N samples; ids from the centre one (a = b = N / 2).
+ReferencePixel resolvedPixel(const PixelTracer& tracer, int i, int j, int n,
+                             std::vector<TransparentHit>& scratch) {
+    if (n == 1) return tracer.trace(i, j, scratch);
+    ReferencePixel out;
+    out.color = glm::dvec3(0.0);
+    for (int b = 0; b < n; ++b)
+        for (int a = 0; a < n; ++a) {
+            const ReferencePixel s = tracer.trace(i * n + a, j * n + b, scratch);
+            out.color += s.color;
+            out.alpha += s.alpha;
+            out.ambient += s.ambient;
+            out.diffuse += s.diffuse;
+            out.specular += s.specular;
+            out.emission += s.emission;
+            if (a == n / 2 && b == n / 2) {
+                out.object = s.object;
+                out.primitive = s.primitive;
+            }
+        }
+    const double inv = 1.0 / double(n * n);
+    out.color *= inv;
+    out.alpha *= inv;
+    out.ambient *= inv;
+    out.diffuse *= inv;
+    out.specular *= inv;
+    out.emission *= inv;
+    return out;
+}
+
+}  // namespace
+
 ReferencePixel ReferenceRenderer::pixel(int i, int j) const {
     std::vector<TransparentHit> scratch;
-    return state_->tracer.trace(i, j, scratch);
+    return resolvedPixel(state_->tracer, i, j, state_->options.samples, scratch);
 }
 
 Result<ChannelImage> ReferenceRenderer::render() const {
@@ -232,7 +270,8 @@ Result<ChannelImage> ReferenceRenderer::render() const {
             std::vector<TransparentHit> scratch;
             for (int j = next_row++; j < height; j = next_row++) {
                 for (int i = 0; i < width; ++i)
-                    out.store(std::size_t(j) * width + i, tracer.trace(i, j, scratch));
+                    out.store(std::size_t(j) * width + i,
+                              resolvedPixel(tracer, i, j, options.samples, scratch));
                 progress.advance();
             }
         } catch (const std::bad_alloc&) {
@@ -263,6 +302,7 @@ Result<ChannelImage> ReferenceRenderer::render() const {
     image.string_attributes["gbr.renderer"] = "reference";
     image.string_attributes["gbr.scene"] = scene.source;
     image.string_attributes["gbr.cutoff"] = message(options.cutoff);
+    if (options.samples > 1) image.string_attributes["gbr.samples"] = message(options.samples);
     return image;
 }
 

@@ -1,6 +1,7 @@
 // The CPU double-precision reference render of SPEC 8: the independent yardstick the GL
 // renderer's accuracy is measured against. No GL; same camera, geometry and shading rules as
-// the GL path (docs/reference.md), one primary ray per pixel centre through a BVH.
+// the GL path (docs/reference.md), one primary ray per pixel centre (or per sample position
+// with ReferenceOptions::samples) through a BVH.
 #pragma once
 
 #include "image/image.h"
@@ -19,6 +20,11 @@ struct ReferenceOptions {
     bool progress = true;  // progress on stderr (shown only when stderr is a terminal)
     bool terms = true;     // also ambient.*, diffuse.*, specular.*, emission.* of the opaque hit
     bool ids = true;       // also object and primitive of the opaque hit, -1 on background
+    // N x N rays per pixel (1..kMaxSamples), through (i + (a + 0.5) / N, j + (b + 0.5) / N):
+    // the pixel centres of an image N times larger, which is what the GL renderer rasterises
+    // for --samples N (render/supersample.h). Colour, alpha and the terms are their mean; ids
+    // come from the centre sample a = b = N / 2.
+    int samples = 1;
 };
 
 // One pixel in full double precision, before the conversion to float channels: what tests
@@ -45,7 +51,7 @@ public:
     ReferenceRenderer& operator=(ReferenceRenderer&&) noexcept;
     ~ReferenceRenderer();
 
-    // Pixel (i, j): column i, row j from the top.
+    // Pixel (i, j): column i, row j from the top (resolved from its samples).
     ReferencePixel pixel(int i, int j) const;
     // Every pixel, on options.threads threads, with progress on stderr. Fails (Runtime) only
     // when memory runs out.
