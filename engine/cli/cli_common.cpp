@@ -1,6 +1,8 @@
 #include "cli/cli_common.h"
 
 #include "gl/debug_output.h"
+#include "render/supersample.h"
+#include "scene/camera_choice.h"
 #include "scene/scene_loader.h"
 #include "util/atomic_file.h"
 
@@ -21,6 +23,14 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     CLI::Option* quiet = command.add_flag("-q,--quiet", o.quiet, "print errors only");
     CLI::Option* verbose = command.add_flag("-v,--verbose", o.verbose, "print what was decided and why");
     quiet->excludes(verbose);  // one asks for less, the other for more: refuse, exit 2
+    command.add_option("--camera", o.camera,
+                       "camera: a glTF camera's NAME or INDEX, or auto (the framing camera); "
+                       "default: the file's first camera, else auto");
+    if (writes_output)
+        command.add_option("--samples", o.samples,
+                           "anti-aliasing: N x N samples per pixel on a regular grid, averaged "
+                           "(1.." + std::to_string(kMaxSamples) + ")")
+            ->capture_default_str();
     if (!rendering) return;
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
@@ -103,6 +113,10 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
         scene.image.width = w;
         scene.image.height = h;
     }
+    if (auto chosen = chooseCamera(scene, o.camera, !o.size.empty()); !chosen)
+        return std::unexpected(chosen.error());
+    if (auto ok = checkSamples(o.samples, scene.image.width, scene.image.height); !ok)
+        return std::unexpected(ok.error());
     for (const std::string& w : scene.warnings) printWarning(o, w);
     for (const std::string& n : scene.notes) printNote(o, n);
     return scene;
@@ -135,17 +149,61 @@ Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& o) {
     return context;
 }
 
+CommandProgress::CommandProgress(std::string label, const CommonOptions& options)
+    : reporter_(std::move(label), 0, options.quiet), fixed_steps_(options.samples > 1 ? 4 : 3) {}
+
+void CommandProgress::begin(std::string stage) {
+    if (started_) ++done_;
+    started_ = true;
+    reporter_.step(done_, total(), std::move(stage));
+}
+
+void CommandProgress::beginPass(const std::string& pass, std::size_t, std::size_t count) {
+    passes_ = count;
+    begin(pass + " pass");
+}
+
+void CommandProgress::finish() {
+    reporter_.step(total(), total(), "");
+    reporter_.finish();
+}
+
 Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& render_options,
-                                       const CommonOptions& options) {
+                                       const CommonOptions& options, CommandProgress* progress) {
+    const int samples = options.samples;
+    // The plan printed is the frame's: at the large size when supersampling.
+    Scene planned_scene;
+    const Scene* plan_of = &scene;
+    if (options.explain && samples > 1) {
+        planned_scene = scene;
+        planned_scene.image = supersampledImage(scene.image, samples);
+        plan_of = &planned_scene;
+    }
     if (options.explain) {
-        auto plan = Renderer::plan(scene, render_options);
+        auto plan = Renderer::plan(*plan_of, render_options);
         if (!plan) return std::unexpected(plan.error());
         std::fputs(plan->explain().c_str(), stdout);
     }
     auto context = openContext(options);
     if (!context) return std::unexpected(context.error());
     Renderer renderer;
-    auto frame = renderer.render(scene, render_options);
+    if (progress) {
+        progress->begin("uploading the scene");
+        renderer.setPassObserver([progress](const std::string& pass, std::size_t index, std::size_t count) {
+            progress->beginPass(pass, index, count);
+        });
+    }
+    if (samples > 1)
+        printNote(options, "--samples " + std::to_string(samples) + ": rendering " +
+                               std::to_string(scene.image.width * samples) + "x" +
+                               std::to_string(scene.image.height * samples) + ", resolved to " +
+                               std::to_string(scene.image.width) + "x" +
+                               std::to_string(scene.image.height));
+    auto frame = renderSupersampled(renderer, scene, render_options, samples, [&] {
+        if (progress)
+            progress->begin("resolving " + std::to_string(samples) + "x" + std::to_string(samples) +
+                            " samples");
+    });
     if (!frame) return std::unexpected(frame.error());
     for (const std::string& w : frame->plan.warnings) printWarning(options, w);
     return RenderedFrame{std::move(*context), std::move(*frame)};

@@ -7,8 +7,11 @@
 #include "render/renderer.h"
 #include "scene/scene.h"
 #include "util/error.h"
+#include "util/progress.h"
 
 #include <CLI/CLI.hpp>
+
+#include <cstdint>
 
 #include <initializer_list>
 #include <memory>
@@ -29,6 +32,8 @@ struct CommonOptions {
     bool quiet = false;
     bool verbose = false;
     bool allow_energy_gain = false;
+    std::string camera;  // --camera NAME|INDEX|auto; "" = the file's own choice
+    int samples = 1;     // --samples N: N x N per pixel
 };
 
 // Adds the common options to a subcommand. `rendering` adds the ones that only matter when
@@ -42,7 +47,8 @@ void printError(const Error& error);
 void printWarning(const CommonOptions& options, const std::string& message);
 void printNote(const CommonOptions& options, const std::string& message);
 
-// Loads SCENE (or the built-in showcase when empty) and applies --size. Prints its warnings
+// Loads SCENE (or the built-in showcase when empty), applies --size, then --camera (the
+// framing camera fits the final size) and checks --samples against it. Prints its warnings
 // and notes.
 Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& options);
 
@@ -57,13 +63,35 @@ int exitCode(const Error& error);
 // before any work, so a bad one fails at once; the message starts with the option.
 Result<void> checkOutputs(std::initializer_list<std::pair<const char*, std::string>> outputs);
 
-// One frame for a command: prints the plan with --explain, opens the context, renders and
-// prints the frame's warnings. The context stays alive with the frame (for GL info).
+// The progress line of a render or dump (util/progress.h): one step each for loading,
+// uploading, every pass of the frame, resolving the samples and writing the output.
+class CommandProgress {
+public:
+    CommandProgress(std::string label, const CommonOptions& options);
+    // The next step begins (the one before it is done).
+    void begin(std::string stage);
+    // Renderer::PassObserver: pass `index` of `count` begins.
+    void beginPass(const std::string& pass, std::size_t index, std::size_t count);
+    void finish();
+
+private:
+    std::uint64_t total() const { return fixed_steps_ + passes_; }
+    ProgressReporter reporter_;
+    std::uint64_t fixed_steps_;  // load, upload, (resolve), write
+    std::uint64_t passes_ = 4;   // a guess until the frame's graph is built
+    std::uint64_t done_ = 0;
+    bool started_ = false;
+};
+
+// One frame for a command: prints the plan with --explain, opens the context, renders (at
+// --samples times the size, then resolved: render/supersample.h) and prints the frame's
+// warnings. The context stays alive with the frame (for GL info).
 struct RenderedFrame {
     std::unique_ptr<GlContext> context;
     FrameResult frame;
 };
 Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& render_options,
-                                       const CommonOptions& options);
+                                       const CommonOptions& options,
+                                       CommandProgress* progress = nullptr);
 
 }  // namespace gbr::cli

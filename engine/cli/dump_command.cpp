@@ -42,6 +42,8 @@ public:
         if (ext != ".exr" && ext != ".EXR") return badInput(output_ + ": a dump is an EXR file");
         const std::vector<std::string> layers = splitCommas(layers_);
         if (auto ok = validateDumpLayers(layers); !ok) return ok;
+        CommandProgress progress("dump", options_);
+        progress.begin("loading the scene");
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);
@@ -50,9 +52,10 @@ public:
             return badInput("--lighting forward: a dump reads the G-buffer, which forward does not have");
         render_options->dump = true;
         render_options->png_output = false;
-        auto rendered = renderForCommand(*scene, *render_options, options_);
+        auto rendered = renderForCommand(*scene, *render_options, options_, &progress);
         if (!rendered) return std::unexpected(rendered.error());
         const FrameResult* frame = &rendered->frame;
+        progress.begin("writing " + output_);
         const ViewSetup view = makeViewSetup(scene->camera, scene->image.width, scene->image.height);
         auto image = buildGBufferDump(*frame, view, layers);
         if (!image) return std::unexpected(image.error());
@@ -61,16 +64,19 @@ public:
         image->string_attributes["gbr.gbufferLayout"] = options_.gbuffer;
         image->string_attributes["gbr.lighting"] = strategyName(frame->plan.strategy);
         image->string_attributes["gbr.cutoff"] = std::to_string(render_options->cutoff);
+        if (options_.samples > 1) image->string_attributes["gbr.samples"] = std::to_string(options_.samples);
         auto report = writeExrChannels(output_, *image, half_);
         if (!report) return std::unexpected(report.error());
         if (!report->clean())
             printWarning(options_, output_ + ": " + std::to_string(report->saturated_values) +
                                        " values beyond the half-float range saturated at 65504");
-        printNote(options_, "wrote " + output_ + " (" + std::to_string(image->channels.size()) + " channels)");
         if (!options_.stats_path.empty()) {
-            auto ok = writeStatsJson(options_.stats_path, queryGlInfo(rendered->context->backendName()), *frame);
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo(rendered->context->backendName()),
+                                     *frame, options_.samples);
             if (!ok) return ok;
         }
+        progress.finish();
+        printNote(options_, "wrote " + output_ + " (" + std::to_string(image->channels.size()) + " channels)");
         return {};
     }
 

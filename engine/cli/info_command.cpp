@@ -3,6 +3,7 @@
 #include "cli/cli_common.h"
 #include "cli/subcommands.h"
 #include "render/renderer.h"
+#include "scene/camera_choice.h"
 
 #include <cstdio>
 
@@ -46,6 +47,15 @@ public:
                     scene->image.width, scene->image.height, scene->meshes.size(), vertices,
                     scene->instances.size(), scene->materials.size(), scene->textures.size(),
                     scene->lights.size());
+        // What --camera can choose, and which one renders.
+        std::string cameras;
+        for (const SceneCamera& c : scene->cameras) cameras += (cameras.empty() ? "" : ", ") + describeCamera(c);
+        const std::string active =
+            scene->active_camera >= 0 ? describeCamera(scene->cameras[std::size_t(scene->active_camera)])
+            : scene->framing_camera   ? "the framing camera (auto)"
+                                      : "the scene's camera";
+        std::printf("cameras: %s; rendering with %s\n", cameras.empty() ? "none" : cameras.c_str(),
+                    active.c_str());
         auto plan = Renderer::plan(*scene, *render_options);
         if (!plan) {
             printError(plan.error());

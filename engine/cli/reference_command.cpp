@@ -41,6 +41,7 @@ public:
         options.cutoff = options_.cutoff;
         options.threads = threads_;
         options.progress = !options_.quiet;
+        options.samples = options_.samples;
         const auto start = std::chrono::steady_clock::now();
         auto image = renderReference(*scene, options);
         if (!image) return std::unexpected(image.error());

@@ -37,18 +37,22 @@ public:
         if (auto ok = checkOutputs({{"-o", output_}, {"--stats", options_.stats_path}}); !ok) return ok;
         auto kind = outputKind(output_);
         if (!kind) return std::unexpected(kind.error());
+        CommandProgress progress("render", options_);
+        progress.begin("loading the scene");
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
         render_options->png_output = *kind == OutputKind::Png;
-        auto rendered = renderForCommand(*scene, *render_options, options_);
+        auto rendered = renderForCommand(*scene, *render_options, options_, &progress);
         if (!rendered) return std::unexpected(rendered.error());
         const FrameResult* frame = &rendered->frame;
 
+        progress.begin("writing " + output_);
         // Stats first: should they fail, the image output is still untouched (SPEC 1).
         if (!options_.stats_path.empty()) {
-            auto ok = writeStatsJson(options_.stats_path, queryGlInfo(rendered->context->backendName()), *frame);
+            auto ok = writeStatsJson(options_.stats_path, queryGlInfo(rendered->context->backendName()),
+                                     *frame, options_.samples);
             if (!ok) return ok;
         }
         if (*kind == OutputKind::Png) {
@@ -61,6 +65,7 @@ public:
                 printWarning(options_, output_ + ": " + std::to_string(report->saturated_values) +
                                            " values beyond the half-float range saturated at 65504");
         }
+        progress.finish();
         printNote(options_, "wrote " + output_ + " (" + std::to_string(frame->radiance.width) + "x" +
                                 std::to_string(frame->radiance.height) + ", " +
                                 std::to_string(frame->total_ms) + " ms)");

@@ -6,7 +6,8 @@
 
 namespace gbr::cli {
 
-Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const FrameResult& frame) {
+Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const FrameResult& frame,
+                            int samples) {
     using nlohmann::json;
     const FramePlan& plan = frame.plan;
     json passes = json::array();
@@ -35,6 +36,7 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
         {"gl_version", gl.version},
         {"gl_renderer", gl.renderer},
         {"image", {{"width", frame.radiance.width}, {"height", frame.radiance.height}}},
+        {"samples", samples},
         {"strategy", strategyName(plan.strategy)},
         {"pass_ms", timings},
         {"frame_ms", frame.total_ms},

@@ -8,6 +8,9 @@
 
 namespace gbr::cli {
 
-Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const FrameResult& frame);
+// `samples`: --samples N; "image" is the output size, the counters are the frame's, which was
+// rendered at N x that size.
+Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const FrameResult& frame,
+                            int samples = 1);
 
 }  // namespace gbr::cli
