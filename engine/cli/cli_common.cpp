@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <regex>
 
+#include <unistd.h>
+
 namespace gbr::cli {
 
 void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool writes_output) {
@@ -48,22 +50,30 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
 }
 
+// On a terminal a message may arrive while a progress line is shown (util/progress.h): it
+// erases that line first, and the progress is drawn again below it at its next update.
+static const char* clearProgressLine() {
+    static const bool terminal = ::isatty(STDERR_FILENO) == 1;
+    return terminal ? "\r\x1b[K" : "";
+}
+
 void printError(const Error& error) {
     // One problem per line (scene validation reports them all), each with the prefix.
     std::size_t start = 0;
     do {
         const std::size_t end = std::min(error.message.find('\n', start), error.message.size());
-        std::fprintf(stderr, "gbr: error: %.*s\n", int(end - start), error.message.data() + start);
+        std::fprintf(stderr, "%sgbr: error: %.*s\n", clearProgressLine(), int(end - start),
+                     error.message.data() + start);
         start = end + 1;
     } while (start < error.message.size());
 }
 
 void printWarning(const CommonOptions& o, const std::string& message) {
-    if (!o.quiet) std::fprintf(stderr, "gbr: warning: %s\n", message.c_str());
+    if (!o.quiet) std::fprintf(stderr, "%sgbr: warning: %s\n", clearProgressLine(), message.c_str());
 }
 
 void printNote(const CommonOptions& o, const std::string& message) {
-    if (o.verbose && !o.quiet) std::fprintf(stderr, "gbr: %s\n", message.c_str());
+    if (o.verbose && !o.quiet) std::fprintf(stderr, "%sgbr: %s\n", clearProgressLine(), message.c_str());
 }
 
 int exitCode(const Error& error) { return int(error.code); }

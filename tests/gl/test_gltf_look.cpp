@@ -17,6 +17,7 @@
 
 #include "image/tonemap.h"
 #include "scene/camera_choice.h"
+#include "scene/default_rig.h"
 #include "scene/framing.h"
 #include "scene/scene_loader.h"
 
@@ -39,7 +40,8 @@ constexpr int kHeight = 108;
 // the centre to the frame's edge on its limiting axis, so the covered box spans 0.9 of that
 // side. 0.8 leaves a pixel or two of rasterisation at either end (1/108 = 0.009 per pixel)
 // and thin parts (the MeshPrimitiveModes lines are skipped, a triangle's tip covers no pixel
-// centre) while failing the old framing, of which 12 of 18 samples measured below 0.8.
+// centre) while failing the old framing, under which every sample without a camera measured
+// 0.47..0.69.
 constexpr double kMinFill = 0.8;
 // The fit centres the model's projection exactly (tests/unit/test_default_view.cpp); on pixels
 // the box's centre moves by up to a pixel (0.009 of the short side) per side.
@@ -178,7 +180,7 @@ TEST(GltfLook, NeutralGreyBackground) {
     const FrameResult frame = renderOrFail(loadForRender(file, ""));
     const float* corner = frame.radiance.at(0, 0);
     EXPECT_EQ(corner[3], 0.0f);
-    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(corner[c], 0.05f);
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(corner[c], float(kGltfBackground));
 }
 
 }  // namespace

@@ -97,9 +97,9 @@ std::vector<fs::path> sampleFiles() {
 const std::map<std::string, std::string> kDocumentedFailures = {};
 
 // Models whose default view legitimately covers little of the image. Everything else must
-// cover more than 2% of the pixels: the default framing (docs/gltf.md, Cameras) fills the
-// vertical field of view with the bounding sphere, so even one triangle (Triangle.gltf) covers
-// ~14%; 2% catches a model that is lost, culled away or drawn as a speck.
+// cover more than 2% of the pixels: the framing camera (docs/gltf.md, Cameras) fits the model
+// to 90% of the frame, so even one triangle (Triangle.gltf) covers ~21%; 2% catches a model
+// that is lost, culled away or drawn as a speck.
 // (None at present: the default camera looks from 20 degrees above, so even TwoSidedPlane,
 // a plane in XZ, is seen at an angle.)
 const std::map<std::string, double> kMinCoverage = {};
