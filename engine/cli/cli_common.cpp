@@ -1,6 +1,8 @@
 #include "cli/cli_common.h"
 
 #include "gl/debug_output.h"
+#include "render/supersample.h"
+#include "scene/camera_choice.h"
 #include "scene/scene_loader.h"
 #include "util/atomic_file.h"
 
@@ -8,6 +10,8 @@
 #include <filesystem>
 #include <cstdio>
 #include <regex>
+
+#include <unistd.h>
 
 namespace gbr::cli {
 
@@ -21,6 +25,14 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     CLI::Option* quiet = command.add_flag("-q,--quiet", o.quiet, "print errors only");
     CLI::Option* verbose = command.add_flag("-v,--verbose", o.verbose, "print what was decided and why");
     quiet->excludes(verbose);  // one asks for less, the other for more: refuse, exit 2
+    command.add_option("--camera", o.camera,
+                       "camera: a glTF camera's NAME or INDEX, or auto (the framing camera); "
+                       "default: the file's first camera, else auto");
+    if (writes_output)
+        command.add_option("--samples", o.samples,
+                           "anti-aliasing: N x N samples per pixel on a regular grid, averaged "
+                           "(1.." + std::to_string(kMaxSamples) + ")")
+            ->capture_default_str();
     if (!rendering) return;
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
@@ -38,22 +50,30 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
 }
 
+// On a terminal a message may arrive while a progress line is shown (util/progress.h): it
+// erases that line first, and the progress is drawn again below it at its next update.
+static const char* clearProgressLine() {
+    static const bool terminal = ::isatty(STDERR_FILENO) == 1;
+    return terminal ? "\r\x1b[K" : "";
+}
+
 void printError(const Error& error) {
     // One problem per line (scene validation reports them all), each with the prefix.
     std::size_t start = 0;
     do {
         const std::size_t end = std::min(error.message.find('\n', start), error.message.size());
-        std::fprintf(stderr, "gbr: error: %.*s\n", int(end - start), error.message.data() + start);
+        std::fprintf(stderr, "%sgbr: error: %.*s\n", clearProgressLine(), int(end - start),
+                     error.message.data() + start);
         start = end + 1;
     } while (start < error.message.size());
 }
 
 void printWarning(const CommonOptions& o, const std::string& message) {
-    if (!o.quiet) std::fprintf(stderr, "gbr: warning: %s\n", message.c_str());
+    if (!o.quiet) std::fprintf(stderr, "%sgbr: warning: %s\n", clearProgressLine(), message.c_str());
 }
 
 void printNote(const CommonOptions& o, const std::string& message) {
-    if (o.verbose && !o.quiet) std::fprintf(stderr, "gbr: %s\n", message.c_str());
+    if (o.verbose && !o.quiet) std::fprintf(stderr, "%sgbr: %s\n", clearProgressLine(), message.c_str());
 }
 
 int exitCode(const Error& error) { return int(error.code); }
@@ -103,6 +123,10 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
         scene.image.width = w;
         scene.image.height = h;
     }
+    if (auto chosen = chooseCamera(scene, o.camera, !o.size.empty()); !chosen)
+        return std::unexpected(chosen.error());
+    if (auto ok = checkSamples(o.samples, scene.image.width, scene.image.height); !ok)
+        return std::unexpected(ok.error());
     for (const std::string& w : scene.warnings) printWarning(o, w);
     for (const std::string& n : scene.notes) printNote(o, n);
     return scene;
@@ -133,17 +157,61 @@ Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& o) {
     return context;
 }
 
+CommandProgress::CommandProgress(std::string label, const CommonOptions& options)
+    : reporter_(std::move(label), 0, options.quiet), fixed_steps_(options.samples > 1 ? 4 : 3) {}
+
+void CommandProgress::begin(std::string stage) {
+    if (started_) ++done_;
+    started_ = true;
+    reporter_.step(done_, total(), std::move(stage));
+}
+
+void CommandProgress::beginPass(const std::string& pass, std::size_t, std::size_t count) {
+    passes_ = count;
+    begin(pass + " pass");
+}
+
+void CommandProgress::finish() {
+    reporter_.step(total(), total(), "");
+    reporter_.finish();
+}
+
 Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& render_options,
-                                       const CommonOptions& options) {
+                                       const CommonOptions& options, CommandProgress* progress) {
+    const int samples = options.samples;
+    // The plan printed is the frame's: at the large size when supersampling.
+    Scene planned_scene;
+    const Scene* plan_of = &scene;
+    if (options.explain && samples > 1) {
+        planned_scene = scene;
+        planned_scene.image = supersampledImage(scene.image, samples);
+        plan_of = &planned_scene;
+    }
     if (options.explain) {
-        auto plan = Renderer::plan(scene, render_options);
+        auto plan = Renderer::plan(*plan_of, render_options);
         if (!plan) return std::unexpected(plan.error());
         std::fputs(plan->explain().c_str(), stdout);
     }
     auto context = openContext(options);
     if (!context) return std::unexpected(context.error());
     Renderer renderer;
-    auto frame = renderer.render(scene, render_options);
+    if (progress) {
+        progress->begin("uploading the scene");
+        renderer.setPassObserver([progress](const std::string& pass, std::size_t index, std::size_t count) {
+            progress->beginPass(pass, index, count);
+        });
+    }
+    if (samples > 1)
+        printNote(options, "--samples " + std::to_string(samples) + ": rendering " +
+                               std::to_string(scene.image.width * samples) + "x" +
+                               std::to_string(scene.image.height * samples) + ", resolved to " +
+                               std::to_string(scene.image.width) + "x" +
+                               std::to_string(scene.image.height));
+    auto frame = renderSupersampled(renderer, scene, render_options, samples, [&] {
+        if (progress)
+            progress->begin("resolving " + std::to_string(samples) + "x" + std::to_string(samples) +
+                            " samples");
+    });
     if (!frame) return std::unexpected(frame.error());
     for (const std::string& w : frame->plan.warnings) printWarning(options, w);
     // The lists exist only once the frame ran: --explain's light counts per cell come after it.
