@@ -9,4 +9,5 @@ inline constexpr unsigned kFrame = 2;
 inline constexpr unsigned kUnitBaseTexture = 3;
 inline constexpr unsigned kUnitEmissiveTexture = 6;
 inline constexpr unsigned kUnitNormalTexture = 8;
+inline constexpr unsigned kUnitMetallicRoughnessTexture = 9;
 }  // namespace gbr::binding

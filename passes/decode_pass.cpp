@@ -33,8 +33,8 @@ void addDecodePass(PassGraph& graph, const FrameContext& frame) {
         features.write_terms = false;
         auto program = frame.programs->get("fullscreen.vert", "gbuffer_decode.frag", features);
         if (!program) return std::unexpected(program.error());
-        auto fb = res.framebuffer({resource::kDecodedPosition, resource::kDecodedNormal, resource::kDecodedAlbedo},
-                                  kDepthAttachment);
+        // No depth attachment: the decode samples the depth (see the lighting pass).
+        auto fb = res.framebuffer({resource::kDecodedPosition, resource::kDecodedNormal, resource::kDecodedAlbedo});
         if (!fb) return std::unexpected(fb.error());
         const gl::Framebuffer& target = **fb;
         target.bind();
@@ -46,12 +46,11 @@ void addDecodePass(PassGraph& graph, const FrameContext& frame) {
         glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, position);
         glClearNamedFramebufferfv(target.id(), GL_COLOR, 1, normal);
         glClearNamedFramebufferfv(target.id(), GL_COLOR, 2, albedo);
-        applyPassState({.depth_test = true, .depth_func = GL_LESS, .depth_write = false,
-                        .viewport_width = res.width(), .viewport_height = res.height()});
+        applyPassState({.viewport_width = res.width(), .viewport_height = res.height()});
         for (const GBufferAttachment& a : present)
-            if (a.unit >= 0 && a.location >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
-        // View to world in double, then to float: P_world = R p + eye.
-        (*program)->set("u_view_to_world", glm::mat4(glm::inverse(frame.view.view)));
+            if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
+        // Shading space to world in double, then to float: P_world = R (p - eye_shading) + eye.
+        (*program)->set("u_shading_to_world", glm::mat4(glm::inverse(frame.view.worldToShading())));
         (*program)->use();
         frame.fullscreen->bind();
         glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -6,9 +6,11 @@ namespace gbr {
 
 std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
                         const gl::Program& program, const SurfaceDraw& d, const gl::Buffer* indices) {
-    // Composed in double so large world coordinates cancel before the cast (4.3).
+    // Composed in double so large world coordinates cancel before the cast (4.3): model-view
+    // places the vertex for the rasteriser, model-shading for the lighting (frame/view.h).
     const glm::dmat4 model_view = view.view * d.transform;
     program.set("u_model_view", glm::mat4(model_view));
+    program.set("u_model_shading", glm::mat4(view.worldToShading() * d.transform));
     program.set("u_normal_matrix", glm::mat4(glm::transpose(glm::inverse(model_view))));
     program.set("u_material", d.material);
     program.set("u_object", d.object);
@@ -28,6 +30,10 @@ std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
     if (d.emissive_texture >= 0)
         scene.textures[std::size_t(d.emissive_texture)].bind(binding::kUnitEmissiveTexture);
     if (d.base_texture >= 0) scene.textures[std::size_t(d.base_texture)].bind(binding::kUnitBaseTexture);
+    program.set("u_metallic_roughness_texture_uv", d.metallic_roughness_texture >= 0 ? d.metallic_roughness_texture_uv : -1);
+    program.set("u_metallic_roughness_uv_transform", d.metallic_roughness_uv_transform);
+    if (d.metallic_roughness_texture >= 0)
+        scene.textures[std::size_t(d.metallic_roughness_texture)].bind(binding::kUnitMetallicRoughnessTexture);
     if (d.double_sided) {
         glDisable(GL_CULL_FACE);
     } else {

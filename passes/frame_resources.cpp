@@ -17,6 +17,7 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
                            1.0f / float(view.height));
     u.background = glm::vec4(glm::vec3(background), 0.0f);
     u.params = glm::vec4(float(cutoff), view.orthographic ? 1.0f : 0.0f, 0.0f, 0.0f);
+    u.eye = glm::vec4(glm::vec3(view.eyeInShading()), 0.0f);
     if (!uniforms_) uniforms_ = gl::Buffer::create("frame uniforms", sizeof(u), nullptr, true);
     uniforms_.update(0, sizeof(u), &u);
 

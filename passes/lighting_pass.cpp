@@ -42,7 +42,9 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame) {
         if (!program) return std::unexpected(program.error());
         std::vector<std::string> colors = {resource::kRadiance};
         if (features.write_terms) colors.push_back(resource::kTerms);
-        auto fb = res.framebuffer(colors, kDepthAttachment);
+        // No depth attachment: the G-buffer decode samples the depth (coverage, and the compact
+        // layout's positions), and sampling an attached texture is a feedback loop.
+        auto fb = res.framebuffer(colors);
         if (!fb) return std::unexpected(fb.error());
         const gl::Framebuffer& target = **fb;
         target.bind();
@@ -52,11 +54,10 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame) {
         glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, background);
         if (features.write_terms)
             for (int i = 0; i < kTermLayers; ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, 1 + i, zero);
-        // The triangle sits at depth 0; GL_LESS passes only where the G-buffer holds a surface.
-        applyPassState({.depth_test = true, .depth_func = GL_LESS, .depth_write = false,
-                        .viewport_width = res.width(), .viewport_height = res.height()});
+        // Pixels without geometry are discarded by readGBuffer (depth 0: never lit).
+        applyPassState({.viewport_width = res.width(), .viewport_height = res.height()});
         for (const GBufferAttachment& a : present)
-            if (a.unit >= 0 && a.location >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
+            if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
         (*program)->use();
         frame.fullscreen->bind();
         glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -93,6 +93,11 @@ Result<SceneResources> SceneResources::upload(const Scene& scene) {
             d.emissive_texture_uv = m.emissive_texture.texcoord;
             d.emissive_uv_transform = glm::mat3(m.emissive_texture.uv_transform());
         }
+        if (m.metallic_roughness_texture.valid()) {
+            d.metallic_roughness_texture = m.metallic_roughness_texture.texture;
+            d.metallic_roughness_texture_uv = m.metallic_roughness_texture.texcoord;
+            d.metallic_roughness_uv_transform = glm::mat3(m.metallic_roughness_texture.uv_transform());
+        }
         r.draws.push_back(d);
     }
     return r;

@@ -43,6 +43,9 @@ struct SurfaceDraw {
     int emissive_texture = -1;
     int emissive_texture_uv = -1;
     glm::mat3 emissive_uv_transform{1.0f};
+    int metallic_roughness_texture = -1;
+    int metallic_roughness_texture_uv = -1;
+    glm::mat3 metallic_roughness_uv_transform{1.0f};
 };
 
 class SceneResources {

@@ -35,6 +35,18 @@ foreach(file ${GBR_GL_TESTS})
   endforeach()
 endforeach()
 
+# The stress suite (issue 11): hostile scenes against the reference, GL tests like tier 2,
+# run under both backends.
+file(GLOB GBR_STRESS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/test_*.cpp)
+foreach(file ${GBR_STRESS_TESTS})
+  gbr_test_executable(${file} "gbr_cli")
+  add_dependencies(${GBR_LAST_TEST} gbr)
+  foreach(backend egl osmesa)
+    gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "${backend}.stress." DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=${backend};LP_NUM_THREADS=2")
+  endforeach()
+endforeach()
+
 # Tier 3: the command line, driven as a user would (exit codes, atomic writes, outputs).
 file(GLOB GBR_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${GBR_CLI_TESTS})

@@ -25,13 +25,15 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
         ->capture_default_str();
-    // Only what is built is offered (volumes, tiled, clustered and the compact layout of
-    // SPEC 5 are later work), so --help tells the truth.
+    // Only what is built is offered (volumes, tiled and clustered are later work), so --help
+    // tells the truth.
     command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive")
         ->check(CLI::IsMember({"auto", "forward", "deferred-naive"}))
         ->capture_default_str();
-    command.add_option("--gbuffer", o.gbuffer, "G-buffer layout: full (32-bit float positions and normals)")
-        ->check(CLI::IsMember({"full"}))
+    command.add_option("--gbuffer", o.gbuffer,
+                       "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
+                       "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
+        ->check(CLI::IsMember({"full", "compact"}))
         ->capture_default_str();
     if (!writes_output) return;
     command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
@@ -114,8 +116,8 @@ Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     else if (o.lighting == "deferred-naive") r.strategy = LightingStrategy::DeferredNaive;
     else if (o.lighting != "auto")
         return badInput("--lighting " + o.lighting + ": not implemented yet (available: auto, forward, deferred-naive)");
-    if (o.gbuffer != "full")
-        return badInput("--gbuffer " + o.gbuffer + ": not implemented yet (available: full)");
+    if (o.gbuffer == "compact") r.gbuffer = GBufferLayoutKind::Compact;
+    else if (o.gbuffer != "full") return badInput("--gbuffer " + o.gbuffer + ": unknown layout (available: full, compact)");
     if (!(o.cutoff >= 0.0) || o.cutoff > 1e30)
         return badInput("--cutoff: must be a finite number >= 0");
     r.cutoff = o.cutoff;

@@ -34,7 +34,6 @@ std::string listOf(const std::string& braced) {
 // Values of SPEC 1 that are planned but not built: named as such, not as typos.
 bool plannedValue(const std::string& option, const std::string& value) {
     if (option == "--lighting") return value == "volumes" || value == "tiled" || value == "clustered";
-    if (option == "--gbuffer") return value == "compact";
     return false;
 }
 

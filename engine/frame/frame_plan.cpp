@@ -56,6 +56,7 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
     const Material* textured = nullptr;
     const Material* emissive_textured = nullptr;
     const Material* normal_mapped = nullptr;
+    const Material* metallic_roughness = nullptr;
     for (std::size_t m = 0; m < scene.materials.size(); ++m) {
         if (!used[m]) continue;
         const Material& mat = scene.materials[m];
@@ -65,6 +66,7 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
         if (!textured && mat.base_texture.valid()) textured = &mat;
         if (!emissive_textured && mat.emissive_texture.valid()) emissive_textured = &mat;
         if (!normal_mapped && mat.normal_texture.valid()) normal_mapped = &mat;
+        if (!metallic_roughness && mat.metallic_roughness_texture.valid()) metallic_roughness = &mat;
     }
     auto named = [](const Material* m, const char* what) {
         return "material '" + (m ? m->name : std::string()) + "' " + what;
@@ -81,6 +83,9 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
            "no material samples an emissive texture");
     decide(f.normal_maps, "normal-maps", normal_mapped, named(normal_mapped, "has a normal map"),
            "no material has a normal map");
+    decide(f.metallic_roughness_textures, "metallic-roughness-textures", metallic_roughness,
+           named(metallic_roughness, "samples a metallicRoughness texture (Phong terms per pixel)"),
+           "no material samples a metallicRoughness texture");
     decide(f.write_ids, "ids", write_ids, "object/primitive ids are read back",
            "nothing reads object/primitive ids");
     // Terms change only the extra attachments a dump reads, never the radiance; they stay

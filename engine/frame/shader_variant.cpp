@@ -17,10 +17,11 @@ constexpr Flag kFlags[] = {
     {&ShaderFeatures::textures, "GBR_HAS_TEXTURES", "textures"},
     {&ShaderFeatures::normal_maps, "GBR_HAS_NORMAL_MAP", "normal-maps"},
     {&ShaderFeatures::emissive_textures, "GBR_HAS_EMISSIVE_TEXTURE", "emissive-textures"},
+    {&ShaderFeatures::metallic_roughness_textures, "GBR_HAS_METALLIC_ROUGHNESS_TEXTURE", "metallic-roughness-textures"},
     {&ShaderFeatures::write_ids, "GBR_WRITE_IDS", "ids"},
     {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},
 };
-constexpr GBufferLayoutKind kLayouts[] = {GBufferLayoutKind::Full};
+constexpr GBufferLayoutKind kLayouts[] = {GBufferLayoutKind::Full, GBufferLayoutKind::Compact};
 constexpr unsigned kTileSizes[] = {0, 16};
 }  // namespace
 

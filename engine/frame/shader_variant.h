@@ -20,6 +20,9 @@ struct ShaderFeatures {
     bool textures = false;     // GBR_HAS_TEXTURES: some material samples a base texture
     bool normal_maps = false;  // GBR_HAS_NORMAL_MAP: some material has a normal texture
     bool emissive_textures = false;  // GBR_HAS_EMISSIVE_TEXTURE: per-pixel emission (G-buffer layer)
+    // GBR_HAS_METALLIC_ROUGHNESS_TEXTURE: some material samples a glTF metallicRoughness
+    // texture; its Phong terms are derived per pixel from the G-buffer's metallic, roughness
+    bool metallic_roughness_textures = false;
     bool write_ids = false;    // GBR_WRITE_IDS: the geometry pass writes object/primitive ids
     bool write_terms = false;  // GBR_WRITE_TERMS: lighting also writes its four terms (dumps)
     // Enumerated values.

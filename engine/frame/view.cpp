@@ -6,6 +6,10 @@
 
 namespace gbr {
 
+glm::dmat4 ViewSetup::worldToShading() const {
+    return glm::translate(glm::dmat4(1.0), -shading_origin) * view;
+}
+
 ViewSetup makeViewSetup(const Camera& camera, int width, int height) {
     ViewSetup v;
     v.width = width;

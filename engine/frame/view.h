@@ -1,6 +1,6 @@
 // The camera as matrices: view in double (world -> view space), reversed-Z projection with
-// a [0, 1] depth range (glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)), near -> 1, far -> 0.
-// No GL here.
+// a [0, 1] depth range (glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)), near -> 1, far -> 0,
+// and the shading space the lighting works in. No GL here.
 #pragma once
 
 #include "scene/scene.h"
@@ -16,6 +16,14 @@ struct ViewSetup {
     glm::dmat4 view{1.0};        // world -> view (camera at the origin looking down -z)
     glm::dmat4 projection{1.0};  // view -> clip, reversed-Z
     bool orthographic = false;
+    // SPEC 4.3's shading space: view space (same axes) moved so that this point, near the
+    // visible geometry and chosen per frame (frame/shading_origin.h), is its origin. Lights,
+    // G-buffer positions and the eye live there: the eye at -shading_origin. Zero (the eye)
+    // until a frame chooses one.
+    glm::dvec3 shading_origin{0.0};  // in view space
+
+    glm::dmat4 worldToShading() const;  // translate(-shading_origin) * view, in double
+    glm::dvec3 eyeInShading() const { return -shading_origin; }
 };
 
 // Orthographic cameras have no infinite far plane; an infinite far becomes near + kOrthoDepth.

@@ -24,6 +24,8 @@ GLenum glInternalFormat(PixelFormat format) {
         case PixelFormat::RG16: return GL_RG16;
         case PixelFormat::RG16Snorm: return GL_RG16_SNORM;
         case PixelFormat::RG32UI: return GL_RG32UI;
+        case PixelFormat::RGBA16UI: return GL_RGBA16UI;
+        case PixelFormat::RGBA8UI: return GL_RGBA8UI;
         case PixelFormat::R32UI: return GL_R32UI;
         case PixelFormat::R32F: return GL_R32F;
         case PixelFormat::Depth32F: return GL_DEPTH_COMPONENT32F;

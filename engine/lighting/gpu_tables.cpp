@@ -40,6 +40,8 @@ std::vector<GpuMaterial> packMaterials(const std::vector<Material>& materials) {
                       saturatedFloat(m.shininess), m.model == ShadingModel::Toon ? 1.0f : 0.0f);
         g.emission_toon_bands = glm::vec4(saturatedVec3(m.emission), float(m.toon_bands));
         g.color_opacity = glm::vec4(glm::vec3(m.color), float(m.opacity));
+        g.metallic_roughness = glm::vec4(float(m.metallic), float(m.roughness),
+                                         m.metallic_roughness_texture.valid() ? 1.0f : 0.0f, 0.0f);
         packed.push_back(g);
     }
     return packed;

@@ -13,8 +13,8 @@
 namespace gbr {
 
 struct GpuLight {
-    glm::vec4 position_range;         // view-space position; w: range (0 = none)
-    glm::vec4 direction_one_minus_cos_cutoff;   // view-space direction of travel; w: 1 - cos(cutoff)
+    glm::vec4 position_range;         // shading-space position; w: range (0 = none)
+    glm::vec4 direction_one_minus_cos_cutoff;   // direction of travel (view axes); w: 1 - cos(cutoff)
     glm::vec4 intensity_exponent;     // rgb; w: spot exponent
     glm::vec4 attenuation_one_minus_cos_inner;  // (a, b, c); w: 1 - cos(inner) or kUseExponent
 };
@@ -25,8 +25,11 @@ struct GpuMaterial {
     glm::vec4 k_diffuse_specular_shininess_model;  // model: 0 phong, 1 toon
     glm::vec4 emission_toon_bands;
     glm::vec4 color_opacity;
+    // x metallic, y roughness factor; z 1 where a metallicRoughness texture is sampled per
+    // pixel (the Phong terms are then derived per pixel, scene/metallic_roughness.h), else 0.
+    glm::vec4 metallic_roughness;
 };
-static_assert(sizeof(GpuMaterial) == 64);
+static_assert(sizeof(GpuMaterial) == 80);
 
 struct FrameUniforms {
     glm::mat4 projection;
@@ -36,8 +39,11 @@ struct FrameUniforms {
     glm::vec4 viewport;       // width, height, 1/width, 1/height
     glm::vec4 background;
     glm::vec4 params;         // x: cutoff EPS; y: 1 for orthographic cameras
+    // xyz: the eye in shading space (SPEC 4.3: view space moved to an origin near the visible
+    // geometry, frame/shading_origin.h), so view = shading - eye; w unused.
+    glm::vec4 eye;
 };
-static_assert(sizeof(FrameUniforms) == 2 * 64 + 5 * 16);
+static_assert(sizeof(FrameUniforms) == 2 * 64 + 6 * 16);
 
 inline constexpr float kUseExponent = 2.0f;  // GBR_USE_EXPONENT in shading.glsl
 

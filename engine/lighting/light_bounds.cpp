@@ -52,7 +52,7 @@ double lightReach(const Light& light, double eps) {
     return reach;
 }
 
-LightBounds lightBounds(const Light& light, double eps) {
+LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye) {
     LightBounds bounds;
     bounds.type = light.type;
     bounds.position = light.position;
@@ -81,9 +81,11 @@ LightBounds lightBounds(const Light& light, double eps) {
     // 2. The range window is exactly zero from d_f >= range_f on.
     if (light.range) core = std::min(core, *light.range);
     // 3. From the shader's distance d_f back to the true one: float positions of the light and
-    //    of the shaded point (up to 32 ulps of |p| <= |L| + d), and the rounding of length().
+    //    of the shaded point (up to 32 ulps of |p| <= |L| + d), and the rounding of length();
+    //    and SPEC 4.1's on-the-point rule, d <= 1e-6 (1 + |p - e|) with |p - e| <= |L - e| + d.
     const double scale = glm::length(light.position);
-    const double slack = kFloatPad * scale + kCoincidentPad * (1.0 + scale + core);
+    const double from_eye = glm::length(light.position - eye);
+    const double slack = kFloatPad * scale + kCoincidentPad * (1.0 + from_eye + core);
     bounds.reach = core * (1.0 + kFloatPad) + slack;
     bounds.sphere = {light.position, bounds.reach};
     if (light.type != LightType::Spot) return bounds;
@@ -95,7 +97,7 @@ LightBounds lightBounds(const Light& light, double eps) {
     if (cos_angle < kMinConeCos) return bounds;
     const double sin_angle = std::sqrt(std::max(0.0, 1.0 - cos_angle * cos_angle));
     const double error = kFloatPad * (scale + bounds.reach) +
-                         kCoincidentPad * (1.0 + scale + bounds.reach);
+                         kCoincidentPad * (1.0 + from_eye + bounds.reach);
     const double setback = error / sin_angle;
     bounds.has_cone = true;
     bounds.cone.axis = light.direction;
@@ -106,6 +108,13 @@ LightBounds lightBounds(const Light& light, double eps) {
     const BoundingSphere around_cone =
         sectorSphere(bounds.cone.apex, bounds.cone.axis, cos_angle, sin_angle, bounds.cone.length);
     if (around_cone.radius < bounds.sphere.radius) bounds.sphere = around_cone;
+    return bounds;
+}
+
+LightBounds translatedBounds(LightBounds bounds, const glm::dvec3& offset) {
+    bounds.position += offset;
+    bounds.sphere.centre += offset;
+    bounds.cone.apex += offset;
     return bounds;
 }
 

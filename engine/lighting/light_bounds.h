@@ -63,10 +63,15 @@ struct LightBounds {
     bool bounded() const { return type != LightType::Directional && !reaches_nothing; }
 };
 
-// `light` must already be in the space the shader lights in (today view space, eye at the
-// origin): the padding grows with |position| there, since that is the scale of the float
-// rounding of the positions the shader subtracts. `direction` must be unit length.
-LightBounds lightBounds(const Light& light, double eps);
+// `light` must already be in the space the shader lights in (shading space, frame/view.h):
+// the padding grows with |position| there, since that is the scale of the float rounding of
+// the positions the shader subtracts, and with the light's distance from `eye` (the eye in
+// that space), the scale of SPEC 4.1's on-the-point rule. `direction` must be unit length.
+LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye = glm::dvec3(0.0));
+
+// The same bounds moved by `offset` (every point of them, exactly in double): bounds made in
+// shading space, handed to culling in view space.
+LightBounds translatedBounds(LightBounds bounds, const glm::dvec3& offset);
 
 // Whether p (in the same space) is inside the bounds: the point-wise test that the culler's
 // tile and cluster tests approximate conservatively (used by tests).

@@ -31,7 +31,8 @@ ViewFrustum frustumFromProjection(const glm::dmat4& projection) {
 static bool isZero(const glm::dvec3& v) { return v.r <= 0.0 && v.g <= 0.0 && v.b <= 0.0; }
 
 LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& view,
-                         const ViewFrustum& frustum, double cutoff, bool keep_zero_intensity) {
+                         const ViewFrustum& frustum, double cutoff, bool keep_zero_intensity,
+                         const glm::dvec3& shading_origin) {
     LightList list;
     list.total = lights.size();
     std::array<std::vector<GpuLight>, 3> by_type;
@@ -42,10 +43,13 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
             ++list.dropped_zero;
             continue;
         }
-        Light in_view = light;
-        in_view.position = glm::dvec3(view * glm::dvec4(light.position, 1.0));
-        in_view.direction = glm::normalize(rotation * light.direction);
-        const LightBounds bounds = lightBounds(in_view, cutoff);
+        // Into shading space in double; the bounds are made there (the float rounding the
+        // shader sees scales with distances from its origin), then moved to view space.
+        Light shaded = light;
+        shaded.position = glm::dvec3(view * glm::dvec4(light.position, 1.0)) - shading_origin;
+        shaded.direction = glm::normalize(rotation * light.direction);
+        const LightBounds bounds =
+            translatedBounds(lightBounds(shaded, cutoff, -shading_origin), shading_origin);
         // A light below the cutoff everywhere adds exactly nothing; it is tested as a point,
         // so that keep_zero_intensity still keeps zero lights inside the view.
         const BoundingSphere sphere =
@@ -55,8 +59,8 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
             ++list.dropped_outside;
             continue;
         }
-        const glm::dvec3& position = in_view.position;
-        const glm::dvec3& direction = in_view.direction;
+        const glm::dvec3& position = shaded.position;
+        const glm::dvec3& direction = shaded.direction;
         GpuLight g;
         g.position_range = glm::vec4(glm::vec3(position), float(light.range.value_or(0.0)));
         // The cone as 1 - cos, computed here in double: float(cos(cutoff)) is 1 below 0.014

@@ -1,7 +1,9 @@
 // From the scene's lights to the list the shaders loop over: lights with zero intensity and
 // lights whose padded bounds (range, the cutoff radius of SPEC 4.4, spot cones; see
-// lighting/light_bounds.h) miss the view frustum are dropped, the rest are sorted by type (directional, point, spot) and moved into view
-// space, where the shaders light. Plain data: no GL.
+// lighting/light_bounds.h) miss the view frustum are dropped, the rest are sorted by type
+// (directional, point, spot) and moved, in double, into shading space, where the shaders
+// light: view space moved so that a point near the visible geometry is its origin (SPEC 4.3,
+// frame/shading_origin.h). Plain data: no GL.
 #pragma once
 
 #include "lighting/gpu_tables.h"
@@ -24,8 +26,9 @@ struct ViewFrustum {
 ViewFrustum frustumFromProjection(const glm::dmat4& projection);
 
 struct LightList {
-    std::vector<GpuLight> lights;  // directional, then point, then spot
-    // Where each of `lights` can reach, in view space, padded (lighting/light_bounds.h): what
+    std::vector<GpuLight> lights;  // directional, then point, then spot; in shading space
+    // Where each of `lights` can reach, in view space (eye at the origin), padded
+    // (lighting/light_bounds.h) for the shader's float arithmetic in shading space: what
     // tiled, clustered and volume culling test. Same order as `lights`.
     std::vector<LightBounds> bounds;
     std::uint32_t directional_end = 0;
@@ -37,10 +40,13 @@ struct LightList {
     std::array<std::size_t, 3> per_type{};  // kept lights by LightType
 };
 
+// `view` maps world to view space, `frustum` is in view space, `shading_origin` is the
+// shading space's origin in view space (the eye, 0, gives plain view space).
 // `keep_zero_intensity` lists lights of zero intensity too (they add exactly 0 to every
 // pixel); tests use it to show that dropping them changes nothing.
 LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& view,
                          const ViewFrustum& frustum, double cutoff,
-                         bool keep_zero_intensity = false);
+                         bool keep_zero_intensity = false,
+                         const glm::dvec3& shading_origin = glm::dvec3(0.0));
 
 }  // namespace gbr

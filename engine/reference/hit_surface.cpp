@@ -68,6 +68,18 @@ glm::dvec3 surfaceEmission(const Scene& scene, const Material& m, const Corners&
     return emission;
 }
 
+// glTF metallic and roughness: the factors x the metallicRoughness texture's blue and green
+// (surface.glsl: surfaceMetallicRoughness).
+glm::dvec2 surfaceMetallicRoughness(const Scene& scene, const Material& m, const Corners& c) {
+    glm::dvec2 mr(m.metallic, m.roughness);
+    if (m.metallic_roughness_texture.valid()) {
+        const glm::dvec4 t = sampleBilinear(scene.textures[m.metallic_roughness_texture.texture],
+                                            textureUv(m.metallic_roughness_texture, c));
+        mr *= glm::dvec2(t.b, t.g);
+    }
+    return glm::clamp(mr, 0.0, 1.0);
+}
+
 // The tangent-space normal map applied to unit normal n (surface.glsl: applyNormalMap).
 glm::dvec3 applyNormalMap(const Scene& scene, const InstanceFrame& frame, const Corners& c,
                           const glm::dvec3& n) {
@@ -77,7 +89,8 @@ glm::dvec3 applyNormalMap(const Scene& scene, const InstanceFrame& frame, const 
     const glm::dvec4 tangent = interpolate(c, [](const Vertex& v) { return glm::dvec4(v.tangent); });
     glm::dvec3 t = model * glm::dvec3(tangent);
     t -= glm::dot(t, n) * n;  // Gram-Schmidt against n
-    if (glm::dot(t, t) < kMinSquaredLength) return n;
+    const double t2 = glm::dot(t, t);
+    if (!(t2 >= kMinSquaredLength) || !std::isfinite(t2)) return n;  // zero, NaN or infinite
     t = glm::normalize(t);
     const glm::dvec3 b = (tangent.w * frame.det_sign < 0.0 ? -1.0 : 1.0) * glm::cross(n, t);
     glm::dvec3 mapped = glm::dvec3(sampleBilinear(scene.textures[m.normal_texture.texture],
@@ -148,6 +161,7 @@ SurfacePoint surfaceAt(const SceneGeometry& geometry, const CameraRays& camera,
     const glm::dvec4 color = surfaceColor(geometry, frame, c);
     s.diffuse_color = glm::dvec3(color);
     s.emission = surfaceEmission(*geometry.scene, *frame.material, c);
+    s.metallic_roughness = surfaceMetallicRoughness(*geometry.scene, *frame.material, c);
     out.alpha = std::clamp(color.a, 0.0, 1.0);
     return out;
 }

@@ -1,6 +1,8 @@
 // Read side by side with shaders/common/shading.glsl: same functions, same order.
 #include "reference/shading.h"
 
+#include "scene/metallic_roughness.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,6 +50,27 @@ ShadingScene prepareShadingScene(const Scene& scene, double cutoff) {
         if (type == LightType::Spot) out.light_ranges.z = end;
     }
     return out;
+}
+
+ShadingMaterial surfaceMaterial(const Surface& s) {
+    const Material& material = *s.material;
+    ShadingMaterial m;
+    m.specular_color = material.specular_color;
+    m.k_ambient = material.k_ambient;
+    m.k_diffuse = material.k_diffuse;
+    m.k_specular = material.k_specular;
+    m.shininess = material.shininess;
+    m.toon = material.model == ShadingModel::Toon;
+    m.toon_bands = material.toon_bands;
+    if (material.metallic_roughness_texture.valid()) {
+        const PhongTerms t =
+            phongFromMetallicRoughness(s.diffuse_color, s.metallic_roughness.x, s.metallic_roughness.y);
+        m.specular_color = t.specular_color;
+        m.k_diffuse = t.k_diffuse;
+        m.k_specular = t.k_specular;
+        m.shininess = t.shininess;
+    }
+    return m;
 }
 
 double distanceFromEye(const glm::dvec3& p, const glm::dvec3& eye) {
@@ -103,11 +126,11 @@ glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dv
 }
 
 void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
-                    const Surface& s, const Material& m, LightingTerms& terms) {
+                    const Surface& s, const ShadingMaterial& m, LightingTerms& terms) {
     const double n_dot_l = glm::dot(-l, s.normal);
     if (n_dot_l <= kMinCosIncidence) return;  // light behind (or in) the surface: no diffuse, no highlight
     double f = n_dot_l;
-    const bool toon = m.model == ShadingModel::Toon;
+    const bool toon = m.toon;
     const double bands = m.toon_bands;
     if (toon) f = std::ceil(f * bands) / bands;
     terms.diffuse += saturatedProduct(intensity, (scale * m.k_diffuse) * s.diffuse_color * f);
@@ -118,7 +141,7 @@ void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double sca
         saturatedProduct(intensity, (scale * m.k_specular) * m.specular_color * spec);
 }
 
-void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const Material& m,
+void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const ShadingMaterial& m,
                     const ShadingScene& scene, LightingTerms& terms) {
     const glm::dvec3 from_light = s.position - light.position;
     double d = glm::length(from_light);
@@ -133,7 +156,7 @@ void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, cons
     addDirectLight(l, intensity, scale, s, m, terms);
 }
 
-void addLight(unsigned index, const Surface& s, const Material& m, const ShadingScene& scene,
+void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
               LightingTerms& terms) {
     const ShadingLight& light = scene.lights[index];
     if (index < scene.light_ranges.x) {
@@ -143,7 +166,7 @@ void addLight(unsigned index, const Surface& s, const Material& m, const Shading
     addPointOrSpot(light, index >= scene.light_ranges.y, s, m, scene, terms);
 }
 
-LightingTerms unlitTerms(const Surface& s, const Material& m, const glm::dvec3& ambient) {
+LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient) {
     LightingTerms terms;
     terms.ambient = saturatedProduct(ambient, s.diffuse_color * m.k_ambient);
     terms.diffuse = glm::dvec3(0.0);
@@ -153,7 +176,7 @@ LightingTerms unlitTerms(const Surface& s, const Material& m, const glm::dvec3& 
 }
 
 LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene) {
-    const Material& m = *s.material;
+    const ShadingMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m, scene.ambient);
     for (unsigned i = 0; i < scene.light_ranges.x; ++i)
         addDirectLight(scene.lights[i].direction, scene.lights[i].intensity, 1.0, s, m, terms);

@@ -1,9 +1,9 @@
 // The shading model of SPEC 4 in double: the mirror of shaders/common/shading.glsl, function
 // for function, in the same order and under the same names, so the two can be read side by
 // side. The only differences are the ones of the language: the GLSL reads its lights and
-// materials from buffers by index, this reads them from ShadingScene and Material; the GLSL
-// works in view space, this in world space (double keeps far-away scenes precise, 4.3); the
-// GLSL compiles out light types and specular that a scene lacks, this always evaluates them
+// materials from buffers by index, this reads them from ShadingScene and Material (as a
+// ShadingMaterial); the GLSL works in shading space (view axes, an origin near the visible
+// geometry), this in world space (double keeps far-away scenes precise, 4.3); the GLSL compiles out light types and specular that a scene lacks, this always evaluates them
 // (an absent type contributes nothing either way).
 #pragma once
 
@@ -57,7 +57,23 @@ struct Surface {
     glm::dvec3 diffuse_color{1.0};  // C_dif = colour x texture x vertex colour
     glm::dvec3 emission{0.0};       // material emission x emissive texture
     const Material* material = nullptr;
+    glm::dvec2 metallic_roughness{0.0, 1.0};  // glTF factors x texture, where the material samples one
 };
+
+// GpuMaterial in double: the Phong parameters the light loop reads.
+struct ShadingMaterial {
+    glm::dvec3 specular_color{1.0};
+    double k_ambient = 0.1;
+    double k_diffuse = 0.6;
+    double k_specular = 0.3;
+    double shininess = 12.0;
+    bool toon = false;
+    double toon_bands = 4.0;
+};
+
+// The material's parameters for s, with its Phong terms derived from the hit's metallic and
+// roughness where the material samples a metallicRoughness texture (scene/metallic_roughness.h).
+ShadingMaterial surfaceMaterial(const Surface& s);
 
 // The four terms of 4.2, kept apart for `gbr dump`; their sum is the pixel.
 struct LightingTerms {
@@ -91,14 +107,14 @@ glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dv
 // 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range
 // window and the cone).
 void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
-                    const Surface& s, const Material& m, LightingTerms& terms);
-void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const Material& m,
+                    const Surface& s, const ShadingMaterial& m, LightingTerms& terms);
+void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const ShadingMaterial& m,
                     const ShadingScene& scene, LightingTerms& terms);
 // Light `index` of scene.lights, its type given by where it lies in scene.light_ranges.
-void addLight(unsigned index, const Surface& s, const Material& m, const ShadingScene& scene,
+void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
               LightingTerms& terms);
 // Ambient and emission: the terms that need no light.
-LightingTerms unlitTerms(const Surface& s, const Material& m, const glm::dvec3& ambient);
+LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient);
 // Every light of the scene.
 LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene);
 glm::dvec3 totalRadiance(const LightingTerms& t);

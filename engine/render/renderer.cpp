@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "frame/shading_origin.h"
 #include "frame/view.h"
 #include "gl/debug_output.h"
 #include "passes/frame_context.h"
@@ -22,7 +23,8 @@ LightList frameLights(const FrameInput& input, const ViewSetup& view, const Rend
     // zero-intensity ones, so tests can show that dropping them changes no pixel.
     const ViewFrustum frustum = options.disable_skips ? ViewFrustum{} : frustumFromProjection(view.projection);
     const std::vector<Light> lights(input.lights.begin(), input.lights.end());
-    return buildLightList(lights, view.view, frustum, options.cutoff, options.disable_skips);
+    return buildLightList(lights, view.view, frustum, options.cutoff, options.disable_skips,
+                          view.shading_origin);
 }
 
 // The plan and the compiled graph of one frame; `context` gets the GL members from the caller.
@@ -31,11 +33,22 @@ struct PlannedFrame {
     FramePlan plan;
 };
 
-PlannedFrame decide(const Scene& scene, const FrameInput& input, const RenderOptions& options) {
+PlannedFrame decide(const Scene& scene, std::span<const Box> mesh_bounds, const FrameInput& input,
+                    const RenderOptions& options) {
     PlannedFrame f;
     f.view = makeViewSetup(input.camera, input.image.width, input.image.height);
+    f.view.shading_origin = chooseShadingOrigin(scene, mesh_bounds, f.view);
     f.plan = decideFrame(scene, options, frameLights(input, f.view, options));
     return f;
+}
+
+// The layout must hold every material index the scene can write (compact keeps 16 bits).
+Result<void> checkLayoutFits(const Scene& scene, const RenderOptions& options) {
+    const GBufferLayout& layout = gbufferLayout(options.gbuffer);
+    if (layout.max_materials == 0 || scene.materials.size() <= layout.max_materials) return {};
+    return badInput("--gbuffer " + std::string(gbufferLayoutName(layout.kind)) + " stores material indices below " +
+                    std::to_string(layout.max_materials) + ", but the scene has " +
+                    std::to_string(scene.materials.size()) + " materials: use --gbuffer full");
 }
 
 Result<PassGraph> compileInto(FramePlan& plan, const FrameContext& context) {
@@ -64,8 +77,9 @@ GlInfo queryGlInfo(const std::string& backend) {
 Renderer::Renderer() : fullscreen_(gl::VertexArray::create("fullscreen (no attributes)")) {}
 
 Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& options) {
+    if (auto fits = checkLayoutFits(scene, options); !fits) return std::unexpected(fits.error());
     const FrameInput input = frameInputOf(scene);
-    PlannedFrame f = decide(scene, input, options);
+    PlannedFrame f = decide(scene, meshBounds(scene), input, options);
     const FrameContext context{scene, f.view, input.image, f.plan, options};
     auto graph = compileInto(f.plan, context);
     if (!graph) return std::unexpected(graph.error());
@@ -80,6 +94,7 @@ Result<void> Renderer::setScene(const Scene& scene) {
     if (!uploaded) return std::unexpected(uploaded.error());
     glFinish();  // the upload's cost is the upload's, not the first frame's
     resources_ = std::move(*uploaded);
+    mesh_bounds_ = meshBounds(scene);
     scene_ = &scene;
     upload_ms_ = msSince(start);
     return {};
@@ -96,7 +111,8 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
     if (!scene_ || !resources_) return runtimeError("internal: renderFrame without a scene (call setScene)");
     const auto frame_start = Clock::now();
     const Scene& scene = *scene_;
-    PlannedFrame f = decide(scene, input, options);
+    if (auto fits = checkLayoutFits(scene, options); !fits) return std::unexpected(fits.error());
+    PlannedFrame f = decide(scene, mesh_bounds_, input, options);
     if (options.dump && !strategyUsesGBuffer(f.plan.strategy))
         return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
 

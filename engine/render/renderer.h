@@ -6,6 +6,7 @@
 #pragma once
 
 #include "frame/frame_plan.h"
+#include "frame/shading_origin.h"
 #include "gl/vertex_array.h"
 #include "passes/frame_resources.h"
 #include "passes/program_cache.h"
@@ -78,6 +79,7 @@ private:
     FrameResources frame_buffers_;
     const Scene* scene_ = nullptr;
     std::optional<SceneResources> resources_;
+    std::vector<Box> mesh_bounds_;  // of scene_, for each frame's shading origin
     double upload_ms_ = 0.0;
 };
 

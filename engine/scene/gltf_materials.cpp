@@ -8,9 +8,6 @@
 namespace gbr::gltf {
 namespace {
 
-constexpr double kDielectricF0 = 0.04;  // glTF's fixed reflectance of non-metals
-constexpr double kAmbient = 0.1;        // the scene-file default, so both kinds of scene agree
-
 // Colour factors must lie in [0,1] (glTF 2.0 and SPEC 2); clamp with a warning, but NaN/Inf is
 // an error since no clamp makes it meaningful.
 Result<glm::dvec4> colorFactor(const Context& ctx, const std::vector<double>& v, std::size_t n,
@@ -38,33 +35,6 @@ Result<double> unitFactor(const Context& ctx, double v, const std::string& eleme
 }
 
 }  // namespace
-
-PhongTerms phongFromMetallicRoughness(const glm::dvec3& base_color, double metallic,
-                                      double roughness) {
-    const glm::dvec3 base = glm::clamp(base_color, 0.0, 1.0);
-    const double m = std::clamp(metallic, 0.0, 1.0);
-    const double r = std::clamp(roughness, 0.0, 1.0);
-    PhongTerms t;
-    // Reflectance at normal incidence, split into magnitude (k_specular) and tint (colour).
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(kDielectricF0), base, m);
-    const double e = std::max({f0.r, f0.g, f0.b});
-    t.specular_color = e > 0.0 ? glm::clamp(f0 / e, 0.0, 1.0) : glm::dvec3(1.0);
-    // Blinn-Phong exponent matching a Beckmann/GGX lobe of alpha = r^2, divided by 4 because
-    // gbr's lobe is Phong (reflect(l, n) . v): the angle to the mirror direction is about
-    // twice the half-vector angle.
-    const double alpha = std::max(r * r, 1e-3);
-    t.shininess = std::clamp((2.0 / (alpha * alpha) - 2.0) / 4.0, 1.0, 1024.0);
-    // A Phong lobe k_s (r.v)^n reflects k_s * 2 / (n + 2) of the incident light (with k = 1
-    // meaning a white Lambertian surface), so it carries the energy e when k_s = e (n + 2) / 2.
-    // Smooth surfaces would need k_s > 1: cap it, leaving dielectrics at least 2/3 of the
-    // budget for their diffuse term and giving metals all of it.
-    t.k_ambient = kAmbient;
-    const double cap = (1.0 - kAmbient) * (1.0 / 3.0 + (2.0 / 3.0) * m);
-    t.k_specular = std::min(e * (t.shininess + 2.0) / 2.0, cap);
-    // Metals have no diffuse term; the rest of the budget is the dielectric's diffuse.
-    t.k_diffuse = (1.0 - m) * (1.0 - t.k_ambient - t.k_specular);
-    return t;
-}
 
 std::optional<int> normalMapTexcoord(const Context& ctx, int index) {
     if (index < 0 || static_cast<std::size_t>(index) >= ctx.model.materials.size())
@@ -105,14 +75,17 @@ Result<int> importMaterial(Context& ctx, int index) {
     if (!roughness) return std::unexpected(roughness.error());
     mat.metallic = *metallic;
     mat.roughness = *roughness;
+    // The material's own Phong terms (below) take the texture's mean for its texels; the
+    // renderers sample it per pixel and apply the same rule there (docs/gltf.md).
+    glm::dvec2 mean_metallic_roughness(1.0);
     if (pbr.metallicRoughnessTexture.index >= 0) {
-        // One Phong term set per material: the texture's mean stands in for its pixels.
-        auto mean =
-            meanMetallicRoughness(ctx, slotOf(pbr.metallicRoughnessTexture),
-                                  element + ".pbrMetallicRoughness.metallicRoughnessTexture");
+        const std::string where = element + ".pbrMetallicRoughness.metallicRoughnessTexture";
+        auto mean = meanMetallicRoughness(ctx, slotOf(pbr.metallicRoughnessTexture), where);
         if (!mean) return std::unexpected(mean.error());
-        mat.metallic *= mean->x;
-        mat.roughness *= mean->y;
+        mean_metallic_roughness = *mean;
+        auto ref = importTexture(ctx, slotOf(pbr.metallicRoughnessTexture), false, where);
+        if (!ref) return std::unexpected(ref.error());
+        mat.metallic_roughness_texture = *ref;
     }
     mat.color = glm::dvec3(*base);
 
@@ -124,11 +97,13 @@ Result<int> importMaterial(Context& ctx, int index) {
     }
     // A metal's specular colour is its base colour, but k_specular and specular_color are per
     // material: the base texture's mean colour stands in for its texels there.
+    const double mean_metallic = mat.metallic * mean_metallic_roughness.x;
     glm::dvec3 metal_color = mat.color;
-    if (mat.base_texture.valid() && mat.metallic > 0.0)
+    if (mat.base_texture.valid() && mean_metallic > 0.0)
         metal_color *=
             meanLinearColor(ctx.scene.textures[static_cast<std::size_t>(mat.base_texture.texture)]);
-    const PhongTerms terms = phongFromMetallicRoughness(metal_color, mat.metallic, mat.roughness);
+    const PhongTerms terms = phongFromMetallicRoughness(metal_color, mean_metallic,
+                                                        mat.roughness * mean_metallic_roughness.y);
     mat.specular_color = terms.specular_color;
     mat.k_ambient = terms.k_ambient;
     mat.k_diffuse = terms.k_diffuse;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "scene/gltf_context.h"
+#include "scene/metallic_roughness.h"
 
 #include <glm/glm.hpp>
 
@@ -9,18 +10,9 @@
 
 namespace gbr::gltf {
 
-struct PhongTerms {
-    glm::dvec3 specular_color{1.0};
-    double k_ambient = 0.1;
-    double k_diffuse = 0.6;
-    double k_specular = 0.3;
-    double shininess = 12.0;
-};
-
-// The energy-conserving rule: k_ambient + k_diffuse + k_specular <= 1 for every input, all
-// colours in [0,1]. Inputs are clamped to [0,1] first.
-PhongTerms phongFromMetallicRoughness(const glm::dvec3& base_color, double metallic,
-                                      double roughness);
+// The rule itself lives in scene/metallic_roughness.h (the reference applies it per pixel).
+using gbr::PhongTerms;
+using gbr::phongFromMetallicRoughness;
 
 // The Scene::materials index of glTF material `index`, imported on first use with its
 // textures. -1 (a primitive without material) maps to materials[0], the scene's default.

@@ -112,11 +112,15 @@ struct Material {
     TextureRef emissive_texture;   // multiplies `emission` (sRGB)
     AlphaMode alpha_mode = AlphaMode::Opaque;  // opacity < 1 in a scene file means Blend
     double alpha_cutoff = 0.5;
-    // glTF metallic-roughness values the Phong terms above were derived from (docs/gltf.md),
-    // after folding in the mean of a metallicRoughness texture. Informational only: the
-    // shading uses k_*, shininess and specular_color. Scene-file materials keep the defaults.
+    // glTF metallic-roughness factors. The Phong terms above were derived from them
+    // (docs/gltf.md), times the mean of `metallic_roughness_texture` when there is one: what
+    // stands for the material as a whole. Where that texture is present the renderers sample
+    // it per pixel instead (B metallic, G roughness, linear, times these factors) and derive
+    // the terms there with the same rule (scene/metallic_roughness.h) from the pixel's C_dif.
+    // Scene-file materials keep the defaults and no texture.
     double metallic = 0.0;
     double roughness = 1.0;
+    TextureRef metallic_roughness_texture;
 
     bool transparent() const { return alpha_mode == AlphaMode::Blend || opacity < 1.0; }
 };

@@ -11,6 +11,8 @@ const char* pixelFormatName(PixelFormat format) {
         case PixelFormat::RG16: return "RG16";
         case PixelFormat::RG16Snorm: return "RG16_SNORM";
         case PixelFormat::RG32UI: return "RG32UI";
+        case PixelFormat::RGBA16UI: return "RGBA16UI";
+        case PixelFormat::RGBA8UI: return "RGBA8UI";
         case PixelFormat::R32UI: return "R32UI";
         case PixelFormat::R32F: return "R32F";
         case PixelFormat::Depth32F: return "DEPTH32F";
@@ -21,8 +23,8 @@ const char* pixelFormatName(PixelFormat format) {
 int pixelFormatBytes(PixelFormat format) {
     switch (format) {
         case PixelFormat::RGBA32F: return 16;
-        case PixelFormat::RGBA16F: case PixelFormat::RG32UI: return 8;
-        case PixelFormat::RGBA8: case PixelFormat::RGB10A2: case PixelFormat::RG16:
+        case PixelFormat::RGBA16F: case PixelFormat::RG32UI: case PixelFormat::RGBA16UI: return 8;
+        case PixelFormat::RGBA8: case PixelFormat::RGBA8UI: case PixelFormat::RGB10A2: case PixelFormat::RG16:
         case PixelFormat::RG16Snorm: case PixelFormat::R32UI: case PixelFormat::R32F:
         case PixelFormat::Depth32F: return 4;
     }
@@ -32,7 +34,8 @@ int pixelFormatBytes(PixelFormat format) {
 bool isDepthFormat(PixelFormat format) { return format == PixelFormat::Depth32F; }
 
 bool isIntegerFormat(PixelFormat format) {
-    return format == PixelFormat::RG32UI || format == PixelFormat::R32UI;
+    return format == PixelFormat::RG32UI || format == PixelFormat::R32UI || format == PixelFormat::RGBA16UI ||
+           format == PixelFormat::RGBA8UI;
 }
 
 }  // namespace gbr

@@ -14,6 +14,8 @@ enum class PixelFormat : std::uint8_t {
     RG16,
     RG16Snorm,
     RG32UI,
+    RGBA16UI,
+    RGBA8UI,
     R32UI,
     R32F,
     Depth32F,

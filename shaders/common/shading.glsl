@@ -2,8 +2,10 @@
 // engine/reference/shading.cpp implements the same equations in double, function for
 // function and in the same order, so the two can be read side by side.
 //
-// Everything is in view space: the eye is at the origin, so v = normalize(-p). Lighting in
-// camera-relative coordinates keeps the precision of scenes far from the world origin (4.3).
+// Everything is in shading space: view space's axes, an origin near the visible geometry
+// (chosen per frame on the CPU), the eye at u_eye. Lighting relative to an origin near what
+// it lights keeps the precision of scenes far from the world origin and of cameras far from
+// their scene (4.3).
 //
 // The numerics of 4.3, in short: every product that can overflow is one multiplication of the
 // light's intensity by a finite factor, saturated at the largest float, so a zero factor
@@ -11,7 +13,7 @@
 // work on 1 - cos, computed from the vectors themselves, never on a cos that rounds to 1.
 //
 // Variant defines (from ShaderFlags): GBR_HAS_DIRECTIONAL, GBR_HAS_POINT, GBR_HAS_SPOT,
-// GBR_HAS_SPECULAR, GBR_HAS_TOON.
+// GBR_HAS_SPECULAR, GBR_HAS_TOON, GBR_HAS_METALLIC_ROUGHNESS_TEXTURE.
 
 const float GBR_USE_EXPONENT = 2.0;     // GpuLight.attenuation_one_minus_cos_inner.w: no smooth cone
 const float GBR_MIN_ATTENUATION = 1e-8; // D(d) floor of 4.1
@@ -35,7 +37,21 @@ struct Surface {
     vec3 diffuse_color;  // C_dif = colour x texture x vertex colour
     vec3 emission;       // material emission x emissive texture
     uint material;
+    vec2 metallic_roughness;  // glTF factors x texture, where the material samples one
 };
+
+#include "common/metallic_roughness.glsl"
+
+// The material table's entry for s, with its Phong terms derived from the pixel's metallic
+// and roughness where the material samples a metallicRoughness texture. Every loop over
+// lights starts from this, not from u_materials[s.material] directly.
+GpuMaterial surfaceMaterial(Surface s) {
+    GpuMaterial m = u_materials[s.material];
+#ifdef GBR_HAS_METALLIC_ROUGHNESS_TEXTURE
+    if (m.metallic_roughness.z == 1.0) m = withMetallicRoughness(m, s.diffuse_color, s.metallic_roughness);
+#endif
+    return m;
+}
 
 // The four terms of 4.2, kept apart for `gbr dump`; their sum is the pixel.
 struct LightingTerms {
@@ -45,16 +61,16 @@ struct LightingTerms {
     vec3 emission;
 };
 
-// v of 4.2 in view space: orthographic cameras look along -z everywhere, perspective ones
-// towards the eye at the origin.
+// v of 4.2 in shading space: orthographic cameras look along -z everywhere, perspective ones
+// towards the eye at u_eye.
 vec3 directionToEye(vec3 p) {
-    return u_params.y == 1.0 ? vec3(0.0, 0.0, 1.0) : normalize(-p);
+    return u_params.y == 1.0 ? vec3(0.0, 0.0, 1.0) : normalize(u_eye.xyz - p);
 }
 
-// |p - e| of 4.1's on-the-point rule: the eye (the camera position, for orthographic cameras
-// too) is the view-space origin.
+// |p - e| of 4.1's on-the-point rule, e the eye (the camera position, for orthographic
+// cameras too).
 float distanceFromEye(vec3 p) {
-    return length(p);
+    return length(p - u_eye.xyz);
 }
 
 // intensity x factor for finite intensity and factor >= 0, saturated at the largest float:
@@ -220,7 +236,7 @@ LightingTerms unlitTerms(Surface s, GpuMaterial m) {
 
 // Every light of the scene, each type's loop compiled only when the scene has that type.
 LightingTerms shadeAllLights(Surface s) {
-    GpuMaterial m = u_materials[s.material];
+    GpuMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
     for (uint i = 0u; i < u_light_ranges.x; ++i)

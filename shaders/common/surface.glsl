@@ -1,9 +1,10 @@
 // Building the shading inputs of a rasterised fragment: the geometry pass stores them in the
 // G-buffer, the forward paths shade them at once. One copy, so both see the same surface.
 //
-// Variant defines: GBR_HAS_TEXTURES (base colour textures are sampled).
+// Variant defines: GBR_HAS_TEXTURES (base colour textures are sampled),
+// GBR_HAS_METALLIC_ROUGHNESS_TEXTURE (glTF metallicRoughness textures are sampled).
 
-in vec3 v_position;  // view space
+in vec3 v_position;  // shading space (view axes, origin near the geometry)
 in vec3 v_normal;    // view space, not normalised
 in vec4 v_tangent;   // view space tangent, w = handedness x sign(det)
 in vec2 v_uv0;
@@ -22,6 +23,8 @@ uniform mat3 u_normal_uv_transform;
 uniform float u_normal_scale;
 uniform int u_emissive_texture_uv; // -1: no emissive texture; else the UV set it uses
 uniform mat3 u_emissive_uv_transform;
+uniform int u_metallic_roughness_texture_uv; // -1: no metallicRoughness texture; else its UV set
+uniform mat3 u_metallic_roughness_uv_transform;
 
 #ifdef GBR_HAS_TEXTURES
 layout(binding = GBR_UNIT_BASE_TEXTURE) uniform sampler2D u_base_texture;
@@ -29,15 +32,24 @@ layout(binding = GBR_UNIT_BASE_TEXTURE) uniform sampler2D u_base_texture;
 #ifdef GBR_HAS_EMISSIVE_TEXTURE
 layout(binding = GBR_UNIT_EMISSIVE_TEXTURE) uniform sampler2D u_emissive_texture;
 #endif
+#ifdef GBR_HAS_METALLIC_ROUGHNESS_TEXTURE
+layout(binding = GBR_UNIT_METALLIC_ROUGHNESS_TEXTURE) uniform sampler2D u_metallic_roughness_texture;
+#endif
+// Whether a vector of this squared length can be normalised: not (nearly) zero, and finite
+// (a NaN or infinite vertex normal or tangent must fall back like a zero one, SPEC 4.3).
+bool usableSquaredLength(float length2) {
+    return !isnan(length2) && !isinf(length2) && length2 >= GBR_MIN_SQUARED_LENGTH;
+}
+
 #ifdef GBR_HAS_NORMAL_MAP
 layout(binding = GBR_UNIT_NORMAL_TEXTURE) uniform sampler2D u_normal_texture;
 
 // The tangent-space normal map applied to unit normal n (glTF: scaled xy, bitangent
-// w * cross(n, t)); a surface without usable tangents keeps n.
+// w * cross(n, t)); a surface without usable tangents (zero, NaN or infinite) keeps n.
 vec3 applyNormalMap(vec3 n) {
     if (u_normal_texture_uv < 0) return n;
     vec3 t = v_tangent.xyz - dot(v_tangent.xyz, n) * n;  // Gram-Schmidt against n
-    if (dot(t, t) < GBR_MIN_SQUARED_LENGTH) return n;
+    if (!usableSquaredLength(dot(t, t))) return n;
     t = normalize(t);
     vec3 b = (v_tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t);
     vec2 uv = u_normal_texture_uv == 0 ? v_uv0 : v_uv1;
@@ -48,15 +60,16 @@ vec3 applyNormalMap(vec3 n) {
 }
 #endif
 
-// The unit shading normal of 4.3: the interpolated normal, else the geometric normal, else
-// the direction to the eye; flipped towards the viewer for double-sided materials.
+// The unit shading normal of 4.3: the interpolated normal, else (zero, NaN or infinite) the
+// geometric normal, else the direction to the eye; flipped towards the viewer for
+// double-sided materials.
 vec3 shadingNormal(vec3 to_eye) {
     vec3 n = v_normal;
-    if (dot(n, n) < GBR_MIN_SQUARED_LENGTH) {
+    if (!usableSquaredLength(dot(n, n))) {
         // cross(dFdx, dFdy) faces the viewer; the winding normal of a back face does not.
         n = cross(dFdx(v_position), dFdy(v_position));
         if (!gl_FrontFacing) n = -n;
-        if (dot(n, n) < GBR_MIN_SQUARED_LENGTH) n = to_eye;
+        if (!usableSquaredLength(dot(n, n))) n = to_eye;
     }
     n = normalize(n);
 #ifdef GBR_HAS_NORMAL_MAP
@@ -90,6 +103,19 @@ vec3 surfaceEmission() {
     return e;
 }
 
+// glTF metallic and roughness: the material's factors, times the metallicRoughness texture's
+// blue and green (linear) where it has one.
+vec2 surfaceMetallicRoughness() {
+    vec2 mr = u_materials[u_material].metallic_roughness.xy;
+#ifdef GBR_HAS_METALLIC_ROUGHNESS_TEXTURE
+    if (u_metallic_roughness_texture_uv >= 0) {
+        vec2 uv = u_metallic_roughness_texture_uv == 0 ? v_uv0 : v_uv1;
+        mr *= texture(u_metallic_roughness_texture, (u_metallic_roughness_uv_transform * vec3(uv, 1.0)).xy).bg;
+    }
+#endif
+    return clamp(mr, 0.0, 1.0);
+}
+
 // The surface at this fragment; discards fragments an alpha mask removes.
 Surface rasterSurface() {
     vec4 color = diffuseColorAndAlpha();
@@ -101,5 +127,6 @@ Surface rasterSurface() {
     s.diffuse_color = color.rgb;
     s.emission = surfaceEmission();
     s.material = u_material;
+    s.metallic_roughness = surfaceMetallicRoughness();
     return s;
 }

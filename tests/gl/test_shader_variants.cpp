@@ -97,6 +97,7 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
         {"GBR_UNIT_BASE_TEXTURE", binding::kUnitBaseTexture},
         {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
         {"GBR_UNIT_NORMAL_TEXTURE", binding::kUnitNormalTexture},
+        {"GBR_UNIT_METALLIC_ROUGHNESS_TEXTURE", binding::kUnitMetallicRoughnessTexture},
     };
     EXPECT_EQ(glsl, cpp);
 }
@@ -107,8 +108,8 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
 TEST(ShaderVariants, GBufferUnitsDoNotCollideWithMaterialTextureUnits) {
     skipUnlessEgl();
     const unsigned material_units[] = {binding::kUnitBaseTexture, binding::kUnitEmissiveTexture,
-                                       binding::kUnitNormalTexture};
-    for (GBufferLayoutKind kind : {GBufferLayoutKind::Full})
+                                       binding::kUnitNormalTexture, binding::kUnitMetallicRoughnessTexture};
+    for (GBufferLayoutKind kind : gbufferLayoutKinds())
         for (const GBufferAttachment& a : gbufferLayout(kind).attachments)
             for (unsigned u : material_units) {
                 EXPECT_NE(a.unit, int(u)) << gbufferLayoutName(kind) << " " << a.name;

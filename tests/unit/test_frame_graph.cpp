@@ -200,7 +200,8 @@ TEST(ShaderVariants, RepresentativeSetCoversEveryFlagAloneAndWithEverythingElse)
     // Every flag is on somewhere with all others off, and off somewhere with all others on.
     ShaderFeatures all;
     for (bool* f : {&all.directional, &all.point, &all.spot, &all.specular, &all.toon, &all.textures,
-                    &all.normal_maps, &all.emissive_textures, &all.write_ids, &all.write_terms})
+                    &all.normal_maps, &all.emissive_textures, &all.metallic_roughness_textures,
+                    &all.write_ids, &all.write_terms})
         *f = true;
     const auto flags = all.defines();
     for (const std::string& flag : flags) {
@@ -221,6 +222,11 @@ TEST(ShaderVariants, RepresentativeSetCoversEveryFlagAloneAndWithEverythingElse)
     EXPECT_NE(std::find(prelude.begin(), prelude.end(), "GBR_GBUFFER_FULL"), prelude.end());
     EXPECT_TRUE(tiled.defines().empty());
     EXPECT_LT(set.size(), std::size_t(1) << flags.size()) << "far fewer than all combinations";
+    // Every G-buffer layout is in the set, each with every flag set.
+    for (GBufferLayoutKind layout : gbufferLayoutKinds())
+        EXPECT_EQ(std::count_if(set.begin(), set.end(), [&](const ShaderFeatures& f) { return f.gbuffer == layout; }),
+                  std::ptrdiff_t(set.size() / gbufferLayoutKinds().size()))
+            << gbufferLayoutName(layout);
 }
 
 }  // namespace

@@ -199,7 +199,7 @@ TEST(GltfTextures, DefaultSamplerAndSharedTextures) {
     EXPECT_EQ(t.rgba8, (std::vector<std::uint8_t>{255, 0, 0, 255}));
 }
 
-TEST(GltfTextures, MetallicRoughnessTextureMeanScalesTheFactors) {
+TEST(GltfTextures, MetallicRoughnessTextureIsKeptAndItsMeanMakesTheMaterialTerms) {
     TempDir dir;
     // G (roughness) averages 0.5, B (metallic) averages 0.25 over the four pixels.
     writeFile(dir / "mr.png", pngBytes(2, 2, 3, {0, 0, 0, 0, 255, 255, 0, 255, 0, 0, 0, 0}));
@@ -212,12 +212,18 @@ TEST(GltfTextures, MetallicRoughnessTextureMeanScalesTheFactors) {
     auto s = importFile(w.writeGltf(dir.path(), "mr"));
     ASSERT_TRUE(s) << s.error().message;
     const Material& m = materialOf(*s);
-    EXPECT_NEAR(m.metallic, 0.8 * 0.25, 1e-12);
-    EXPECT_NEAR(m.roughness, 0.6 * 0.5, 1e-12);
-    const auto expected = gltf::phongFromMetallicRoughness(m.color, m.metallic, m.roughness);
+    EXPECT_DOUBLE_EQ(m.metallic, 0.8) << "the factor: renderers multiply the texture in per pixel";
+    EXPECT_DOUBLE_EQ(m.roughness, 0.6);
+    // The material's own terms stand for its mean texel.
+    const auto expected = gltf::phongFromMetallicRoughness(m.color, 0.8 * 0.25, 0.6 * 0.5);
     EXPECT_DOUBLE_EQ(m.k_specular, expected.k_specular);
     EXPECT_DOUBLE_EQ(m.shininess, expected.shininess);
-    EXPECT_TRUE(s->textures.empty()) << "the metallicRoughness texture is folded in, not kept";
+    ASSERT_TRUE(m.metallic_roughness_texture.valid()) << "kept for per-pixel sampling";
+    ASSERT_EQ(s->textures.size(), 1u);
+    const Texture& t = s->textures[std::size_t(m.metallic_roughness_texture.texture)];
+    EXPECT_FALSE(t.srgb) << "data, not colour";
+    EXPECT_EQ(t.rgba8[4 * 1 + 1], 255) << "texel 1's roughness (G)";
+    EXPECT_EQ(t.rgba8[4 * 1 + 2], 255) << "texel 1's metallic (B)";
 }
 
 TEST(GltfExtensions, UnsupportedUsedExtensionsWarnOnceEach) {

@@ -207,11 +207,9 @@ TEST(GltfSamples, DamagedHelmetMaterialUsesAllItsTextures) {
     EXPECT_TRUE(s.textures[static_cast<std::size_t>(m.emissive_texture.texture)].srgb);
     EXPECT_FALSE(s.textures[static_cast<std::size_t>(m.normal_texture.texture)].srgb);
     EXPECT_TRUE(mesh.has_tangents);  // computed: the normal map needs them
-    // Metal parts and rough parts: the texture means land strictly inside (0, 1).
-    EXPECT_GT(m.metallic, 0.0);
-    EXPECT_LT(m.metallic, 1.0);
-    EXPECT_GT(m.roughness, 0.0);
-    EXPECT_LT(m.roughness, 1.0);
+    // Metal parts and rough parts: sampled per pixel from the metallicRoughness texture.
+    ASSERT_TRUE(m.metallic_roughness_texture.valid());
+    EXPECT_FALSE(s.textures[static_cast<std::size_t>(m.metallic_roughness_texture.texture)].srgb);
 }
 
 TEST(GltfSamples, MultiUVTestUsesTexcoord1) {

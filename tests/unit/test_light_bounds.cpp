@@ -108,17 +108,18 @@ TEST(LightBounds, SpotSphereHoldsItsCone) {
 }
 
 // GLSL's addPointOrSpot and spotCone in float, with `coincident_rule` selecting SPEC 4.1's
-// rule for a light on the shaded point (l = -n, D = D(0) within 1e-6 (1 + |p|)) instead of
-// today's d^2 > 1e-30 test. `normal` is what l = -n uses.
+// rule for a light on the shaded point (l = -n, D = D(0) within 1e-6 (1 + |p - eye|)) instead
+// of a d^2 > 1e-30 test. `normal` is what l = -n uses. Positions are in the space the shader
+// lights in, whose origin need not be the eye (shading space, frame/shading_origin.h).
 bool shaderLetsThrough(const Light& light, const glm::vec3& p, const glm::vec3& normal,
-                       float eps, bool coincident_rule) {
+                       float eps, bool coincident_rule, const glm::vec3& eye) {
     const glm::vec3 position(light.position);
     const glm::vec3 abc(light.attenuation);
     const glm::vec3 intensity(light.intensity);
     const glm::vec3 from_light = p - position;
     float d = glm::length(from_light);
     bool on_point = d * d <= 1e-30f;
-    if (coincident_rule && d <= 1e-6f * (1.0f + glm::length(p))) on_point = true;
+    if (coincident_rule && d <= 1e-6f * (1.0f + glm::length(p - eye))) on_point = true;
     const float d_falloff = on_point && coincident_rule ? 0.0f : d;
     const float falloff = 1.0f / std::max(abc.x + abc.y * d_falloff + abc.z * d_falloff * d_falloff, 1e-8f);
     if (falloff * std::max(intensity.r, std::max(intensity.g, intensity.b)) < eps) return false;
@@ -178,6 +179,14 @@ TEST(LightBounds, ShaderNeverLightsOutsideTheBounds) {
         light.type = n % 2 ? LightType::Spot : LightType::Point;
         const double far_away = std::pow(10.0, 4.0 * random.nextUnit());  // 1 m .. 10 km from the eye
         light.position = glm::dvec3(random.nextUnit() - 0.5, random.nextUnit() - 0.5, -1.0) * far_away;
+        // Every third light in shading space: the light within a few metres of the space's
+        // origin and the eye 1 m .. 10 km away from it (a long lens), so the float rounding
+        // is small but SPEC 4.1's on-the-point tolerance, 1e-6 (1 + |p - eye|), is not.
+        glm::dvec3 eye(0.0);
+        if (n % 3 == 2) {
+            eye = glm::dvec3(0.0, 0.0, far_away);
+            light.position *= 3.0 / far_away;
+        }
         light.intensity = {random.nextUnit() * 10.0, random.nextUnit(), random.nextUnit()};
         const int falloff = n % 4;
         light.attenuation = falloff == 0 ? glm::dvec3(1, 0, 1)
@@ -188,7 +197,7 @@ TEST(LightBounds, ShaderNeverLightsOutsideTheBounds) {
         light.direction = glm::normalize(glm::dvec3(random.nextUnit() - 0.5, -1.0, random.nextUnit() - 0.5));
         light.cutoff_deg = n % 5 == 0 ? 0.001 : n % 5 == 1 ? 89.999 : 1.0 + 88.0 * random.nextUnit();
         const double eps = n % 7 == 0 ? 0.0 : 1e-3;
-        const LightBounds bounds = lightBounds(light, eps);
+        const LightBounds bounds = lightBounds(light, eps, eye);
         const double reach = lightReach(light, eps);
         for (int k = 0; k < 500; ++k) {
             const Probe probe = probeNear(light, reach, random);
@@ -196,7 +205,7 @@ TEST(LightBounds, ShaderNeverLightsOutsideTheBounds) {
             const glm::vec3 normal = -glm::vec3(light.direction);
             for (bool rule : {false, true}) {
                 ++probes;
-                if (!shaderLetsThrough(light, probe.shaded, normal, float(eps), rule)) continue;
+                if (!shaderLetsThrough(light, probe.shaded, normal, float(eps), rule, glm::vec3(eye))) continue;
                 ++lit;
                 ASSERT_TRUE(boundsContain(bounds, probe.exact))
                     << "light " << n << " probe " << k << " rule " << rule << " at distance "
@@ -249,6 +258,25 @@ TEST(LightList, KeepsViewSpaceBoundsBesideTheLights) {
     EXPECT_TRUE(list.bounds[2].has_cone);
     EXPECT_EQ(list.bounds[2].cone.axis, glm::dvec3(0, -1, 0));
     EXPECT_LT(list.bounds[2].sphere.radius, 0.6 * list.bounds[2].reach) << "a 10 degree cone's sphere";
+
+    // With a shading origin the GPU copy is in shading space, the bounds stay in view space,
+    // and they are the bounds made in shading space moved back (the padding follows the
+    // shading space's smaller coordinates, the on-the-point term the distance to the eye).
+    const glm::dvec3 origin(0.0, 0.0, -10.0);
+    const LightList shaded = buildLightList(lights, view, frustum, 1e-3, false, origin);
+    ASSERT_EQ(shaded.lights.size(), 3u);
+    EXPECT_EQ(glm::dvec3(glm::vec3(shaded.lights[1].position_range)), glm::dvec3(1, 2, 0)) << "shading space";
+    EXPECT_EQ(shaded.bounds[1].position, glm::dvec3(1, 2, -10)) << "view space";
+    Light in_shading = point;
+    in_shading.position = {1, 2, 0};
+    const LightBounds made = lightBounds(in_shading, 1e-3, -origin);
+    EXPECT_EQ(shaded.bounds[1].reach, made.reach);
+    EXPECT_LT(shaded.bounds[1].reach, list.bounds[1].reach) << "|L| is 2.2 instead of 10.2";
+    EXPECT_EQ(shaded.bounds[2].cone.apex - origin, lightBounds([&] {
+                  Light s = spot;
+                  s.position = {1, 2, 0};
+                  return s;
+              }(), 1e-3, -origin).cone.apex);
 }
 
 }  // namespace
