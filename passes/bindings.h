@@ -12,4 +12,5 @@ inline constexpr unsigned kCounters = 5;
 inline constexpr unsigned kUnitBaseTexture = 3;
 inline constexpr unsigned kUnitEmissiveTexture = 6;
 inline constexpr unsigned kUnitNormalTexture = 8;
+inline constexpr unsigned kUnitMetallicRoughnessTexture = 9;
 }  // namespace gbr::binding

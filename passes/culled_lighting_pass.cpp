@@ -58,7 +58,7 @@ TileDepths tileDepthBounds(const gl::Texture2D& depth_texture, const TileGrid& g
     return out;
 }
 
-// SPEC 9's oracle at one point (view space): the light's incident intensity reaches the
+// SPEC 9's oracle at one point (shading space, as the lights): the light's incident intensity reaches the
 // cutoff, inside its range and cone. Evaluated only for lights in the point's cell list,
 // which culling guarantees to hold every light that reaches the cell.
 bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
@@ -152,10 +152,12 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
                     std::size_t cell = std::size_t(y / grid.tile_size) * std::size_t(grid.tilesX()) +
                                        std::size_t(x / grid.tile_size);
                     if (clustered) cell += std::size_t(clusters.sliceOf(-p.z)) * grid.tileCount();
+                    // The lights live in shading space (frame/shading_origin.h).
+                    const glm::dvec3 shaded = p - frame.view.shading_origin;
                     stats.oracle_pairs += plan.lights.directional_end;
                     for (std::uint32_t i : bins->list(cell)) {
                         const std::size_t index = first + i;
-                        stats.oracle_pairs += reaches(plan.lights.lights[index], index >= plan.lights.point_end, p,
+                        stats.oracle_pairs += reaches(plan.lights.lights[index], index >= plan.lights.point_end, shaded,
                                                       frame.options.cutoff);
                     }
                 }

@@ -32,7 +32,7 @@ void main() {
     if (!readGBuffer(pixel, s)) discard;  // no geometry: keeps the background, never lit
 #ifdef GBR_LIGHT_LISTS
     uint evaluated;
-    LightingTerms terms = shadeListedLights(s, lightCell(pixel, distanceAlongViewAxis(s.position)), evaluated);
+    LightingTerms terms = shadeListedLights(s, lightCell(pixel, viewDepthOf(s.position)), evaluated);
 #else
     LightingTerms terms = shadeAllLights(s);
     uint evaluated = u_light_ranges.z;  // every light, every pixel

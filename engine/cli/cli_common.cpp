@@ -37,13 +37,14 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
         ->capture_default_str();
-    // Only what is built is offered (volumes, tiled, clustered and the compact layout of
-    // SPEC 5 are later work), so --help tells the truth.
+    // Only what is built is offered (volumes is later work), so --help tells the truth.
     command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive, tiled, clustered")
         ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "tiled", "clustered"}))
         ->capture_default_str();
-    command.add_option("--gbuffer", o.gbuffer, "G-buffer layout: full (32-bit float positions and normals)")
-        ->check(CLI::IsMember({"full"}))
+    command.add_option("--gbuffer", o.gbuffer,
+                       "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
+                       "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
+        ->check(CLI::IsMember({"full", "compact"}))
         ->capture_default_str();
     if (!writes_output) return;
     command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
@@ -136,8 +137,8 @@ Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     RenderOptions r;
     if (auto strategy = strategyFromName(o.lighting)) r.strategy = *strategy;
     else return badInput("--lighting " + o.lighting + ": unknown strategy (available: auto, forward, deferred-naive, tiled, clustered)");
-    if (o.gbuffer != "full")
-        return badInput("--gbuffer " + o.gbuffer + ": not implemented yet (available: full)");
+    if (o.gbuffer == "compact") r.gbuffer = GBufferLayoutKind::Compact;
+    else if (o.gbuffer != "full") return badInput("--gbuffer " + o.gbuffer + ": unknown layout (available: full, compact)");
     if (!(o.cutoff >= 0.0) || o.cutoff > 1e30)
         return badInput("--cutoff: must be a finite number >= 0");
     r.cutoff = o.cutoff;

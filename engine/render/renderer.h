@@ -6,6 +6,7 @@
 #pragma once
 
 #include "frame/frame_plan.h"
+#include "frame/shading_origin.h"
 #include "gl/vertex_array.h"
 #include "passes/culled_lighting_pass.h"
 #include "passes/frame_resources.h"
@@ -91,6 +92,7 @@ private:
     LightCullingBuffers culling_;
     const Scene* scene_ = nullptr;
     std::optional<SceneResources> resources_;
+    std::vector<Box> mesh_bounds_;  // of scene_, for each frame's shading origin
     double upload_ms_ = 0.0;
     PassObserver pass_observer_;
 };

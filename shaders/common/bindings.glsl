@@ -11,3 +11,4 @@
 #define GBR_BINDING_LIGHT_CELLS 3   // SSBO: uvec2 (offset, count) per tile or cluster
 #define GBR_BINDING_LIGHT_INDICES 4 // SSBO: uint light indices, every list in cell order
 #define GBR_BINDING_COUNTERS 5      // SSBO: evaluated pixel-light pairs (lo, hi words)
+#define GBR_UNIT_METALLIC_ROUGHNESS_TEXTURE 9

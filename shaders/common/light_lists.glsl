@@ -18,10 +18,6 @@ uniform float u_slice_scale;  // slice = floor(log(depth) * scale + bias), clamp
 uniform float u_slice_bias;
 #endif
 
-// The view-axis distance of a shading-space position (the eye looks down -z from the
-// origin of the shading space).
-float distanceAlongViewAxis(vec3 p) { return -p.z; }
-
 // The cell of a pixel whose surface lies at view-axis distance `depth` (clusters only).
 uint lightCell(ivec2 pixel, float depth) {
     uvec2 tile = uvec2(pixel) / uint(GBR_TILE_SIZE);

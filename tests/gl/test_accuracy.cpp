@@ -94,8 +94,11 @@ constexpr Bounds kBaseLevelTextureBounds{5e-3, 5e-3, 0.005};
 // to ~1/255, ~4e-3 rad, and the highlight pow(max(dot(r, v), 0), shininess) turns that into a
 // relative error of shininess x angle x tan(angle to the peak), percent-level at the edge of
 // a highlight. Measured without the normal map: 1.3e-3 RMSE, 8e-4 of the peak; with it but
-// without specular: 1.9e-3 and 1.3e-3; with both: 6.5e-3 and 1.0e-2. Bounds: 2e-2 and 3e-2 (3x).
-constexpr Bounds kNormalMappedBaseLevelBounds{2e-2, 3e-2, 0.005};
+// without specular: 1.9e-3 and 1.3e-3; with both: 6.5e-3 and 1.0e-2. The metallic-roughness
+// texture, sampled per pixel since, passes the same 8-bit filter and feeds the exponent
+// (shininess from roughness), which the highlight amplifies like the normal: measured 9.2e-3
+// RMSE and 4.4e-2 of the peak at one highlight edge. Bounds: 2e-2 and 6e-2 (2x and 1.4x).
+constexpr Bounds kNormalMappedBaseLevelBounds{2e-2, 6e-2, 0.005};
 
 // Textures with their own samplers (trilinear mipmaps: the scene-file default and the glTF
 // samples'). GL averages a mip level where the texture is minified, the reference takes the
@@ -107,8 +110,8 @@ constexpr Bounds kNormalMappedBaseLevelBounds{2e-2, 3e-2, 0.005};
 // orientation or colour space would give relative RMSE of order 1.
 constexpr Bounds kMipmappedCheckerBounds{0.5, 1.0, 0.005};
 constexpr Bounds kMipmappedGltfBounds{0.2, 1.0, 0.005};
-// DamagedHelmet: 2048^2 textures on ~10000 pixels, minified ~15x; measured 0.27 (0.36 with
-// an earlier loader's framing, farther away).
+// DamagedHelmet: 2048^2 textures on ~10000 pixels, minified ~15x; measured 0.42 with
+// metallic-roughness sampled per pixel (0.27 with its mean, 0.36 with an earlier framing).
 constexpr Bounds kMipmappedHelmetBounds{0.75, 1.0, 0.005};
 
 // ----------------------------------------------------------------------------------------
@@ -551,8 +554,8 @@ TEST(Accuracy, GltfDuck) {
 }
 
 // Base colour, emissive and normal textures of 2048^2 on a model ~90 pixels high: minified
-// ~15x, so mipmapping dominates the difference (the metallic-roughness texture enters only
-// through its mean, at load time).
+// ~15x, so mipmapping dominates the difference (all four textures, metallic-roughness
+// included, are sampled per pixel).
 TEST(Accuracy, GltfDamagedHelmet) {
     measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedHelmetBounds,
                 kNormalMappedBaseLevelBounds);

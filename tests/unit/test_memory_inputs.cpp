@@ -47,9 +47,9 @@ TEST(GltfFromMemory, GltfWithExternalFilesMatchesTheFileOnDisk) {
     auto from_memory = loadGltfSceneFromMemory(readFile(file), "TwoSidedPlane.gltf",
                                                folderInMemory(file.parent_path()));
     ASSERT_TRUE(from_memory) << from_memory.error().message;
-    // Base colour and normal map are kept; the metallicRoughness image is read too, but only
-    // its means reach the material (docs/gltf.md).
-    EXPECT_EQ(from_memory->textures.size(), 2u);
+    // Base colour, metallic-roughness and normal map: all three images are kept (metallic
+    // and roughness are sampled per pixel, docs/gltf.md).
+    EXPECT_EQ(from_memory->textures.size(), 3u);
     expectSameScene(*from_disk, *from_memory);
 }
 
