@@ -1,9 +1,15 @@
 // gbr bench [SCENE] (SPEC 9): every strategy x light count, steady-state frames of one
 // renderer (the scene uploaded once per light count), medians of --frames after --warmup,
-// timed with a wall clock around glFinish. A table on stdout, bench.json and bench.csv in
+// timed with a wall clock around glFinish. With --error each row is also rendered at a
+// reduced size (--error-size) and measured against the exact CPU reference (SPEC 8, cutoff
+// 0) at that size, traced once per light count; --sweep adds the G-buffer layout and the
+// cutoff EPS as axes (time against error). A table on stdout, bench.json and bench.csv in
 // --out, and the plots drawn by scripts/plot_bench.py when python3-matplotlib is present.
 #include "cli/cli_common.h"
 #include "cli/subcommands.h"
+#include "image/metrics.h"
+#include "reference/reference_renderer.h"
+#include "render/frame_image.h"
 #include "render/renderer.h"
 #include "scene/light_generator.h"
 #include "scene/scene_loader.h"
@@ -14,9 +20,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -25,8 +33,23 @@ namespace gbr::cli {
 
 namespace {
 
+// One point of the sweep: what a row renders with.
+struct Config {
+    LightingStrategy strategy = LightingStrategy::DeferredNaive;
+    GBufferLayoutKind layout = GBufferLayoutKind::Full;
+    double cutoff = 1e-3;
+    std::string label() const {
+        char eps[32];
+        std::snprintf(eps, sizeof eps, "%g", cutoff);
+        return std::string(strategyName(strategy)) + "/" + gbufferLayoutName(layout) + "/" + eps;
+    }
+};
+
 struct Row {
     std::string strategy;
+    std::string layout;
+    double cutoff = 0.0;
+    std::string label;
     std::size_t lights = 0;
     bool skipped = false;
     std::string note;
@@ -36,6 +59,8 @@ struct Row {
     int gbuffer_bytes = 0;
     std::size_t target_bytes = 0;
     std::string auto_choice;
+    std::optional<ImageMetrics> error;  // with --error: against the exact reference
+    std::string error_note;             // why there is no error measurement
 };
 
 double median(std::vector<double> v) {
@@ -73,6 +98,34 @@ Result<std::vector<LightingStrategy>> parseStrategies(const std::string& text) {
     return out;
 }
 
+Result<std::vector<double>> parseCutoffs(const std::string& text) {
+    std::vector<double> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        char* end = nullptr;
+        const double eps = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !(eps >= 0.0) || eps >= 1.0)
+            return badInput("--cutoffs: '" + item + "' is not a cutoff EPS in [0, 1)");
+        out.push_back(eps);
+    }
+    if (out.empty()) return badInput("--cutoffs: give at least one EPS");
+    return out;
+}
+
+Result<std::vector<GBufferLayoutKind>> parseLayouts(const std::string& text) {
+    std::vector<GBufferLayoutKind> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item == "full") out.push_back(GBufferLayoutKind::Full);
+        else if (item == "compact") out.push_back(GBufferLayoutKind::Compact);
+        else return badInput("--layouts: unknown G-buffer layout '" + item + "' (full, compact)");
+    }
+    if (out.empty()) return badInput("--layouts: give at least one layout");
+    return out;
+}
+
 class BenchCommand final : public Subcommand {
 public:
     void attach(CLI::App& app) override {
@@ -88,6 +141,16 @@ public:
         command_->add_option("--out", out_dir_, "folder for bench.json, bench.csv and the plots")->capture_default_str();
         command_->add_option("--budget-s", budget_s_, "skip rows whose estimated time exceeds this many seconds")
             ->capture_default_str();
+        command_->add_flag("--error", error_,
+                           "also measure each row against the exact CPU reference (--cutoff 0) at --error-size");
+        command_->add_option("--error-size", error_size_, "image size of the --error measurement, WxH")
+            ->capture_default_str();
+        command_->add_flag("--sweep", sweep_,
+                           "time against error: every --layouts x --cutoffs x strategy (implies --error)");
+        command_->add_option("--layouts", layouts_, "G-buffer layouts of --sweep, comma-separated")
+            ->capture_default_str();
+        command_->add_option("--cutoffs", cutoffs_, "cutoff EPS values of --sweep, comma-separated")
+            ->capture_default_str();
         addCommonOptions(*command_, options_, true, false);
         options_.size = "1280x720";
     }
@@ -98,6 +161,11 @@ public:
         const bool own_lights = !scene_path_.empty() && command_->count("--lights") == 0;
         auto strategies = parseStrategies(strategies_);
         if (!strategies) return std::unexpected(strategies.error());
+        if (sweep_) error_ = true;
+        int error_w = 0, error_h = 0;
+        if (error_ && (std::sscanf(error_size_.c_str(), "%dx%d", &error_w, &error_h) != 2 || error_w < 1 ||
+                       error_h < 1 || error_w > kMaxImageSide || error_h > kMaxImageSide))
+            return badInput("--error-size: expected WxH with sides in 1.." + std::to_string(kMaxImageSide));
         std::error_code ec;
         std::filesystem::create_directories(out_dir_, ec);
         if (ec) return runtimeError("--out " + out_dir_ + ": cannot create the folder: " + ec.message());
@@ -108,13 +176,29 @@ public:
         if (!base) return std::unexpected(base.error());
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
+        // The sweep's axes; without --sweep the one layout and cutoff of the common options.
+        std::vector<GBufferLayoutKind> layouts{render_options->gbuffer};
+        std::vector<double> cutoffs{render_options->cutoff};
+        if (sweep_) {
+            auto l = parseLayouts(layouts_);
+            if (!l) return std::unexpected(l.error());
+            auto c = parseCutoffs(cutoffs_);
+            if (!c) return std::unexpected(c.error());
+            layouts = *l;
+            cutoffs = *c;
+        }
+        std::vector<Config> configs;
+        for (GBufferLayoutKind layout : layouts)
+            for (double cutoff : cutoffs)
+                for (LightingStrategy strategy : *strategies) configs.push_back({strategy, layout, cutoff});
         auto context = openContext(options_);
         if (!context) return std::unexpected(context.error());
         Renderer renderer;
         std::vector<Row> rows;
         const bool tty = !options_.quiet && ::isatty(2);
-        const std::size_t total_rows = counts->size() * strategies->size();
-        std::map<std::string, std::pair<std::size_t, double>> last;  // strategy -> (lights, ms)
+        const std::size_t total_rows = counts->size() * configs.size();
+        std::map<std::string, std::pair<std::size_t, double>> last;  // label -> (lights, ms)
+        std::optional<std::pair<std::size_t, double>> last_reference;  // (lights, seconds)
         const auto start = std::chrono::steady_clock::now();
         // A scene given on the command line keeps its own lights unless --lights rescales them.
         if (own_lights) *counts = {base->lights.size()};
@@ -124,23 +208,57 @@ public:
                 if (auto ok = rescaleGenerators(scene, n); !ok) return ok;
             if (auto ok = renderer.setScene(scene); !ok) return ok;
             // The oracle (pairs whose contribution reaches the cutoff) is the same for every
-            // strategy: counted once per light count, on the clustered lists.
-            RenderOptions oracle_options = *render_options;
-            oracle_options.strategy = LightingStrategy::Clustered;
-            oracle_options.oracle = true;
-            oracle_options.png_output = false;
-            auto oracle_frame = renderer.renderFrame(frameInputOf(scene), oracle_options);
-            if (!oracle_frame) return std::unexpected(oracle_frame.error());
+            // strategy and layout: counted once per light count and cutoff, on the clustered lists.
+            std::map<double, std::uint64_t> oracle_pairs;
+            for (double cutoff : cutoffs) {
+                RenderOptions oracle_options = *render_options;
+                oracle_options.strategy = LightingStrategy::Clustered;
+                oracle_options.gbuffer = GBufferLayoutKind::Full;
+                oracle_options.cutoff = cutoff;
+                oracle_options.oracle = true;
+                oracle_options.png_output = false;
+                auto oracle_frame = renderer.renderFrame(frameInputOf(scene), oracle_options);
+                if (!oracle_frame) return std::unexpected(oracle_frame.error());
+                oracle_pairs[cutoff] = oracle_frame->oracle_pairs;
+            }
+            // The exact reference at the reduced size, traced once per light count.
+            std::optional<ChannelImage> reference;
+            std::string reference_note;
+            Scene small = scene;
+            small.image.width = error_w;
+            small.image.height = error_h;
+            if (error_) {
+                const double estimate_s = last_reference ? last_reference->second * double(n) /
+                                                               double(std::max<std::size_t>(last_reference->first, 1))
+                                                         : 0.0;
+                if (budget_s_ > 0 && estimate_s > budget_s_) {
+                    char note[160];
+                    std::snprintf(note, sizeof note, "no error: the reference would take about %.0f s > --budget-s %.0f",
+                                  estimate_s, budget_s_);
+                    reference_note = note;
+                } else {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    auto image = renderReference(small, {.cutoff = 0.0, .progress = false, .terms = false, .ids = true});
+                    if (!image) return std::unexpected(image.error());
+                    reference = std::move(*image);
+                    last_reference = {n, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+                }
+            }
             RenderOptions auto_options = *render_options;
             auto_options.strategy = LightingStrategy::Auto;
             auto auto_plan = Renderer::plan(scene, auto_options);
             const std::string auto_choice = auto_plan ? strategyName(auto_plan->strategy) : "?";
-            for (LightingStrategy strategy : *strategies) {
-                Row row{.strategy = strategyName(strategy), .lights = scene.lights.size(), .auto_choice = auto_choice};
-                row.oracle = oracle_frame->oracle_pairs;
+            for (const Config& config : configs) {
+                Row row{.strategy = strategyName(config.strategy),
+                        .layout = gbufferLayoutName(config.layout),
+                        .cutoff = config.cutoff,
+                        .label = config.label(),
+                        .lights = scene.lights.size(),
+                        .auto_choice = auto_choice};
+                row.oracle = oracle_pairs[config.cutoff];
                 // Estimate from this strategy's previous row, scaled by the light count
                 // (the naive strategies are linear in it; the culled ones grow more slowly).
-                if (auto it = last.find(row.strategy); it != last.end() && budget_s_ > 0) {
+                if (auto it = last.find(row.label); it != last.end() && budget_s_ > 0) {
                     const double per_frame = it->second.second * double(n) / double(std::max<std::size_t>(it->second.first, 1));
                     const double estimate_s = per_frame * (frames_ + warmup_) / 1000.0;
                     if (estimate_s > budget_s_) {
@@ -153,7 +271,9 @@ public:
                     }
                 }
                 RenderOptions o = *render_options;
-                o.strategy = strategy;
+                o.strategy = config.strategy;
+                o.gbuffer = config.layout;
+                o.cutoff = config.cutoff;
                 o.png_output = false;
                 std::vector<double> frame_ms;
                 std::map<std::string, std::vector<double>> pass_ms;
@@ -171,13 +291,27 @@ public:
                 row.min_ms = *std::min_element(frame_ms.begin(), frame_ms.end());
                 row.max_ms = *std::max_element(frame_ms.begin(), frame_ms.end());
                 for (const auto& [pass, v] : pass_ms) row.pass_ms[pass] = median(v);
-                last[row.strategy] = {n, row.median_ms};
+                last[row.label] = {n, row.median_ms};
+                if (reference) {
+                    RenderOptions e = o;
+                    e.write_ids = true;  // coverage differences are excluded, as in gbr diff
+                    FrameInput input = frameInputOf(small);
+                    auto frame = renderer.renderFrame(input, e);
+                    if (!frame) return std::unexpected(frame.error());
+                    MetricsOptions m{.tonemap = {scene.image.tonemap, scene.image.exposure},
+                                     .label_a = row.label, .label_b = "reference"};
+                    auto metrics = compareImages(frameChannels(*frame), *reference, m);
+                    if (!metrics) return std::unexpected(metrics.error());
+                    row.error = *metrics;
+                } else if (error_) {
+                    row.error_note = reference_note;
+                }
                 rows.push_back(row);
                 if (tty) {
                     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                     const double left = elapsed / double(rows.size()) * double(total_rows - rows.size());
                     std::fprintf(stderr, "\rgbr bench: row %zu/%zu (%s, %zu lights), about %.0f s left   ",
-                                 rows.size(), total_rows, row.strategy.c_str(), row.lights, left);
+                                 rows.size(), total_rows, row.label.c_str(), row.lights, left);
                 }
             }
         }
@@ -208,50 +342,86 @@ private:
         return scene;
     }
 
-    static void printTable(const std::vector<Row>& rows) {
-        std::printf("%-15s %8s %10s %10s %10s %14s %14s %6s  %s\n", "strategy", "lights", "median_ms", "min_ms",
-                    "max_ms", "evaluated", "oracle", "eff", "passes (median ms)");
+    static std::string passList(const Row& r, const char* separator, const char* format) {
+        std::string out;
+        for (const auto& [p, ms] : r.pass_ms) {
+            char item[96];
+            std::snprintf(item, sizeof item, format, p.c_str(), ms);
+            out += (out.empty() ? "" : separator) + std::string(item);
+        }
+        return out;
+    }
+
+    static double efficiency(const Row& r) { return r.evaluated ? double(r.oracle) / double(r.evaluated) : 0.0; }
+
+    void printTable(const std::vector<Row>& rows) const {
+        std::printf("%-32s %8s %10s %10s %10s %14s %14s %6s", "strategy/layout/cutoff", "lights", "median_ms",
+                    "min_ms", "max_ms", "evaluated", "oracle", "eff");
+        if (error_) std::printf(" %10s %8s", "rel_rmse", "psnr_db");
+        std::printf("  %s\n", "passes (median ms)");
         for (const Row& r : rows) {
             if (r.skipped) {
-                std::printf("%-15s %8zu  %s\n", r.strategy.c_str(), r.lights, r.note.c_str());
+                std::printf("%-32s %8zu  %s\n", r.label.c_str(), r.lights, r.note.c_str());
                 continue;
             }
-            std::string passes;
-            for (const auto& [p, ms] : r.pass_ms) {
-                char item[64];
-                std::snprintf(item, sizeof item, "%s %.1f ", p.c_str(), ms);
-                passes += item;
-            }
-            std::printf("%-15s %8zu %10.1f %10.1f %10.1f %14llu %14llu %6.3f  %s\n", r.strategy.c_str(), r.lights,
+            std::printf("%-32s %8zu %10.1f %10.1f %10.1f %14llu %14llu %6.3f", r.label.c_str(), r.lights,
                         r.median_ms, r.min_ms, r.max_ms, (unsigned long long)r.evaluated,
-                        (unsigned long long)r.oracle, r.evaluated ? double(r.oracle) / double(r.evaluated) : 0.0,
-                        passes.c_str());
+                        (unsigned long long)r.oracle, efficiency(r));
+            if (error_ && r.error) std::printf(" %10.3g %8.1f", r.error->relative_rmse, r.error->psnr_db);
+            else if (error_) std::printf(" %10s %8s", "-", "-");
+            std::printf("  %s\n", passList(r, " ", "%s %.1f").c_str());
         }
+        for (const Row& r : rows)
+            if (!r.error_note.empty()) {
+                std::printf("%zu lights: %s\n", r.lights, r.error_note.c_str());
+                break;
+            }
+    }
+
+    // Non-finite numbers (an identical pair's PSNR) become null, as in gbr diff --json.
+    static nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+    static nlohmann::json errorJson(const Row& r) {
+        if (!r.error) return nlohmann::json();
+        const ImageMetrics& e = *r.error;
+        return {{"relative_rmse", finiteOrNull(e.relative_rmse)}, {"rmse", e.rmse}, {"max_abs", e.max_abs},
+                {"psnr_db", finiteOrNull(e.psnr_db)}, {"pixels_over_one_step", e.pixels_over_one_step},
+                {"compared_pixels", e.compared_pixels}, {"coverage_mismatch_share", e.coverage_mismatch_share},
+                {"nan_pixels", e.nonfinite_a.nan_pixels}, {"inf_pixels", e.nonfinite_a.inf_pixels}};
     }
 
     Result<void> writeOutputs(const std::vector<Row>& rows, const std::string& backend) {
         nlohmann::json json_rows = nlohmann::json::array();
-        std::string csv = "strategy,lights,skipped,median_ms,min_ms,max_ms,evaluated_pairs,oracle_pairs,efficiency,"
-                          "gbuffer_bytes_per_pixel,target_bytes,auto_choice,passes\n";
+        std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,evaluated_pairs,oracle_pairs,"
+                          "efficiency,gbuffer_bytes_per_pixel,target_bytes,auto_choice,relative_rmse,max_abs,psnr_db,"
+                          "pixels_over_one_step,passes\n";
         for (const Row& r : rows) {
-            const double eff = r.evaluated ? double(r.oracle) / double(r.evaluated) : 0.0;
-            json_rows.push_back({{"strategy", r.strategy}, {"lights", r.lights}, {"skipped", r.skipped},
-                                 {"note", r.note}, {"median_ms", r.median_ms}, {"min_ms", r.min_ms},
-                                 {"max_ms", r.max_ms}, {"pass_ms", r.pass_ms}, {"evaluated_pairs", r.evaluated},
-                                 {"oracle_pairs", r.oracle}, {"efficiency", eff},
-                                 {"gbuffer_bytes_per_pixel", r.gbuffer_bytes}, {"gl_target_bytes", r.target_bytes},
-                                 {"auto_choice", r.auto_choice}});
-            std::string passes;
-            for (const auto& [p, ms] : r.pass_ms) passes += (passes.empty() ? "" : ";") + p + "=" + std::to_string(ms);
-            char line[512];
-            std::snprintf(line, sizeof line, "%s,%zu,%d,%.3f,%.3f,%.3f,%llu,%llu,%.5f,%d,%zu,%s,%s\n", r.strategy.c_str(),
-                          r.lights, r.skipped ? 1 : 0, r.median_ms, r.min_ms, r.max_ms, (unsigned long long)r.evaluated,
-                          (unsigned long long)r.oracle, eff, r.gbuffer_bytes, r.target_bytes, r.auto_choice.c_str(),
-                          passes.c_str());
+            nlohmann::json row = {{"strategy", r.strategy}, {"layout", r.layout}, {"cutoff", r.cutoff},
+                                  {"label", r.label}, {"lights", r.lights}, {"skipped", r.skipped},
+                                  {"note", r.note}, {"median_ms", r.median_ms}, {"min_ms", r.min_ms},
+                                  {"max_ms", r.max_ms}, {"pass_ms", r.pass_ms}, {"evaluated_pairs", r.evaluated},
+                                  {"oracle_pairs", r.oracle}, {"efficiency", efficiency(r)},
+                                  {"gbuffer_bytes_per_pixel", r.gbuffer_bytes}, {"gl_target_bytes", r.target_bytes},
+                                  {"auto_choice", r.auto_choice}, {"error", errorJson(r)}};
+            // The plot script reads the relative RMSE at the top level of a row.
+            if (r.error && std::isfinite(r.error->relative_rmse)) row["relative_rmse"] = r.error->relative_rmse;
+            if (!r.error_note.empty()) row["error_note"] = r.error_note;
+            json_rows.push_back(row);
+            char error_fields[160] = ",,,";
+            if (r.error)
+                std::snprintf(error_fields, sizeof error_fields, "%.6g,%.6g,%.3f,%zu", r.error->relative_rmse,
+                              r.error->max_abs, r.error->psnr_db, r.error->pixels_over_one_step);
+            char line[768];
+            std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
+                          r.strategy.c_str(), r.layout.c_str(), r.cutoff, r.lights, r.skipped ? 1 : 0, r.median_ms,
+                          r.min_ms, r.max_ms, (unsigned long long)r.evaluated, (unsigned long long)r.oracle,
+                          efficiency(r), r.gbuffer_bytes, r.target_bytes, r.auto_choice.c_str(), error_fields,
+                          passList(r, ";", "%s=%f").c_str());
             csv += line;
         }
-        const nlohmann::json doc = {{"backend", backend}, {"size", options_.size}, {"frames", frames_},
-                                    {"warmup", warmup_}, {"cutoff", options_.cutoff}, {"rows", json_rows}};
+        nlohmann::json doc = {{"backend", backend}, {"size", options_.size}, {"frames", frames_},
+                              {"warmup", warmup_}, {"cutoff", options_.cutoff}, {"rows", json_rows}};
+        if (error_) doc["error_size"] = error_size_;
         if (auto ok = writeFileAtomically(out_dir_ + "/bench.json", doc.dump(2) + "\n"); !ok) return ok;
         return writeFileAtomically(out_dir_ + "/bench.csv", csv);
     }
@@ -264,7 +434,12 @@ private:
             printWarning(options_, "no plots: " + script.string() + " not found");
             return;
         }
-        const std::string command = "python3 '" + script.string() + "' '" + out_dir_ + "/bench.json' '" + out_dir_ + "'";
+        // Debian's interpreter, which has python3-matplotlib: a python3 earlier on PATH (pyenv,
+        // a virtual environment) usually lacks it.
+        const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+        const std::string command =
+            python + " '" + script.string() + "' '" + out_dir_ + "/bench.json' '" + out_dir_ + "'";
+        std::fflush(stdout);  // the table first, then anything the script prints
         if (std::system(command.c_str()) != 0)
             printWarning(options_, "no plots: " + command + " failed (is python3-matplotlib installed?)");
         else
@@ -278,6 +453,11 @@ private:
     int warmup_ = 2;
     std::string out_dir_ = "bench";
     double budget_s_ = 120.0;
+    bool error_ = false;
+    std::string error_size_ = "320x180";
+    bool sweep_ = false;
+    std::string layouts_ = "full,compact";
+    std::string cutoffs_ = "0,1e-4,1e-3,1e-2";
     CommonOptions options_;
 };
 

@@ -113,6 +113,7 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
     FramePlan plan;
     plan.layout = options.gbuffer;
     plan.lights = std::move(lights);
+    plan.cutoff = cutoffBound(scene, options.cutoff);
     if (options.strategy == LightingStrategy::Auto) {
         const StrategyChoice choice = chooseStrategy(plan.lights, scene.image.width, scene.image.height);
         plan.strategy = choice.strategy;
@@ -218,6 +219,13 @@ std::string FramePlan::explain() const {
         << n[0] << " directional, " << n[1] << " point, " << n[2] << " spot), "
         << lights.dropped_zero << " dropped for zero intensity, " << lights.dropped_outside
         << " dropped outside the view\n";
+    if (cutoff.eps > 0.0)
+        out << "cutoff " << cutoff.eps << ": limits " << cutoff.limited_lights
+            << " light" << (cutoff.limited_lights == 1 ? "" : "s")
+            << "; a pixel may lose up to EPS x R x the lights culled there (R = " << cutoff.reflectance
+            << "), at most " << cutoff.max_error() << " in linear radiance (--cutoff 0 is exact)\n";
+    else
+        out << "cutoff 0: exact, no light is culled by distance\n";
     out << "triangles: " << triangles << "\n";
     return out.str();
 }

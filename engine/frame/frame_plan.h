@@ -9,6 +9,7 @@
 #include "frame/gbuffer_layout.h"
 #include "frame/pass_graph.h"
 #include "frame/shader_variant.h"
+#include "lighting/cutoff_bound.h"
 #include "lighting/light_list.h"
 #include "scene/scene.h"
 
@@ -84,6 +85,7 @@ struct FramePlan {
     std::vector<TargetInfo> targets;  // the other render targets the frame allocates
     std::vector<std::string> live_resources;  // of the pass graph, in the order they appear
     LightList lights;  // the culled list, in view space
+    CutoffBound cutoff;  // what --cutoff can cost the image (lighting/cutoff_bound.h)
     std::size_t triangles = 0;
     std::size_t transparent_draws = 0;
     std::vector<std::string> warnings;
