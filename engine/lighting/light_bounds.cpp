@@ -89,6 +89,10 @@ LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye) {
     bounds.reach = core * (1.0 + kFloatPad) + slack;
     bounds.sphere = {light.position, bounds.reach};
     if (light.type != LightType::Spot) return bounds;
+    // An unbounded reach (EPS 0 without a range) would put the padded apex infinitely far
+    // back (0 x inf = NaN in the axis' zero components) and lose the light everywhere: such a
+    // spot is bounded by its infinite sphere alone, which every cell meets.
+    if (!std::isfinite(bounds.reach)) return bounds;
 
     // 4. The cone: the shader's cos_phi is within ~20 ulps of the true cosine of the angle
     //    between the float difference vector and the axis; widen by kFloatPad, then move the

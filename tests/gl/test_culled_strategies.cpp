@@ -21,8 +21,8 @@ double peakOf(const ImageRGBA& image) {
     return peak;
 }
 
-void expectAgreesWithNaive(const Scene& scene, const char* what) {
-    const RenderOptions naive_options{.strategy = LightingStrategy::DeferredNaive, .cutoff = 1e-3};
+void expectAgreesWithNaive(const Scene& scene, const char* what, double cutoff = 1e-3) {
+    const RenderOptions naive_options{.strategy = LightingStrategy::DeferredNaive, .cutoff = cutoff};
     const FrameResult naive = renderOrFail(scene, naive_options);
     const double peak = peakOf(naive.radiance);
     ASSERT_GT(peak, 0.0) << what;
@@ -137,6 +137,16 @@ TEST(CulledStrategies, TheDumpsLightChannelIsWhatTheStrategyEvaluated) {
             EXPECT_LT(max_count, 40.0) << strategyName(strategy) << ": culling left every light everywhere";
         }
     }
+}
+
+// --cutoff 0 (exact) leaves lights without a range unbounded: a spot's padded cone would
+// have its apex infinitely far back, which once dropped the showcase's spot from every list
+// (relative RMSE 0.27 against deferred-naive). Unbounded lights reach every cell.
+TEST(CulledStrategies, ExactCutoffKeepsUnboundedPointsAndSpots) {
+    Scene s = builtinShowcaseScene();
+    s.image.width = 96;
+    s.image.height = 54;
+    expectAgreesWithNaive(s, "showcase, cutoff 0", 0.0);
 }
 
 }  // namespace

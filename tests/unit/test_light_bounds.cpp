@@ -171,6 +171,21 @@ Probe probeNear(const Light& light, double reach, SplitMix64& random) {
     return probe;
 }
 
+// EPS 0 without a range: the reach is unbounded, and so must be the bounds, finite numbers
+// everywhere (a padded cone's apex would sit infinitely far back and contain nothing).
+TEST(LightBounds, UnboundedSpotContainsItsWholeCone) {
+    Light spot = pointLight({1, 2, -3}, {1, 1, 1}, {1, 0, 1});
+    spot.type = LightType::Spot;
+    spot.cutoff_deg = 30.0;
+    spot.direction = glm::dvec3(0.0, -1.0, 0.0);
+    const LightBounds b = lightBounds(spot, 0.0);
+    EXPECT_TRUE(std::isinf(b.reach));
+    EXPECT_TRUE(std::isinf(b.sphere.radius));
+    EXPECT_FALSE(std::isnan(b.sphere.centre.x + b.sphere.centre.y + b.sphere.centre.z));
+    for (double d : {0.5, 10.0, 1e4})
+        EXPECT_TRUE(boundsContain(b, spot.position + d * glm::normalize(glm::dvec3(0.2, -1.0, 0.1)))) << d;
+}
+
 TEST(LightBounds, ShaderNeverLightsOutsideTheBounds) {
     SplitMix64 random(2024);
     std::size_t lit = 0, probes = 0;
