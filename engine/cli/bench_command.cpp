@@ -223,6 +223,7 @@ public:
             }
             // The exact reference at the reduced size, traced once per light count.
             std::optional<ChannelImage> reference;
+            std::optional<FrameResult> raster_ids;  // ids at the reduced size, for forward rows
             std::string reference_note;
             Scene small = scene;
             small.image.width = error_w;
@@ -298,6 +299,20 @@ public:
                     FrameInput input = frameInputOf(small);
                     auto frame = renderer.renderFrame(input, e);
                     if (!frame) return std::unexpected(frame.error());
+                    // Forward writes no ids; both rasterise the same triangles, so the G-buffer's
+                    // ids stand for it (as in tests/gl/test_accuracy.cpp) and coverage
+                    // differences at edges are excluded for every strategy alike.
+                    if (frame->object_ids.empty()) {
+                        if (!raster_ids) {
+                            RenderOptions ids = e;
+                            ids.strategy = LightingStrategy::DeferredNaive;
+                            auto ids_frame = renderer.renderFrame(input, ids);
+                            if (!ids_frame) return std::unexpected(ids_frame.error());
+                            raster_ids = std::move(*ids_frame);
+                        }
+                        frame->object_ids = raster_ids->object_ids;
+                        frame->primitive_ids = raster_ids->primitive_ids;
+                    }
                     MetricsOptions m{.tonemap = {scene.image.tonemap, scene.image.exposure},
                                      .label_a = row.label, .label_b = "reference"};
                     auto metrics = compareImages(frameChannels(*frame), *reference, m);
