@@ -38,24 +38,41 @@ def main():
 
     errors = [r for r in rows if r.get("relative_rmse") is not None]
     if errors:
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        # Colour: strategy; marker: G-buffer layout; the cutoff EPS written beside each point.
+        # One light count per plot (the first with errors), so points compare like with like.
+        lights = errors[0]["lights"]
+        errors = [r for r in errors if r["lights"] == lights]
+        fig, ax = plt.subplots(figsize=(7.2, 4.6))
+        strategies = list(dict.fromkeys(r["strategy"] for r in errors))
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        markers = {"full": "o", "compact": "s"}
+        seen = set()
         for r in errors:
-            ax.scatter(max(r["relative_rmse"], 1e-9), r["median_ms"], label=r.get("label", r["strategy"]))
+            e = max(r["relative_rmse"], 1e-9)
+            colour = colours[strategies.index(r["strategy"]) % len(colours)]
+            layout = r.get("layout", "full")
+            key = (r["strategy"], layout)
+            ax.scatter(e, r["median_ms"], color=colour, marker=markers.get(layout, "^"),
+                       label="%s, %s" % key if key not in seen else None)
+            seen.add(key)
+            ax.annotate("%g" % r.get("cutoff", 0), (e, r["median_ms"]), fontsize=6,
+                        xytext=(3, 2), textcoords="offset points", color=colour)
+        # The Pareto front: the points no other point beats on both time and error.
         pts = sorted((max(r["relative_rmse"], 1e-9), r["median_ms"]) for r in errors)
         front, best = [], float("inf")
         for e, t in pts:
             if t < best:
                 front.append((e, t))
                 best = t
-        ax.plot([p[0] for p in front], [p[1] for p in front], "k--", label="Pareto front")
+        ax.step([p[0] for p in front], [p[1] for p in front], "k--", where="post", label="Pareto front")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("relative RMSE against the exact reference")
+        ax.set_xlabel("relative RMSE against the exact reference (labels: cutoff EPS)")
         ax.set_ylabel("frame time, median ms")
+        ax.set_title("time against error, %d lights, %s" % (lights, bench.get("size", "")))
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
         save(fig, os.path.join(out, "bench-error.png"))
-
 
 if __name__ == "__main__":
     main()
