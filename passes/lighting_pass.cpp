@@ -15,7 +15,7 @@ std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
     return out;
 }
 
-void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists) {
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists, bool local_lights) {
     const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
     const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
     std::vector<std::string> reads;
@@ -28,10 +28,13 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
     }
     const bool terms = frame.options.dump;
     const std::size_t lights = frame.plan.lights.lights.size();
-    const std::string what = light_lists == 0 ? "every pixel loops over all " + std::to_string(lights) + " light" +
-                                                    (lights == 1 ? "" : "s")
-                                              : std::string("every pixel loops over its ") +
-                                                    (light_lists == 1 ? "tile's" : "cluster's") + " list";
+    const std::size_t directional = frame.plan.lights.directional_end;
+    const std::string what =
+        !local_lights ? "ambient, emission and " + std::to_string(directional) + " directional light" +
+                            (directional == 1 ? "" : "s") + " at every pixel (point and spot lights by their volumes)"
+        : light_lists == 0 ? "every pixel loops over all " + std::to_string(lights) + " light" + (lights == 1 ? "" : "s")
+                           : std::string("every pixel loops over its ") + (light_lists == 1 ? "tile's" : "cluster's") +
+                                 " list";
     PassDeclaration pass{
         .name = "lighting",
         .reads = reads,
@@ -42,8 +45,9 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
                   ", background pixels not lit",
     };
     if (terms) pass.writes.push_back(resource::kTerms);
-    pass.execute = [&frame, present, terms, light_lists](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, present, terms, light_lists, local_lights](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
+        if (!local_lights) features.point = features.spot = false;
         features.light_lists = light_lists;
         features.tile_size = light_lists > 0 ? unsigned(frame.options.tile_size) : 0u;
         features.textures = false;  // textures were sampled by the geometry pass

@@ -12,7 +12,10 @@ struct FrameContext;
 
 // `light_lists`: 0 every light (deferred-naive), 1 per-tile, 2 per-cluster lists (then the
 // pass also reads light.cells and light.indices from the light-culling pass).
-void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists = 0);
+// `local_lights` false: ambient, emission and directional lights only, point and spot lights
+// compiled out (strategy volumes, whose light-volume pass adds them after).
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists = 0,
+                             bool local_lights = true);
 
 namespace resource {
 inline constexpr const char* kLightCells = "light.cells";

@@ -4,6 +4,7 @@
 #include "passes/forward_pass.h"
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
+#include "passes/volume_lighting_pass.h"
 
 #include <stdexcept>
 
@@ -13,6 +14,7 @@ void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame) {
     switch (frame.plan.strategy) {
         case LightingStrategy::DeferredNaive: addDeferredLightingPass(graph, frame); return;
         case LightingStrategy::Forward: addForwardOpaquePass(graph, frame); return;
+        case LightingStrategy::Volumes: addVolumePasses(graph, frame); return;
         case LightingStrategy::Tiled: addTiledPasses(graph, frame); return;
         case LightingStrategy::Clustered: addClusteredPasses(graph, frame); return;
         case LightingStrategy::Auto: break;

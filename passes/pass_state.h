@@ -12,6 +12,11 @@ struct PassState {
     bool depth_write = false;
     // "over" blending of premultiplied-by-alpha colour (the transparency pass); off otherwise.
     bool blend_over = false;
+    // Additive blending, colour and alpha (the light volumes add each light's share).
+    bool blend_add = false;
+    // No near/far clipping, depth clamped to [0, 1] instead (the light volumes: a proxy that
+    // crosses the near or far plane still covers every pixel it holds).
+    bool depth_clamp = false;
     int viewport_width = 0;
     int viewport_height = 0;
 };
@@ -29,9 +34,15 @@ inline void applyPassState(const PassState& s) {
         // rgb: C = a C_t + (1 - a) C_behind; alpha: A = a + (1 - a) A_behind, which is
         // 1 - prod(1 - a_i) over background and 1 over opaque, as the reference composites.
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else if (s.blend_add) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);
     } else {
         glDisable(GL_BLEND);
     }
+    if (s.depth_clamp) glEnable(GL_DEPTH_CLAMP);
+    else glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_CULL_FACE);  // per draw, by drawSurface, for the passes that draw meshes
     glFrontFace(GL_CCW);
     glViewport(0, 0, s.viewport_width, s.viewport_height);

@@ -1,5 +1,6 @@
 // Lighting pass of the deferred strategies: deferred-naive loops over every light; tiled and
-// clustered (GBR_LIGHT_LISTS 1 or 2) over their cell's list (common/light_lists.glsl).
+// clustered (GBR_LIGHT_LISTS 1 or 2) over their cell's list (common/light_lists.glsl); volumes
+// over the directional lights alone (point and spot compiled out), before its light volumes.
 #include "common/bindings.glsl"
 #include "common/scene_data.glsl"
 #include "common/shading.glsl"
@@ -35,7 +36,18 @@ void main() {
     LightingTerms terms = shadeListedLights(s, lightCell(pixel, viewDepthOf(s.position)), evaluated);
 #else
     LightingTerms terms = shadeAllLights(s);
-    uint evaluated = u_light_ranges.z;  // every light, every pixel
+    // Every light of each type whose loop is compiled in, at every pixel (strategy volumes
+    // compiles point and spot lights out: its light volumes evaluate them).
+    uint evaluated = 0u;
+#ifdef GBR_HAS_DIRECTIONAL
+    evaluated += u_light_ranges.x;
+#endif
+#ifdef GBR_HAS_POINT
+    evaluated += u_light_ranges.y - u_light_ranges.x;
+#endif
+#ifdef GBR_HAS_SPOT
+    evaluated += u_light_ranges.z - u_light_ranges.y;
+#endif
 #endif
     uint before = atomicAdd(u_pairs_lo, evaluated);
     if (before + evaluated < before) atomicAdd(u_pairs_hi, 1u);

@@ -66,7 +66,7 @@ Result<std::vector<LightingStrategy>> parseStrategies(const std::string& text) {
     while (std::getline(in, item, ',')) {
         const auto s = strategyFromName(item);
         if (!s || *s == LightingStrategy::Auto)
-            return badInput("--strategies: unknown strategy '" + item + "' (forward, deferred-naive, tiled, clustered)");
+            return badInput("--strategies: unknown strategy '" + item + "' (forward, deferred-naive, volumes, tiled, clustered)");
         out.push_back(*s);
     }
     if (out.empty()) return badInput("--strategies: give at least one strategy");
@@ -273,7 +273,7 @@ private:
 
     std::string scene_path_;
     std::string lights_ = "1,16,256,1024,4096,16384,65536";
-    std::string strategies_ = "forward,deferred-naive,tiled,clustered";
+    std::string strategies_ = "forward,deferred-naive,volumes,tiled,clustered";
     int frames_ = 5;
     int warmup_ = 2;
     std::string out_dir_ = "bench";

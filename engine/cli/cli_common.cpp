@@ -37,9 +37,9 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
         ->capture_default_str();
-    // Only what is built is offered (volumes is later work), so --help tells the truth.
-    command.add_option("--lighting", o.lighting, "lighting strategy: auto, forward, deferred-naive, tiled, clustered")
-        ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "tiled", "clustered"}))
+    command.add_option("--lighting", o.lighting,
+                       "lighting strategy: auto, forward, deferred-naive, volumes, tiled, clustered")
+        ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "volumes", "tiled", "clustered"}))
         ->capture_default_str();
     command.add_option("--gbuffer", o.gbuffer,
                        "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "

@@ -31,12 +31,6 @@ std::string listOf(const std::string& braced) {
     return out;
 }
 
-// Values of SPEC 1 that are planned but not built: named as such, not as typos.
-bool plannedValue(const std::string& option, const std::string& value) {
-    if (option == "--lighting") return value == "volumes";
-    return false;
-}
-
 std::string rewordExtras(const std::string& list) {
     std::istringstream words(list);
     std::string word, options, arguments;
@@ -74,10 +68,7 @@ std::string reword(const CLI::App* command, const std::string& what) {
     if (std::regex_match(what, m, not_converted))
         return m[1].str() + ": expected " + expectedValue(command, m[1]) + ", got '" + m[2].str() + "'";
     if (std::regex_match(what, m, not_member)) {
-        const std::string head = m[1].str() + ": '" + m[2].str() + "' ";
-        if (plannedValue(m[1], m[2]))
-            return head + "is not implemented yet (available: " + listOf(m[3]) + ")";
-        return head + "is not one of " + listOf(m[3]);
+        return m[1].str() + ": '" + m[2].str() + "' is not one of " + listOf(m[3]);
     }
     if (std::regex_match(what, m, flag_value)) return m[1].str() + ": is a switch and takes no value";
     if (std::regex_match(what, m, extras)) return rewordExtras(m[1]);

@@ -13,6 +13,7 @@ const char* strategyName(LightingStrategy s) {
         case LightingStrategy::Auto: return "auto";
         case LightingStrategy::Forward: return "forward";
         case LightingStrategy::DeferredNaive: return "deferred-naive";
+        case LightingStrategy::Volumes: return "volumes";
         case LightingStrategy::Tiled: return "tiled";
         case LightingStrategy::Clustered: return "clustered";
     }
@@ -191,11 +192,18 @@ std::string FramePlan::explain() const {
     for (const PlannedPass& p : passes) {
         out << "  " << (p.runs ? "run " : "skip") << "  " << p.name << ": " << p.reason << "\n";
         if (!p.runs) continue;
-        std::vector<std::string> live, dropped;
+        std::vector<std::string> live, internal, dropped;
+        auto allocated = [&](const std::string& w) {
+            return std::any_of(targets.begin(), targets.end(), [&](const TargetInfo& t) { return t.name == w; });
+        };
         for (const std::string& w : p.writes)
-            (std::find(live_resources.begin(), live_resources.end(), w) != live_resources.end() ? live : dropped)
+            (std::find(live_resources.begin(), live_resources.end(), w) != live_resources.end() ? live
+             : allocated(w)                                                                     ? internal
+                                                                                                : dropped)
                 .push_back(w);
         out << "          reads " << list(p.reads) << " -> writes " << list(live);
+        // Created and used by the pass alone (the light volumes' depth copy and buffers).
+        if (!internal.empty()) out << " (its own: " << list(internal) << ")";
         if (!dropped.empty()) out << " (not allocated, nothing reads: " << list(dropped) << ")";
         out << "\n";
     }

@@ -19,11 +19,12 @@
 
 namespace gbr {
 
-enum class LightingStrategy { Auto, Forward, DeferredNaive, Tiled, Clustered };
+enum class LightingStrategy { Auto, Forward, DeferredNaive, Volumes, Tiled, Clustered };
 
 // Every strategy that renders (not Auto), in SPEC 5's order.
 inline constexpr LightingStrategy kStrategies[] = {LightingStrategy::Forward, LightingStrategy::DeferredNaive,
-                                                   LightingStrategy::Tiled, LightingStrategy::Clustered};
+                                                   LightingStrategy::Volumes, LightingStrategy::Tiled,
+                                                   LightingStrategy::Clustered};
 
 const char* strategyName(LightingStrategy s);
 std::optional<LightingStrategy> strategyFromName(std::string_view name);  // "auto" too

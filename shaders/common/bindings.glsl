@@ -12,3 +12,5 @@
 #define GBR_BINDING_LIGHT_INDICES 4 // SSBO: uint light indices, every list in cell order
 #define GBR_BINDING_COUNTERS 5      // SSBO: evaluated pixel-light pairs (lo, hi words)
 #define GBR_UNIT_METALLIC_ROUGHNESS_TEXTURE 9
+#define GBR_BINDING_VOLUME_VERTICES 6  // SSBO: vec4 unit proxy meshes (strategy volumes)
+#define GBR_BINDING_VOLUME_INSTANCES 7 // SSBO: per light volume, model matrix and light index

@@ -11,13 +11,13 @@ python3 - "$WORK/b/bench.json" <<'PY' && pass "rows parse; evaluated >= oracle; 
 import json, sys
 doc = json.load(open(sys.argv[1]))
 rows = doc["rows"]
-assert len(rows) == 8, len(rows)
-assert {r["strategy"] for r in rows} == {"forward", "deferred-naive", "tiled", "clustered"}
+assert len(rows) == 10, len(rows)
+assert {r["strategy"] for r in rows} == {"forward", "deferred-naive", "volumes", "tiled", "clustered"}
 for r in rows:
     assert not r["skipped"], r
     assert r["evaluated_pairs"] >= r["oracle_pairs"] > 0, r
     assert r["median_ms"] > 0 and r["min_ms"] <= r["median_ms"] <= r["max_ms"], r
-    assert r["auto_choice"] in ("forward", "deferred-naive", "tiled", "clustered"), r
+    assert r["auto_choice"] in ("forward", "deferred-naive", "volumes", "tiled", "clustered"), r
 PY
 [[ "$(head -1 "$WORK/b/bench.csv")" == strategy,lights,* ]] && pass "csv header" || fail "csv header"
 

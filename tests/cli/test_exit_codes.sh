@@ -30,7 +30,7 @@ expect_stderr "truncated.json" "truncated JSON names the file"
 
 expect_exit 2 "unknown command" -- "$GBR" frob
 expect_stderr "unknown command 'frob'" "unknown command is named"
-expect_exit 2 "strategy not built" -- "$GBR" render --lighting volumes -o "$WORK/b.png"
+expect_exit 2 "unknown strategy" -- "$GBR" render --lighting volume -o "$WORK/b.png"
 expect_exit 2 "--stats on the image output" -- "$GBR" render --size 16x16 -o "$WORK/same.png" --stats "$WORK/same.png"
 [[ ! -e "$WORK/same.png" ]] && pass "nothing written when --stats is the output" || fail "same.png written"
 expect_exit 2 "diff with a NaN threshold" -- "$GBR" diff --max-abs nan "$WORK/a.png" "$WORK/a.png"

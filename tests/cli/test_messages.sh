@@ -19,7 +19,7 @@ expect_usage "option without its value" "--size: needs a value after it" -- rend
 expect_usage "number expected" "--cutoff: expected a number, got 'abc'" -- render --cutoff abc
 expect_usage "integer expected" "--threads: expected an integer, got 'x' \(see gbr reference --help\)" -- reference --threads x
 expect_usage "value not among the choices" "--backend: 'vulkan' is not one of auto, egl, osmesa" -- render --backend vulkan
-expect_usage "planned value" "--lighting: 'volumes' is not implemented yet \(available: auto, forward, deferred-naive, tiled, clustered\)" -- render --lighting volumes
+expect_usage "unknown strategy" "--lighting: 'volume' is not one of auto, forward, deferred-naive, volumes, tiled, clustered" -- render --lighting volume
 expect_usage "unknown option" "unknown option '--no-such-option'" -- render --no-such-option
 expect_usage "second scene" "unexpected argument 'two.json'" -- render one.json two.json
 expect_usage "missing required option" "missing option --output \(see gbr dump --help\)" -- dump

@@ -34,6 +34,7 @@ constexpr Stage kStages[] = {
     {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
     {"transparent.frag", "frag"}, {"outline.frag", "frag"}, {"gbuffer_decode.frag", "frag"},
     {"tonemap.frag", "frag"}, {"debug_view.frag", "frag"},
+    {"light_volume.vert", "vert"}, {"light_volume.frag", "frag"},
 };
 
 TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {
@@ -98,6 +99,8 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
         {"GBR_BINDING_LIGHT_CELLS", binding::kLightCells},
         {"GBR_BINDING_LIGHT_INDICES", binding::kLightIndices},
         {"GBR_BINDING_COUNTERS", binding::kCounters},
+        {"GBR_BINDING_VOLUME_VERTICES", binding::kVolumeVertices},
+        {"GBR_BINDING_VOLUME_INSTANCES", binding::kVolumeInstances},
         {"GBR_UNIT_BASE_TEXTURE", binding::kUnitBaseTexture},
         {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
         {"GBR_UNIT_NORMAL_TEXTURE", binding::kUnitNormalTexture},

@@ -1,0 +1,168 @@
+#include "passes/volume_lighting_pass.h"
+
+#include "frame/gbuffer_layout.h"
+#include "lighting/light_volumes.h"
+#include "passes/bindings.h"
+#include "passes/frame_context.h"
+#include "passes/lighting_pass.h"
+#include "passes/pass_state.h"
+#include "passes/target_pool.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <array>
+
+namespace gbr {
+
+namespace {
+
+// Mirrors light_volume.vert's VolumeInstance (std430).
+struct GpuVolume {
+    glm::mat4 model;
+    glm::uvec4 light;
+};
+static_assert(sizeof(GpuVolume) == 80);
+
+// The frame's volumes, grouped by shape for one instanced draw each.
+struct VolumeDraws {
+    std::vector<GpuVolume> instances;  // spheres, then cones, then everywhere
+    std::array<std::size_t, 3> counts{};  // spheres, cones, everywhere
+    std::size_t none = 0;                 // lights that reach nothing: not drawn
+};
+
+VolumeDraws volumeDraws(const LightList& lights) {
+    std::array<std::vector<GpuVolume>, 3> by_shape;
+    VolumeDraws out;
+    for (std::size_t i = lights.directional_end; i < lights.bounds.size(); ++i) {
+        const LightVolume v = lightVolume(lights.bounds[i], std::uint32_t(i));
+        const GpuVolume g{glm::mat4(v.model), glm::uvec4(v.light, 0u, 0u, 0u)};
+        switch (v.shape) {
+            case VolumeShape::Sphere: by_shape[0].push_back(g); break;
+            case VolumeShape::Cone: by_shape[1].push_back(g); break;
+            case VolumeShape::Everywhere: by_shape[2].push_back(g); break;
+            case VolumeShape::None: ++out.none; break;
+        }
+    }
+    for (std::size_t s = 0; s < 3; ++s) {
+        out.counts[s] = by_shape[s].size();
+        out.instances.insert(out.instances.end(), by_shape[s].begin(), by_shape[s].end());
+    }
+    return out;
+}
+
+std::vector<glm::vec4> proxyVertices() {
+    std::vector<glm::vec4> out;
+    for (const auto* mesh : {&unitSphereProxy(), &unitConeProxy()})
+        for (const glm::dvec3& v : *mesh) out.emplace_back(glm::vec3(v), 1.0f);
+    return out;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
+    const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
+    const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
+    std::vector<std::string> reads;
+    for (const GBufferAttachment& a : present)
+        if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or copied
+    reads.push_back(resource::kLights);
+    reads.push_back(resource::kRadiance);
+    const bool terms = frame.options.dump;
+    if (terms) reads.push_back(resource::kTerms);
+    auto draws = std::make_shared<const VolumeDraws>(volumeDraws(frame.plan.lights));
+    auto vertices = std::make_shared<const std::vector<glm::vec4>>(proxyVertices());
+    std::string reason = plural(draws->counts[0], "sphere", "spheres") + " (point lights, wide spots) and " +
+                         plural(draws->counts[1], "cone", "cones") + " (spot lights)";
+    if (draws->counts[2] > 0)
+        reason += ", " + plural(draws->counts[2], "unbounded light", "unbounded lights") + " as fullscreen triangles";
+    if (draws->none > 0) reason += ", " + plural(draws->none, "light", "lights") + " reaching nothing skipped";
+    reason += ": back faces depth-tested against the G-buffer depth (correct with the eye inside a volume or a "
+              "volume across the near or far plane), each covered pixel shades that light once, added";
+    PassDeclaration pass{
+        .name = "light-volumes",
+        .reads = reads,
+        .writes = {resource::kRadiance, resource::kVolumeDepth, resource::kVolumeVertices, resource::kVolumeInstances},
+        .creates = {{resource::kVolumeDepth, TextureDesc{PixelFormat::Depth32F}},
+                    {resource::kVolumeVertices, BufferDesc{sizeof(glm::vec4), vertices->size()}},
+                    {resource::kVolumeInstances,
+                     BufferDesc{sizeof(GpuVolume), std::max<std::size_t>(draws->instances.size(), 1)}}},
+        .enabled = true,
+        .reason = "strategy volumes: " + reason,
+    };
+    if (terms) pass.writes.push_back(resource::kTerms);
+    pass.execute = [&frame, present, draws, vertices](PassResources& res) -> Result<void> {
+        ShaderFeatures features = frame.plan.features;
+        features.light_lists = 0;
+        features.tile_size = 0;
+        features.textures = false;  // textures were sampled by the geometry pass
+        features.write_ids = false;
+        features.write_terms = frame.options.dump && res.has(resource::kTerms);
+        auto program = frame.programs->get("light_volume.vert", "light_volume.frag", features);
+        if (!program) return std::unexpected(program.error());
+        const int w = res.width(), h = res.height();
+        // The depth test needs the G-buffer depth as an attachment while the decode samples it:
+        // a copy avoids the feedback loop.
+        glCopyImageSubData(res.texture(kDepthAttachment).id(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                           res.texture(resource::kVolumeDepth).id(), GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
+        const gl::Buffer& vertex_buffer = res.buffer(resource::kVolumeVertices);
+        const gl::Buffer& instance_buffer = res.buffer(resource::kVolumeInstances);
+        vertex_buffer.update(0, vertices->size() * sizeof(glm::vec4), vertices->data());
+        if (!draws->instances.empty())
+            instance_buffer.update(0, draws->instances.size() * sizeof(GpuVolume), draws->instances.data());
+        std::vector<std::string> colors = {resource::kRadiance};
+        if (features.write_terms) colors.push_back(resource::kTerms);
+        auto fb = res.framebuffer(colors, resource::kVolumeDepth);
+        if (!fb) return std::unexpected(fb.error());
+        (*fb)->bind();
+        // Reversed-Z: the surface is in front of (or on) the back face where its depth is >= the
+        // face's. Clamping puts faces beyond the far plane at 0 (every surface in front) and
+        // faces between the eye and the near plane at 1 (no surface in front).
+        applyPassState({.depth_test = true, .depth_func = GL_LEQUAL, .depth_write = false, .blend_add = true,
+                        .depth_clamp = true, .viewport_width = w, .viewport_height = h});
+        for (const GBufferAttachment& a : present)
+            if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
+        vertex_buffer.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kVolumeVertices);
+        instance_buffer.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kVolumeInstances);
+        const gl::Program& p = **program;
+        p.use();
+        frame.fullscreen->bind();  // attribute-less: the vertices come from the storage buffer
+        const std::size_t sphere_vertices = unitSphereProxy().size();
+        const std::array<std::size_t, 3> first_vertex = {0, sphere_vertices, 0};
+        const std::array<std::size_t, 3> vertex_count = {sphere_vertices, unitConeProxy().size(), 3};
+        std::size_t first_instance = 0;
+        for (std::size_t shape = 0; shape < 3; ++shape) {
+            const std::size_t count = draws->counts[shape];
+            if (count > 0) {
+                // Back faces only: a closed convex proxy covers each pixel with one back face.
+                // The fullscreen triangle faces the camera: drawn unculled.
+                if (shape < 2) {
+                    glEnable(GL_CULL_FACE);
+                    glCullFace(GL_FRONT);
+                } else {
+                    glDisable(GL_CULL_FACE);
+                }
+                p.set("u_first_vertex", unsigned(first_vertex[shape]));
+                p.set("u_first_instance", unsigned(first_instance));
+                p.set("u_everywhere", shape == 2 ? 1 : 0);
+                glDrawArraysInstanced(GL_TRIANGLES, 0, GLsizei(vertex_count[shape]), GLsizei(count));
+            }
+            first_instance += count;
+        }
+        glDisable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        return {};
+    };
+    graph.addPass(std::move(pass));
+}
+
+}  // namespace
+
+void addVolumePasses(PassGraph& graph, const FrameContext& frame) {
+    addDeferredLightingPass(graph, frame, 0, false);
+    addLightVolumePass(graph, frame);
+}
+
+}  // namespace gbr
