@@ -17,6 +17,11 @@ namespace gbr {
 
 namespace {
 
+// The dump's term layers the volumes blend into (hdrTargetCreations: ambient, diffuse,
+// specular, emission, light count).
+constexpr int kDiffuseTermLayer = 1;
+constexpr int kSpecularTermLayer = 2;
+
 // Mirrors light_volume.vert's VolumeInstance (std430).
 struct GpuVolume {
     glm::mat4 model;
@@ -153,6 +158,22 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
         }
         glDisable(GL_CULL_FACE);
         glCullFace(GL_BACK);
+        // Sums past the largest float saturate at it, as every other strategy's do.
+        auto saturate = frame.programs->getCompute("saturate_radiance.comp", features);
+        if (!saturate) return std::unexpected(saturate.error());
+        (*saturate)->use();
+        (*saturate)->set("u_size", glm::uvec2(unsigned(w), unsigned(h)));
+        std::vector<const gl::Texture2D*> blended = {&res.texture(resource::kRadiance)};
+        if (features.write_terms)
+            for (int layer : {kDiffuseTermLayer, kSpecularTermLayer}) blended.push_back(&res.texture(resource::kTerms, layer));
+        glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        for (const gl::Texture2D* t : blended) {
+            glBindImageTexture(0, t->id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+            glDispatchCompute(GLuint((w + 7) / 8), GLuint((h + 7) / 8), 1);
+        }
+        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT |
+                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
         return {};
     };
     graph.addPass(std::move(pass));

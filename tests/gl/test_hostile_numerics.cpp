@@ -19,8 +19,8 @@
 namespace gbr::test {
 namespace {
 
-constexpr LightingStrategy kStrategies[] = {LightingStrategy::Forward,
-                                            LightingStrategy::DeferredNaive};
+constexpr LightingStrategy kStrategies[] = {LightingStrategy::Forward, LightingStrategy::DeferredNaive,
+                                            LightingStrategy::Volumes};
 
 // GL and reference radiance of one scene, R, G, B per pixel, and where each sees a surface.
 struct Pair {

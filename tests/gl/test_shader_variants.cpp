@@ -34,7 +34,7 @@ constexpr Stage kStages[] = {
     {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
     {"transparent.frag", "frag"}, {"outline.frag", "frag"}, {"gbuffer_decode.frag", "frag"},
     {"tonemap.frag", "frag"}, {"debug_view.frag", "frag"},
-    {"light_volume.vert", "vert"}, {"light_volume.frag", "frag"},
+    {"light_volume.vert", "vert"}, {"light_volume.frag", "frag"}, {"saturate_radiance.comp", "comp"},
 };
 
 TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {
