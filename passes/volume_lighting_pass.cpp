@@ -36,11 +36,11 @@ struct VolumeDraws {
     std::size_t none = 0;                 // lights that reach nothing: not drawn
 };
 
-VolumeDraws volumeDraws(const LightList& lights) {
+VolumeDraws volumeDraws(const LightList& lights, const glm::dmat4& projection) {
     std::array<std::vector<GpuVolume>, 3> by_shape;
     VolumeDraws out;
     for (std::size_t i = lights.directional_end; i < lights.bounds.size(); ++i) {
-        const LightVolume v = lightVolume(lights.bounds[i], std::uint32_t(i));
+        const LightVolume v = lightVolume(lights.bounds[i], std::uint32_t(i), projection);
         const GpuVolume g{glm::mat4(v.model), glm::uvec4(v.light, 0u, 0u, 0u)};
         switch (v.shape) {
             case VolumeShape::Sphere: by_shape[0].push_back(g); break;
@@ -77,7 +77,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
     reads.push_back(resource::kRadiance);
     const bool terms = frame.options.dump;
     if (terms) reads.push_back(resource::kTerms);
-    auto draws = std::make_shared<const VolumeDraws>(volumeDraws(frame.plan.lights));
+    auto draws = std::make_shared<const VolumeDraws>(volumeDraws(frame.plan.lights, frame.view.projection));
     auto vertices = std::make_shared<const std::vector<glm::vec4>>(proxyVertices());
     std::string reason = plural(draws->counts[0], "sphere", "spheres") + " (point lights, wide spots) and " +
                          plural(draws->counts[1], "cone", "cones") + " (spot lights)";
@@ -85,7 +85,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
         reason += ", " + plural(draws->counts[2], "unbounded light", "unbounded lights") + " as fullscreen triangles";
     if (draws->none > 0) reason += ", " + plural(draws->none, "light", "lights") + " reaching nothing skipped";
     reason += ": back faces depth-tested against the G-buffer depth (correct with the eye inside a volume or a "
-              "volume across the near or far plane), each covered pixel shades that light once, added";
+              "volume across the near or far plane), each covered pixel shades that light once, added, sums saturated at the largest float";
     PassDeclaration pass{
         .name = "light-volumes",
         .reads = reads,

@@ -78,7 +78,18 @@ const std::vector<glm::dvec3>& unitConeProxy() {
     return mesh;
 }
 
-LightVolume lightVolume(const LightBounds& bounds, std::uint32_t light) {
+double depthStepAt(const glm::dmat4& projection, double z) {
+    // clip = P (0, 0, -z, 1); glm is column-major: P[column][row].
+    const double cz = -projection[2][2] * z + projection[3][2];
+    const double cw = -projection[2][3] * z + projection[3][3];
+    if (cw == 0.0) return 0.0;
+    const double depth = cz / cw;
+    const double slope = std::abs((-projection[2][2] * cw + projection[2][3] * cz) / (cw * cw));
+    if (!(slope > 0.0)) return 0.0;
+    return std::abs(depth) * 0x1.0p-23 / slope;
+}
+
+LightVolume lightVolume(const LightBounds& bounds, std::uint32_t light, const glm::dmat4& projection) {
     LightVolume v{.light = light};
     if (!bounds.bounded()) {
         v.shape = bounds.reaches_nothing ? VolumeShape::None : VolumeShape::Everywhere;
@@ -89,7 +100,16 @@ LightVolume lightVolume(const LightBounds& bounds, std::uint32_t light) {
         v.shape = VolumeShape::Everywhere;
         return v;
     }
-    const double pad = kVolumeRadiusPad * radius + kVolumeDistancePad * (glm::length(bounds.sphere.centre) + radius);
+    // The depth step over the proxy's view-distance range (the near end clamped above 0).
+    const double z_far = -bounds.sphere.centre.z + radius;
+    const double z_near = std::max(-bounds.sphere.centre.z - radius, 1e-6 * std::max(z_far, 1.0));
+    const double depth_step = z_far > 0.0 ? std::max(depthStepAt(projection, z_near), depthStepAt(projection, z_far)) : 0.0;
+    const double pad = kVolumeRadiusPad * radius + kVolumeDistancePad * (glm::length(bounds.sphere.centre) + radius) +
+                       kVolumeDepthSteps * depth_step;
+    if (!finiteBelow(pad, kVolumeMaxExtent)) {
+        v.shape = VolumeShape::Everywhere;
+        return v;
+    }
     const BoundingCone& cone = bounds.cone;
     if (bounds.has_cone && cone.sin_angle > 0.0 && cone.cos_angle > 0.0 && std::isfinite(cone.length)) {
         // The same cone moved back along its axis by pad / sin: its sides then lie `pad` outside

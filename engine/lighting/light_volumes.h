@@ -37,6 +37,16 @@ enum class VolumeShape {
 // positions (about 1e-7 of it each). Both far above the errors, far below a pixel's worth.
 inline constexpr double kVolumeRadiusPad = 1e-4;
 inline constexpr double kVolumeDistancePad = 1e-5;
+// And this many steps of the float depth buffer, as view distance, over the proxy's depth
+// range: the depth test compares two rounded depths. Under reversed-Z perspective a step is
+// about 1.2e-7 of the distance (inside kVolumeDistancePad); an orthographic depth is linear
+// over near..far (1e7 when far is infinite, view.h), so a step is about 1.2 m there.
+inline constexpr double kVolumeDepthSteps = 8.0;
+
+// The view distance one float step of the depth buffer spans at view distance z (> 0) under
+// `projection` (reversed-Z, depth = clip z / w): ulp(depth) / |d depth / dz|, ulp as 2^-23
+// of |depth|.
+double depthStepAt(const glm::dmat4& projection, double z);
 // Beyond this size (view-space units) a proxy becomes Everywhere: its float vertices would
 // lose the padding to rounding.
 inline constexpr double kVolumeMaxExtent = 1e15;
@@ -47,7 +57,8 @@ struct LightVolume {
     glm::dmat4 model{1.0};     // unit proxy -> view space (determinant > 0: winding kept)
 };
 
-// The volume of one light from its bounds in view space (the eye at the origin).
-LightVolume lightVolume(const LightBounds& bounds, std::uint32_t light);
+// The volume of one light from its bounds in view space (the eye at the origin), under the
+// frame's projection (for the depth-buffer part of the padding).
+LightVolume lightVolume(const LightBounds& bounds, std::uint32_t light, const glm::dmat4& projection);
 
 }  // namespace gbr

@@ -12,6 +12,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <limits>
+
 namespace gbr::test {
 namespace {
 
@@ -157,6 +159,18 @@ TEST(VolumesStrategy, SpotConesSeenEdgeOn) {
                                                       glm::dvec3(0.0, -std::tan(glm::radians(12.0)), 0.0), 12.0, 1.0));
     for (GBufferLayoutKind layout : {GBufferLayoutKind::Full, GBufferLayoutKind::Compact})
         expectAgreesWithNaive(s, "edge-on spots", layout);
+}
+
+TEST(VolumesStrategy, OrthographicCameraWithAnInfiniteFarPlane) {
+    Scene s = floorScene(96, 64);
+    s.camera.projection = Projection::Orthographic;
+    s.camera.ortho_half_height = 2.0;
+    s.camera.far = std::numeric_limits<double>::infinity();
+    lookAt(s, {0, 3.0, 4.0}, {0, 0.3, 0});
+    s.lights.push_back(pointLight({0.5, 0.4, 0.5}, 1.0));
+    s.lights.push_back(pointLight({0.0, 3.0, 4.1}, 2.0));  // at the eye, reaching the scene
+    s.lights.push_back(spotLight({-1.0, 1.0, 1.0}, {0.5, -1.0, -0.5}, 25.0, 2.0));
+    expectAgreesWithNaive(s, "orthographic");
 }
 
 TEST(VolumesStrategy, UnboundedLightsCoverEveryPixel) {

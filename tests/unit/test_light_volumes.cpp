@@ -4,6 +4,8 @@
 // boundsContain, the culler's own point test).
 #include "lighting/light_volumes.h"
 
+#include "frame/view.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/constants.hpp>
@@ -84,6 +86,7 @@ TEST(LightVolumes, UnitProxiesCircumscribeTheSphereAndTheCone) {
 TEST(LightVolumes, PointsInsideTheBoundsAreInsideTheProxyWithItsPadding) {
     std::mt19937_64 rng(10);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const glm::dmat4 projection = makeViewSetup(Camera{}, 96, 64).projection;
     int spheres = 0, cones = 0, checked = 0;
     for (int trial = 0; trial < 200; ++trial) {
         Light light;
@@ -97,7 +100,7 @@ TEST(LightVolumes, PointsInsideTheBoundsAreInsideTheProxyWithItsPadding) {
         // Made in shading space, handed over in view space, as the light list does.
         const glm::dvec3 origin(u(rng) * 5.0, u(rng) * 5.0, -10.0 + u(rng));
         const LightBounds bounds = translatedBounds(lightBounds(light, 1e-3, -origin), origin);
-        const LightVolume volume = lightVolume(bounds, 7);
+        const LightVolume volume = lightVolume(bounds, 7, projection);
         EXPECT_EQ(volume.light, 7u);
         ASSERT_TRUE(volume.shape == VolumeShape::Sphere || volume.shape == VolumeShape::Cone);
         EXPECT_GT(glm::determinant(volume.model), 0.0);  // winding kept
@@ -118,15 +121,39 @@ TEST(LightVolumes, PointsInsideTheBoundsAreInsideTheProxyWithItsPadding) {
     EXPECT_GT(checked, 10000);
 }
 
+TEST(LightVolumes, DepthStepsFollowTheProjection) {
+    // Reversed-Z perspective with an infinite far plane: depth = near / z, so one step of
+    // 2^-23 |depth| spans 2^-23 z. Orthographic, infinite far: linear over 1e7 (view.h), so a
+    // step spans 1e7 2^-23 = 1.19 m however near.
+    Camera camera;
+    camera.far = std::numeric_limits<double>::infinity();
+    const glm::dmat4 perspective = makeViewSetup(camera, 96, 64).projection;
+    for (double z : {0.5, 3.0, 400.0}) EXPECT_NEAR(depthStepAt(perspective, z), z * 0x1.0p-23, 1e-6 * z * 0x1.0p-23) << z;
+    camera.projection = Projection::Orthographic;
+    const glm::dmat4 ortho = makeViewSetup(camera, 96, 64).projection;
+    EXPECT_NEAR(depthStepAt(ortho, 3.0), kOrthoDepth * 0x1.0p-23, 1e-3);
+    // The orthographic proxy is padded by those steps: a point 1 m outside a small light's
+    // sphere, in front of or behind it, is still inside its proxy.
+    Light light;
+    light.position = glm::dvec3(0.0, 0.0, -5.0);
+    light.intensity = glm::dvec3(0.1);
+    light.attenuation = {1.0, 0.0, 100.0};  // reach about 1 m
+    const LightBounds bounds = lightBounds(light, 1e-3);
+    const LightVolume volume = lightVolume(bounds, 0, ortho);
+    ASSERT_EQ(volume.shape, VolumeShape::Sphere);
+    const glm::dvec3 behind = bounds.sphere.centre - glm::dvec3(0.0, 0.0, bounds.sphere.radius + 1.0);
+    EXPECT_GT(depthInside(unitSphereProxy(), volume.model, behind), 0.0);
+}
+
 TEST(LightVolumes, UnboundedAndEmptyLights) {
     Light light;
     light.attenuation = {1.0, 0.0, 0.0};  // never falls off, no range: everywhere
-    EXPECT_EQ(lightVolume(lightBounds(light, 1e-3), 0).shape, VolumeShape::Everywhere);
+    EXPECT_EQ(lightVolume(lightBounds(light, 1e-3), 0, glm::dmat4(1.0)).shape, VolumeShape::Everywhere);
     light.intensity = glm::dvec3(1e-4);   // below the cutoff even at the light: nothing
-    EXPECT_EQ(lightVolume(lightBounds(light, 1e-3), 0).shape, VolumeShape::None);
+    EXPECT_EQ(lightVolume(lightBounds(light, 1e-3), 0, glm::dmat4(1.0)).shape, VolumeShape::None);
     Light directional;
     directional.type = LightType::Directional;
-    EXPECT_EQ(lightVolume(lightBounds(directional, 1e-3), 0).shape, VolumeShape::Everywhere);
+    EXPECT_EQ(lightVolume(lightBounds(directional, 1e-3), 0, glm::dmat4(1.0)).shape, VolumeShape::Everywhere);
 }
 
 }  // namespace
