@@ -1,5 +1,5 @@
 // The stress suite of issue 11: hostile scenes (tests/stress/stress_scenes.h) rendered by GL
-// with deferred-naive on both G-buffer layouts and with forward, and by the CPU reference
+// with deferred-naive on both G-buffer layouts, with forward and volumes, and by the CPU reference
 // (all with --cutoff 0). For every scene and every GL image:
 //   - no NaN or Inf anywhere: radiance (R, G, B, A), and the dump's decoded G-buffer and
 //     lighting terms (SPEC 4.3: "no output pixel is ever NaN or Inf");
@@ -170,6 +170,11 @@ std::vector<GlRun> measure(const char* scene_name, const Scene& scene, const Cha
     }
     const FrameResult forward = renderOrFail(scene, {.strategy = LightingStrategy::Forward, .cutoff = 0.0});
     compare("forward", forward, deferred.front());  // same rasterisation: the G-buffer's ids
+    // Light volumes on the full layout: lights with a range get finite proxies, far from the
+    // origin and at every scale; those without are unbounded at cutoff 0 (fullscreen).
+    const FrameResult volumes =
+        renderOrFail(scene, {.strategy = LightingStrategy::Volumes, .cutoff = 0.0, .dump = true});
+    compare("volumes", volumes, volumes);
     return runs;
 }
 
