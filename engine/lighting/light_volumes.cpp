@@ -9,9 +9,9 @@ namespace gbr {
 
 namespace {
 
-constexpr int kSphereSlices = 16;  // around the z axis
-constexpr int kSphereStacks = 8;   // pole to pole
-constexpr int kConeSides = 16;
+constexpr int kSphereSlices = 10;  // around the z axis
+constexpr int kSphereStacks = 6;   // pole to pole
+constexpr int kConeSides = 12;
 
 void addTriangle(std::vector<glm::dvec3>& out, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
     out.push_back(a);
