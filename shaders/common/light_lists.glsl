@@ -32,7 +32,7 @@ uint lightCell(ivec2 pixel, float depth) {
 // shadeAllLights with the cell's list instead of every light; `evaluated` counts the lights
 // actually evaluated (the dump's light-count channel, the --stats pair count).
 LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
-    GpuMaterial m = u_materials[s.material];
+    GpuMaterial m = surfaceMaterial(s);  // per-pixel metallic and roughness too
     LightingTerms terms = unlitTerms(s, m);
     evaluated = 0u;
 #ifdef GBR_HAS_DIRECTIONAL

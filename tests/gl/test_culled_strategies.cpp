@@ -9,6 +9,8 @@
 
 #include "scene/scene_loader.h"
 
+#include <filesystem>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace gbr::test {
@@ -147,6 +149,18 @@ TEST(CulledStrategies, ExactCutoffKeepsUnboundedPointsAndSpots) {
     s.image.width = 96;
     s.image.height = 54;
     expectAgreesWithNaive(s, "showcase, cutoff 0", 0.0);
+}
+
+// Per-pixel metallic and roughness (a metallicRoughness texture) reach the lists' loop as
+// they reach deferred-naive's: the lists once shaded with the material's constants.
+TEST(CulledStrategies, MetallicRoughnessTexturesAgreeWithDeferredNaive) {
+    const std::filesystem::path path = std::filesystem::path(GBR_GLTF_SAMPLES) / "DamagedHelmet/DamagedHelmet.glb";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no glTF samples at " << GBR_GLTF_SAMPLES;
+    auto scene = loadScene(path, {});
+    ASSERT_TRUE(scene) << scene.error().message;
+    scene->image.width = 96;
+    scene->image.height = 54;
+    expectAgreesWithNaive(*scene, "DamagedHelmet");
 }
 
 }  // namespace
