@@ -6,8 +6,10 @@
 #include "scene/scene_loader.h"
 #include "scene/texture_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string_view>
 
 namespace gbr::fuzz {
 namespace {
@@ -18,8 +20,18 @@ Violation checkRefusal(const Error& error, const std::string& name) {
     const std::string& m = error.message;
     if (error.code != ExitCode::BadInput && error.code != ExitCode::Runtime)
         return "exit code " + std::to_string(int(error.code)) + " for a bad input: " + m;
-    if (!m.starts_with(name + ": ")) return "message does not start with '" + name + ": ': " + m;
-    if (m.find('\n') != std::string::npos) return "message has more than one line: " + m;
+    // Scene validation reports every problem, one per line (gbr prints each with its own
+    // "gbr: error: " prefix): each line names the file, and none is empty or holds a control
+    // character a file smuggled in (quoted text passes through printable()).
+    std::size_t start = 0;
+    do {
+        const std::size_t end = std::min(m.find('\n', start), m.size());
+        const std::string_view line(m.data() + start, end - start);
+        if (!line.starts_with(name + ": ")) return "a message line does not start with '" + name + ": ': " + m;
+        for (const char c : line)
+            if (static_cast<unsigned char>(c) < 0x20) return "a message line holds a control character: " + m;
+        start = end + 1;
+    } while (start < m.size());
     return std::nullopt;
 }
 
