@@ -2,6 +2,8 @@
 // allocated from a descriptor, read by a later pass after the pass's memory barrier; GL objects
 // counted per kind, so a renderer's lifetime and a run of frames leak nothing.
 #include "support/gl_test_support.h"
+#include "frame/display_view.h"
+#include "frame/scene_box.h"
 
 #include "frame/pass_graph.h"
 #include "gl/object.h"
@@ -63,8 +65,10 @@ TEST(FrameGraphGl, ComputePassFillsAStorageBufferTheGraphAllocated) {
     EXPECT_THROW((void)other.texture("not-declared"), std::logic_error);
 }
 
-// A renderer releases every GL object it made; frames of every strategy and a dump, at one
-// size, make no new objects after the first of each kind.
+// A renderer releases every GL object it made; frames of every strategy on both G-buffer
+// layouts, a dump, and the viewer's frames (tonemap and present into a captured display
+// target, a G-buffer view and the light-count view), at one size, make no new objects after
+// the first of each kind.
 TEST(FrameGraphGl, RendererLeaksNoGlObjects) {
     sharedRenderer();
     const long before = gl::liveObjectsTotal();
@@ -74,14 +78,24 @@ TEST(FrameGraphGl, RendererLeaksNoGlObjects) {
     {
         Renderer renderer;
         ASSERT_TRUE(renderer.setScene(s));
-        const RenderOptions variants[] = {{.strategy = LightingStrategy::DeferredNaive},
-                                          {.strategy = LightingStrategy::Forward},
-                                          {.strategy = LightingStrategy::DeferredNaive, .dump = true}};
+        std::vector<RenderOptions> variants;
+        for (LightingStrategy strategy : kStrategies)
+            for (GBufferLayoutKind layout : {GBufferLayoutKind::Full, GBufferLayoutKind::Compact})
+                variants.push_back({.strategy = strategy, .gbuffer = layout});
+        variants.push_back({.strategy = LightingStrategy::DeferredNaive, .dump = true});
+        const DisplayMapping mapping = displayMappingFor(sceneBox(s), s.camera, s.lights.size());
+        for (DisplayView view : {DisplayView::Final, DisplayView::Normals, DisplayView::LightCount}) {
+            RenderOptions o{.strategy = LightingStrategy::Clustered, .dump = displayViewNeedsGBuffer(view)};
+            o.display = DisplayOutput{.view = view, .mapping = mapping, .to_window = false, .capture = true};
+            variants.push_back(o);
+        }
         for (const RenderOptions& o : variants) {
-            ASSERT_TRUE(renderer.renderFrame(frameInputOf(s), o));  // first: builds programs, targets
+            const std::string what = std::string(strategyName(o.strategy)) + "/" + gbufferLayoutName(o.gbuffer) +
+                                     (o.dump ? " dump" : "") + (o.display ? " display" : "");
+            ASSERT_TRUE(renderer.renderFrame(frameInputOf(s), o)) << what;  // first: programs, targets
             const long steady = gl::liveObjectsTotal();
-            for (int k = 0; k < 3; ++k) ASSERT_TRUE(renderer.renderFrame(frameInputOf(s), o));
-            EXPECT_EQ(gl::liveObjectsTotal(), steady) << "objects grow frame to frame";
+            for (int k = 0; k < 3; ++k) ASSERT_TRUE(renderer.renderFrame(frameInputOf(s), o)) << what;
+            EXPECT_EQ(gl::liveObjectsTotal(), steady) << what << ": objects grow frame to frame";
         }
         EXPECT_GT(gl::liveObjectsTotal(), before);
     }
