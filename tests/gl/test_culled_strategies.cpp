@@ -5,7 +5,7 @@
 // linear radiance (the bound). Scenes: many mixed lights, the camera inside a light's
 // reach, a light whose reach crosses the near plane, lights behind the camera, spot cones
 // seen edge-on. Counts: the pairs a strategy evaluates are at least the oracle's.
-#include "support/gl_test_support.h"
+#include "support/strategy_scenes.h"
 
 #include "scene/scene_loader.h"
 
@@ -15,13 +15,6 @@
 
 namespace gbr::test {
 namespace {
-
-double peakOf(const ImageRGBA& image) {
-    double peak = 0.0;
-    for (std::size_t i = 0; i < image.pixels.size(); i += 4)
-        for (int c = 0; c < 3; ++c) peak = std::max(peak, double(image.pixels[i + c]));
-    return peak;
-}
 
 void expectAgreesWithNaive(const Scene& scene, const char* what, double cutoff = 1e-3) {
     const RenderOptions naive_options{.strategy = LightingStrategy::DeferredNaive, .cutoff = cutoff};
@@ -44,28 +37,6 @@ void expectAgreesWithNaive(const Scene& scene, const char* what, double cutoff =
         ASSERT_TRUE(culled.oracle_counted);
         EXPECT_GE(culled.pixel_light_pairs, culled.oracle_pairs) << what << ", " << strategyName(strategy);
     }
-}
-
-Scene floorScene(int width, int height) {
-    Scene s = emptyScene(width, height);
-    Material m;
-    m.name = "shiny";
-    m.k_specular = 0.35;
-    m.k_diffuse = 0.55;
-    const int mat = addMaterial(s, m);
-    addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(12, 1, 12)), mat);
-    addInstance(s, addMesh(s, PrimitiveKind::Sphere), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.5, 0)), mat);
-    addInstance(s, addMesh(s, PrimitiveKind::Torus), glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0.3, 0.5)), 0);
-    s.ambient = glm::dvec3(0.05);
-    return s;
-}
-
-Light pointLight(glm::dvec3 position, double intensity) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.intensity = glm::dvec3(intensity);
-    return l;
 }
 
 TEST(CulledStrategies, ManyMixedLightsAgreeWithDeferredNaive) {

@@ -8,7 +8,7 @@
 // behind the camera, spot cones seen edge-on, both G-buffer layouts. Counts: every light at
 // most once per pixel, the per-pixel channel is the shader's counter, no pixel with direct
 // light under deferred-naive is left without a light, and the pairs are at least the oracle's.
-#include "support/gl_test_support.h"
+#include "support/strategy_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -16,13 +16,6 @@
 
 namespace gbr::test {
 namespace {
-
-double peakOf(const ImageRGBA& image) {
-    double peak = 0.0;
-    for (std::size_t i = 0; i < image.pixels.size(); i += 4)
-        for (int c = 0; c < 3; ++c) peak = std::max(peak, double(image.pixels[i + c]));
-    return peak;
-}
 
 // The worst difference relative to the peak, for the report and the assertion.
 double expectAgreesWithNaive(const Scene& scene, const char* what, GBufferLayoutKind layout = GBufferLayoutKind::Full) {
@@ -53,28 +46,6 @@ double expectAgreesWithNaive(const Scene& scene, const char* what, GBufferLayout
                 gbufferLayoutName(layout), worst / peak, peak, (unsigned long long)volumes.pixel_light_pairs,
                 (unsigned long long)oracle.oracle_pairs, (unsigned long long)naive.pixel_light_pairs);
     return worst / peak;
-}
-
-Scene floorScene(int width, int height) {
-    Scene s = emptyScene(width, height);
-    Material m;
-    m.name = "shiny";
-    m.k_specular = 0.35;
-    m.k_diffuse = 0.55;
-    const int mat = addMaterial(s, m);
-    addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(12, 1, 12)), mat);
-    addInstance(s, addMesh(s, PrimitiveKind::Sphere), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.5, 0)), mat);
-    addInstance(s, addMesh(s, PrimitiveKind::Torus), glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0.3, 0.5)), 0);
-    s.ambient = glm::dvec3(0.05);
-    return s;
-}
-
-Light pointLight(glm::dvec3 position, double intensity) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.intensity = glm::dvec3(intensity);
-    return l;
 }
 
 Light spotLight(glm::dvec3 position, glm::dvec3 direction, double cutoff_deg, double intensity) {
