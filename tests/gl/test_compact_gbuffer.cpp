@@ -5,6 +5,8 @@
 // "[compact] ..." lines: the numbers of docs/accuracy.md, "Compact G-buffer".
 #include "support/gl_test_support.h"
 
+#include "render/frame_image.h"
+
 #include "image/metrics.h"
 #include "image/tonemap.h"
 #include "reference/reference_renderer.h"
@@ -126,25 +128,13 @@ struct Targets {
     std::size_t over_two = 0;    // values off by more than 2/255
 };
 
-ChannelImage withIds(const FrameResult& frame) {
-    ChannelImage out;
-    out.width = frame.radiance.width;
-    out.height = frame.radiance.height;
-    const std::size_t n = std::size_t(out.width) * out.height;
-    for (const char* c : {"R", "G", "B", "A"}) out.channels.push_back({c, std::vector<float>(n)});
-    for (std::size_t p = 0; p < n; ++p)
-        for (int c = 0; c < 4; ++c) out.channels[std::size_t(c)].values[p] = frame.radiance.pixels[p * 4 + c];
-    out.channels.push_back({"object", frame.object_ids});
-    out.channels.push_back({"primitive", frame.primitive_ids});
-    return out;
-}
-
 // The tonemapped comparison over the pixels where both see the same triangle (edges where
 // the rasteriser and the ray pick different triangles are coverage, not shading: SPEC 8).
 Targets measure(const Scene& scene, const ChannelImage& reference, GBufferLayoutKind layout) {
     const FrameResult frame = renderOrFail(scene, {.strategy = LightingStrategy::DeferredNaive, .gbuffer = layout,
                                                    .cutoff = 0.0, .write_ids = true});
-    const ChannelImage gl = withIds(frame);
+    EXPECT_FALSE(frame.object_ids.empty()) << "the comparison needs the frame's triangle ids";
+    const ChannelImage gl = frameChannels(frame);
     const ToneMapping mapping{scene.image.tonemap, scene.image.exposure};
     Targets t;
     auto metrics = compareImages(gl, reference, {.tonemap = mapping});

@@ -15,6 +15,8 @@
 // ray goes through the pixel centre, is the control that shows this check would fail.
 #include "support/gl_test_support.h"
 
+#include "render/frame_image.h"
+
 #include "image/metrics.h"
 #include "reference/reference_renderer.h"
 #include "render/supersample.h"
@@ -34,19 +36,6 @@ Scene accuracyScene(const std::string& file) {
         return {};
     }
     return std::move(*scene);
-}
-
-ChannelImage toChannels(const FrameResult& frame) {
-    ChannelImage out;
-    out.width = frame.radiance.width;
-    out.height = frame.radiance.height;
-    const std::size_t n = std::size_t(out.width) * out.height;
-    for (const char* c : {"R", "G", "B", "A"}) out.channels.push_back({c, std::vector<float>(n)});
-    for (std::size_t p = 0; p < n; ++p)
-        for (int c = 0; c < 4; ++c) out.channels[std::size_t(c)].values[p] = frame.radiance.pixels[p * 4 + std::size_t(c)];
-    out.channels.push_back({"object", frame.object_ids});
-    out.channels.push_back({"primitive", frame.primitive_ids});
-    return out;
 }
 
 std::vector<float>& channel(ChannelImage& image, const char* name) {
@@ -148,7 +137,8 @@ void checkScene(const std::string& file, int n) {
         FrameResult with_ids = *frame;
         with_ids.object_ids = gl_deferred->object_ids;
         with_ids.primitive_ids = gl_deferred->primitive_ids;
-        ChannelImage a = toChannels(with_ids);
+        EXPECT_FALSE(with_ids.object_ids.empty()) << "the comparison needs the frame's triangle ids";
+        ChannelImage a = frameChannels(with_ids);
         ChannelImage b = *reference;
         std::vector<float>& oa = channel(a, "object");
         std::vector<float>& ob = channel(b, "object");
