@@ -3,11 +3,7 @@
 #pragma once
 
 namespace gbr::binding {
-inline constexpr unsigned kLights = 0;
-inline constexpr unsigned kMaterials = 1;
 inline constexpr unsigned kFrame = 2;
-inline constexpr unsigned kLightCells = 3;
-inline constexpr unsigned kLightIndices = 4;
 inline constexpr unsigned kCounters = 5;
 inline constexpr unsigned kVolumeVertices = 6;
 inline constexpr unsigned kVolumeInstances = 7;
@@ -15,4 +11,9 @@ inline constexpr unsigned kUnitBaseTexture = 3;
 inline constexpr unsigned kUnitEmissiveTexture = 6;
 inline constexpr unsigned kUnitNormalTexture = 8;
 inline constexpr unsigned kUnitMetallicRoughnessTexture = 9;
+inline constexpr unsigned kUnitLightTable = 10;
+inline constexpr unsigned kUnitLightReachTable = 11;
+inline constexpr unsigned kUnitMaterialTable = 12;
+inline constexpr unsigned kUnitLightCells = 13;
+inline constexpr unsigned kUnitLightIndices = 14;
 }  // namespace gbr::binding

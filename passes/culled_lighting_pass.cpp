@@ -82,7 +82,6 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
         .name = "light-culling",
         .reads = {kDepthAttachment, resource::kLights},
         .writes = {resource::kLightCells, resource::kLightIndices},
-        .creates = {{resource::kLightCells, BufferDesc{2 * sizeof(std::uint32_t), std::max<std::size_t>(cells, 1)}}},
         .enabled = true,
         .reason = "on the CPU: " + std::to_string(lights) + " point and spot light" + (lights == 1 ? "" : "s") +
                   " binned into " + std::to_string(cells) + " " + (clustered ? "clusters (" : "tiles (") +
@@ -132,11 +131,15 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
             occupied += bins->counts[c] > 0;
         }
         stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
-        res.buffer(resource::kLightCells).update(0, table.size() * 4, table.data());
-        const std::size_t bytes = std::max<std::size_t>(indices.size(), 1) * 4;
-        if (!out.indices || out.indices.size() < bytes)
-            out.indices = gl::Buffer::create("light.indices", bytes + bytes / 2, nullptr, true);
-        if (!indices.empty()) out.indices.update(0, indices.size() * 4, indices.data());
+        // Texel indices are ints in GLSL, and a buffer texture addresses a limited count.
+        const std::size_t texel_limit = std::min<std::size_t>(gl::maxBufferTextureTexels(), std::size_t(1) << 31);
+        if (indices.size() > texel_limit || bins->cellCount() > texel_limit)
+            return std::unexpected(Error{ExitCode::Runtime,
+                                         "light lists of " + std::to_string(indices.size()) + " entries in " +
+                                             std::to_string(bins->cellCount()) + " cells exceed the GL limit of " +
+                                             std::to_string(texel_limit) + " texels per buffer texture"});
+        out.cells.upload("light.cells", GL_RG32UI, table.data(), table.size() * 4);
+        out.indices.upload("light.indices", GL_R32UI, indices.data(), indices.size() * 4);
 
         if (frame.options.oracle) {
             // Pairs whose incident intensity reaches the cutoff, from the depth buffer in double.

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "frame/pass_graph.h"
-#include "gl/buffer.h"
+#include "gl/buffer_texture.h"
 #include "lighting/light_binning.h"
 
 #include <cstdint>
@@ -28,9 +28,11 @@ struct LightCullingStats {
     bool oracle_counted = false;
 };
 
-// The lists of the last frame live here, across frames (the index list grows as needed).
+// The lists of the last frame live here, across frames (both grow as needed), as buffer
+// textures: cells as RG32UI (offset, count), indices as R32UI.
 struct LightCullingBuffers {
-    gl::Buffer indices;
+    gl::BufferTexture cells;
+    gl::BufferTexture indices;
     LightCullingStats stats;
     // The grid the lists were built on, for the lighting shader's cell lookup.
     int tiles_x = 0, tiles_y = 0, slices = 1;

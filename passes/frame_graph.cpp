@@ -20,7 +20,9 @@ Result<PassGraph> buildFrameGraph(const FrameContext& frame) {
     PassGraph graph;
     graph.addInput(kOpaqueSurfaces, true);
     graph.addInput(kLights, true);
-    graph.addInput(kLightIndices, true);  // the renderer's growable list buffer (tiled, clustered)
+    // The renderer's growable light-list buffers (tiled, clustered), written by light-culling.
+    graph.addInput(kLightCells, true);
+    graph.addInput(kLightIndices, true);
     graph.addInput(kTransparentSurfaces, frame.plan.transparent_draws > 0 || frame.options.disable_skips,
                    "no transparent material");
     graph.addInput(kOutlineRequest, frame.image.outline.has_value(), "no outline requested");

@@ -21,10 +21,9 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
     if (!uniforms_) uniforms_ = gl::Buffer::create("frame uniforms", sizeof(u), nullptr, true);
     uniforms_.update(0, sizeof(u), &u);
 
-    const std::size_t bytes = lights.lights.size() * sizeof(GpuLight);
-    if (!lights_ || lights_.size() < bytes)
-        lights_ = gl::Buffer::create("light list", std::max(bytes, sizeof(GpuLight)), nullptr, true);
-    if (bytes > 0) lights_.update(0, bytes, lights.lights.data());
+    lights_.upload("light list", GL_RGBA32F, lights.lights.data(), lights.lights.size() * sizeof(GpuLight));
+    reach_.upload("light reach spheres", GL_RGBA32F, lights.reach_spheres.data(),
+                  lights.reach_spheres.size() * sizeof(glm::vec4));
     const std::uint32_t zero[2] = {0, 0};
     if (!counters_) counters_ = gl::Buffer::create("pixel-light pair counters", sizeof zero, nullptr, true);
     counters_.update(0, sizeof zero, zero);
@@ -37,8 +36,9 @@ std::uint64_t FrameResources::evaluatedPairs() const {
 }
 
 void FrameResources::bind(const SceneResources& scene) const {
-    lights_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLights);
-    scene.materials.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kMaterials);
+    lights_.bind(binding::kUnitLightTable);
+    reach_.bind(binding::kUnitLightReachTable);
+    scene.materials.bind(binding::kUnitMaterialTable);
     uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
     counters_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kCounters);
 }

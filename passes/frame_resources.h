@@ -1,4 +1,4 @@
-// Per-frame GPU data: the culled light list (an SSBO) and the frame uniforms (projection,
+// Per-frame GPU data: the culled light list and its reach spheres (buffer textures) and the frame uniforms (projection,
 // light ranges, ambient, viewport, cutoff), bound at the binding points of
 // shaders/common/bindings.glsl. The buffers live across frames and are rewritten in place;
 // the light buffer grows (never shrinks) when a frame has more lights than it holds.
@@ -6,6 +6,7 @@
 
 #include "frame/view.h"
 #include "gl/buffer.h"
+#include "gl/buffer_texture.h"
 #include "lighting/light_list.h"
 #include "passes/scene_resources.h"
 
@@ -20,7 +21,8 @@ public:
     std::uint64_t evaluatedPairs() const;
 
 private:
-    gl::Buffer lights_;
+    gl::BufferTexture lights_;  // LightList::lights as RGBA32F texels, 4 per light
+    gl::BufferTexture reach_;   // LightList::reach_spheres, 1 texel per light
     gl::Buffer uniforms_;
     gl::Buffer counters_;
 };

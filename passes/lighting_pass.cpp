@@ -76,8 +76,8 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         const gl::Program& p = **program;
         if (light_lists > 0) {
             const LightCullingBuffers& lists = *frame.culling;
-            res.buffer(resource::kLightCells).bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLightCells);
-            lists.indices.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kLightIndices);
+            lists.cells.bind(binding::kUnitLightCells);
+            lists.indices.bind(binding::kUnitLightIndices);
             p.set("u_tile_count", glm::uvec2(unsigned(lists.tiles_x), unsigned(lists.tiles_y)));
             if (light_lists == 2) {
                 p.set("u_slices", lists.slices);

@@ -61,7 +61,7 @@ Result<SceneResources> SceneResources::upload(const Scene& scene) {
     for (const Mesh& mesh : scene.meshes) r.meshes.push_back(uploadMesh(mesh));
     for (const Texture& texture : scene.textures) r.textures.push_back(uploadTexture(texture));
     const auto packed = packMaterials(scene.materials);
-    r.materials = gl::Buffer::fromSpan("material table", std::span<const GpuMaterial>(packed));
+    r.materials.upload("material table", GL_RGBA32F, packed.data(), packed.size() * sizeof(GpuMaterial));
     for (const Instance& instance : scene.instances) {
         const Mesh& mesh = scene.meshes[std::size_t(instance.mesh)];
         if (mesh.indices.empty()) continue;

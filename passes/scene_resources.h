@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gl/buffer.h"
+#include "gl/buffer_texture.h"
 #include "gl/texture.h"
 #include "gl/vertex_array.h"
 #include "scene/scene.h"
@@ -54,7 +55,7 @@ public:
 
     std::vector<GpuMesh> meshes;
     std::vector<gl::Texture2D> textures;
-    gl::Buffer materials;
+    gl::BufferTexture materials;  // GpuMaterial[] as RGBA32F texels
     std::vector<SurfaceDraw> draws;
 };
 

@@ -40,7 +40,7 @@ void main() {
     terms.diffuse = vec3(0.0);
     terms.specular = vec3(0.0);
     terms.emission = vec3(0.0);
-    addPointOrSpot(u_lights[v_light], v_light >= u_light_ranges.y, s, m, terms);
+    addPointOrSpot(lightAt(v_light), v_light >= u_light_ranges.y, s, m, terms);
     uint before = atomicAdd(u_pairs_lo, 1u);
     if (before == 0xffffffffu) atomicAdd(u_pairs_hi, 1u);
     // Alpha 0: blending leaves the lighting pass's coverage alpha as it is.

@@ -115,6 +115,22 @@ LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye) {
     return bounds;
 }
 
+glm::vec4 shaderReachSphere(const LightBounds& bounds) {
+    constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
+    const glm::vec3 centre(bounds.sphere.centre);
+    if (bounds.reaches_nothing || bounds.sphere.radius < 0.0) return {centre, -1.0f};
+    if (!std::isfinite(bounds.sphere.radius)) return {centre, kFloatInfinity};
+    // The float centre is within u |c| of the true one, and the shader's difference and dot
+    // product are within 6 u relative (u = 2^-24): kFloatPad covers both with room to spare.
+    const double radius =
+        (bounds.sphere.radius + kFloatPad * glm::length(bounds.sphere.centre)) * (1.0 + kFloatPad);
+    const double squared = radius * radius;
+    if (!(squared <= double(std::numeric_limits<float>::max()))) return {centre, kFloatInfinity};
+    float w = float(squared);
+    if (double(w) < squared) w = std::nextafter(w, kFloatInfinity);
+    return {centre, w};
+}
+
 LightBounds translatedBounds(LightBounds bounds, const glm::dvec3& offset) {
     bounds.position += offset;
     bounds.sphere.centre += offset;

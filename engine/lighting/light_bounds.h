@@ -73,6 +73,14 @@ LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye = 
 // shading space, handed to culling in view space.
 LightBounds translatedBounds(LightBounds bounds, const glm::dvec3& offset);
 
+// The bounds as the shaders' reach test reads them (LightList::reach_spheres): xyz the
+// sphere's centre as float, w its squared radius widened for the rounding of that centre and
+// of the shader's float dot(p - c, p - c), then rounded up to a float. So wherever the shader
+// finds dot(p - c, p - c) > w, p lies outside the bounds and the light adds exactly zero
+// there: the test skips only work whose result is zero. w is +infinity for unbounded lights
+// (directional, EPS 0 without a range) and -1 for lights that reach nothing.
+glm::vec4 shaderReachSphere(const LightBounds& bounds);
+
 // Whether p (in the same space) is inside the bounds: the point-wise test that the culler's
 // tile and cluster tests approximate conservatively (used by tests).
 bool boundsContain(const LightBounds& bounds, const glm::dvec3& p);

@@ -37,6 +37,7 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
     list.total = lights.size();
     std::array<std::vector<GpuLight>, 3> by_type;
     std::array<std::vector<LightBounds>, 3> bounds_by_type;
+    std::array<std::vector<glm::vec4>, 3> reach_by_type;
     const glm::dmat3 rotation(view);
     for (const Light& light : lights) {
         if (isZero(light.intensity) && !keep_zero_intensity) {
@@ -48,8 +49,8 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
         Light shaded = light;
         shaded.position = glm::dvec3(view * glm::dvec4(light.position, 1.0)) - shading_origin;
         shaded.direction = glm::normalize(rotation * light.direction);
-        const LightBounds bounds =
-            translatedBounds(lightBounds(shaded, cutoff, -shading_origin), shading_origin);
+        const LightBounds shading_bounds = lightBounds(shaded, cutoff, -shading_origin);
+        const LightBounds bounds = translatedBounds(shading_bounds, shading_origin);
         // A light below the cutoff everywhere adds exactly nothing; it is tested as a point,
         // so that keep_zero_intensity still keeps zero lights inside the view.
         const BoundingSphere sphere =
@@ -74,11 +75,13 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
             light.inner_deg ? float(oneMinusCosDegrees(*light.inner_deg)) : kUseExponent);
         by_type[std::size_t(light.type)].push_back(g);
         bounds_by_type[std::size_t(light.type)].push_back(bounds);
+        reach_by_type[std::size_t(light.type)].push_back(shaderReachSphere(shading_bounds));
     }
     for (std::size_t t = 0; t < 3; ++t) {
         list.per_type[t] = by_type[t].size();
         list.lights.insert(list.lights.end(), by_type[t].begin(), by_type[t].end());
         list.bounds.insert(list.bounds.end(), bounds_by_type[t].begin(), bounds_by_type[t].end());
+        list.reach_spheres.insert(list.reach_spheres.end(), reach_by_type[t].begin(), reach_by_type[t].end());
     }
     list.directional_end = std::uint32_t(by_type[0].size());
     list.point_end = list.directional_end + std::uint32_t(by_type[1].size());

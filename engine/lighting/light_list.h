@@ -31,6 +31,10 @@ struct LightList {
     // (lighting/light_bounds.h) for the shader's float arithmetic in shading space: what
     // tiled, clustered and volume culling test. Same order as `lights`.
     std::vector<LightBounds> bounds;
+    // What the shaders test before they load a light (shaders/common/scene_data.glsl,
+    // u_light_reach): each light's padded reach sphere in shading space as
+    // lighting/light_bounds.h shaderReachSphere packs it. Same order as `lights`.
+    std::vector<glm::vec4> reach_spheres;
     std::uint32_t directional_end = 0;
     std::uint32_t point_end = 0;
     std::uint32_t spot_end = 0;

@@ -119,7 +119,7 @@ void writeGBuffer(Surface s) {
 #ifdef GBR_HAS_EMISSIVE_TEXTURE
     // The emissive texel (in [0, 1]) as the ratio to the material's emission, which the
     // reader multiplies back in: HDR emission in 8 bits per channel.
-    vec3 material_emission = u_materials[s.material].emission_toon_bands.rgb;
+    vec3 material_emission = materialAt(s.material).emission_toon_bands.rgb;
     vec3 texel = vec3(material_emission.r > 0.0 ? s.emission.r / material_emission.r : 0.0,
                       material_emission.g > 0.0 ? s.emission.g / material_emission.g : 0.0,
                       material_emission.b > 0.0 ? s.emission.b / material_emission.b : 0.0);
@@ -194,12 +194,12 @@ bool readGBuffer(ivec2 pixel, out Surface s) {
     s.metallic_roughness = vec2(0.0, 1.0);  // unused: no material samples them per pixel
 #endif
 #ifdef GBR_HAS_EMISSIVE_TEXTURE
-    s.emission = u_materials[s.material].emission_toon_bands.rgb *
+    s.emission = materialAt(s.material).emission_toon_bands.rgb *
                  decodeColor(texelFetch(u_gbuffer_emission, pixel, 0).rgb, 255.0);
 #endif
 #endif
 #ifndef GBR_HAS_EMISSIVE_TEXTURE
-    s.emission = u_materials[s.material].emission_toon_bands.rgb;
+    s.emission = materialAt(s.material).emission_toon_bands.rgb;
 #endif
     s.to_eye = directionToEye(s.position);
     return true;

@@ -4,12 +4,10 @@
 // everything and are never listed: every pixel evaluates them first.
 // Needs common/shading.glsl. GBR_LIGHT_LISTS is 1 (tiled) or 2 (clustered).
 
-layout(std430, binding = GBR_BINDING_LIGHT_CELLS) readonly buffer LightCells {
-    uvec2 u_light_cells[];  // (offset, count) into u_light_indices, one per cell
-};
-layout(std430, binding = GBR_BINDING_LIGHT_INDICES) readonly buffer LightIndices {
-    uint u_light_indices[];
-};
+layout(binding = GBR_UNIT_LIGHT_CELLS) uniform usamplerBuffer u_light_cells;     // (offset, count) per cell
+layout(binding = GBR_UNIT_LIGHT_INDICES) uniform usamplerBuffer u_light_indices; // every list, cell after cell
+
+uint listedLight(uint entry) { return texelFetch(u_light_indices, int(entry)).x; }
 
 uniform uvec2 u_tile_count;  // tiles in x and y
 #if GBR_LIGHT_LISTS == 2
@@ -37,15 +35,25 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
     evaluated = 0u;
 #ifdef GBR_HAS_DIRECTIONAL
     for (uint i = 0u; i < u_light_ranges.x; ++i)
-        addDirectLight(u_lights[i].direction_one_minus_cos_cutoff.xyz,
-                       u_lights[i].intensity_exponent.rgb, 1.0, s, m, terms);
+        addDirectLight(lightAt(i).direction_one_minus_cos_cutoff.xyz,
+                       lightAt(i).intensity_exponent.rgb, 1.0, s, m, terms);
     evaluated += u_light_ranges.x;
 #endif
 #if defined(GBR_HAS_POINT) || defined(GBR_HAS_SPOT)
-    uvec2 list = u_light_cells[cell];
-    for (uint k = 0u; k < list.y; ++k) {
-        uint index = u_light_indices[list.x + k];
-        addPointOrSpot(u_lights[index], index >= u_light_ranges.y, s, m, terms);
+    // As addReachingLights, over the list's entries: 32 reach tests into a mask, then the
+    // full evaluation of the set bits, in list (ascending) order.
+    uvec2 list = texelFetch(u_light_cells, int(cell)).xy;
+    for (uint first = 0u; first < list.y; first += 32u) {
+        uint count = min(32u, list.y - first);
+        uint reaching = 0u;
+        for (uint j = 0u; j < count; ++j)
+            reaching |= insideReach(listedLight(list.x + first + j), s.position) << j;
+        while (reaching != 0u) {
+            uint j = uint(findLSB(reaching));
+            reaching &= reaching - 1u;
+            uint index = listedLight(list.x + first + j);
+            addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
+        }
     }
     evaluated += list.y;
 #endif

@@ -16,13 +16,40 @@ struct GpuMaterial {
     vec4 metallic_roughness;   // x metallic, y roughness factor; z 1: Phong terms per pixel from a metallicRoughness texture
 };
 
-layout(std430, binding = GBR_BINDING_LIGHTS) readonly buffer LightBuffer {
-    GpuLight u_lights[];
-};
+// The tables are buffer textures, read with texelFetch: on llvmpipe a fetch at a per-pixel
+// index is a vector gather, where a storage-buffer load loops over the SIMD lanes
+// (docs/benchmarks.md, "Tables"). Each accessor fetches only what its caller uses: the
+// compiler drops the fetches of unused members.
+layout(binding = GBR_UNIT_LIGHT_TABLE) uniform samplerBuffer u_light_table;      // 4 texels a light
+layout(binding = GBR_UNIT_LIGHT_REACH_TABLE) uniform samplerBuffer u_light_reach; // 1 texel a light
+layout(binding = GBR_UNIT_MATERIAL_TABLE) uniform samplerBuffer u_material_table; // 5 texels a material
 
-layout(std430, binding = GBR_BINDING_MATERIALS) readonly buffer MaterialBuffer {
-    GpuMaterial u_materials[];
-};
+GpuLight lightAt(uint index) {
+    int t = int(index) * 4;
+    GpuLight light;
+    light.position_range = texelFetch(u_light_table, t);
+    light.direction_one_minus_cos_cutoff = texelFetch(u_light_table, t + 1);
+    light.intensity_exponent = texelFetch(u_light_table, t + 2);
+    light.attenuation_one_minus_cos_inner = texelFetch(u_light_table, t + 3);
+    return light;
+}
+
+// The light's padded reach sphere in shading space: xyz the centre, w the squared radius
+// (engine/lighting/light_bounds.h shaderReachSphere). Outside it the light adds exactly zero.
+vec4 lightReachAt(uint index) {
+    return texelFetch(u_light_reach, int(index));
+}
+
+GpuMaterial materialAt(uint index) {
+    int t = int(index) * 5;
+    GpuMaterial m;
+    m.specular_color_k_ambient = texelFetch(u_material_table, t);
+    m.k_diffuse_specular_shininess_model = texelFetch(u_material_table, t + 1);
+    m.emission_toon_bands = texelFetch(u_material_table, t + 2);
+    m.color_opacity = texelFetch(u_material_table, t + 3);
+    m.metallic_roughness = texelFetch(u_material_table, t + 4);
+    return m;
+}
 
 layout(std140, binding = GBR_BINDING_FRAME) uniform FrameUniforms {
     mat4 u_projection;          // view -> clip (reversed-Z)

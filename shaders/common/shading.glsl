@@ -44,9 +44,9 @@ struct Surface {
 
 // The material table's entry for s, with its Phong terms derived from the pixel's metallic
 // and roughness where the material samples a metallicRoughness texture. Every loop over
-// lights starts from this, not from u_materials[s.material] directly.
+// lights starts from this, not from materialAt(s.material) directly.
 GpuMaterial surfaceMaterial(Surface s) {
-    GpuMaterial m = u_materials[s.material];
+    GpuMaterial m = materialAt(s.material);
 #ifdef GBR_HAS_METALLIC_ROUGHNESS_TEXTURE
     if (m.metallic_roughness.z == 1.0) m = withMetallicRoughness(m, s.diffuse_color, s.metallic_roughness);
 #endif
@@ -208,10 +208,38 @@ void addPointOrSpot(GpuLight light, bool spot, Surface s, GpuMaterial m,
     addDirectLight(l, intensity, scale, s, m, terms);
 }
 
-// Lights u_lights[begin, end) of the light list, by type; a light-list strategy (tiled,
+// 1 when p lies inside light `index`'s reach sphere, else 0: outside it the light adds exactly
+// zero (the sphere holds every point where addPointOrSpot's own cutoff, range and cone tests
+// can pass), so skipping it there changes no bit of the image.
+uint insideReach(uint index, vec3 p) {
+    vec4 sphere = lightReachAt(index);
+    vec3 v = p - sphere.xyz;
+    return uint(dot(v, v) <= sphere.w);
+}
+
+// Point or spot lights [begin, end) that reach s, in ascending order. llvmpipe runs both
+// sides of every branch on masked SIMD lanes, so an early return saves no work; only a loop
+// ends once all its lanes are done. So the lights are tested 32 at a time into a bit mask, a
+// few operations each, and the full evaluation loops over the set bits: as often as the most
+// lights reaching one lane of the group, instead of once per light.
+void addReachingLights(uint begin, uint end, bool spot, Surface s, GpuMaterial m,
+                       inout LightingTerms terms) {
+    for (uint first = begin; first < end; first += 32u) {
+        uint count = min(32u, end - first);
+        uint reaching = 0u;
+        for (uint j = 0u; j < count; ++j) reaching |= insideReach(first + j, s.position) << j;
+        while (reaching != 0u) {
+            uint j = uint(findLSB(reaching));
+            reaching &= reaching - 1u;
+            addPointOrSpot(lightAt(first + j), spot, s, m, terms);
+        }
+    }
+}
+
+// Lights [begin, end) of the light list, by type; a light-list strategy (tiled,
 // clustered) calls addLight on the indices it kept.
 void addLight(uint index, Surface s, GpuMaterial m, inout LightingTerms terms) {
-    GpuLight light = u_lights[index];
+    GpuLight light = lightAt(index);
 #ifdef GBR_HAS_DIRECTIONAL
     if (index < u_light_ranges.x) {
         addDirectLight(light.direction_one_minus_cos_cutoff.xyz, light.intensity_exponent.rgb,
@@ -240,16 +268,14 @@ LightingTerms shadeAllLights(Surface s) {
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
     for (uint i = 0u; i < u_light_ranges.x; ++i)
-        addDirectLight(u_lights[i].direction_one_minus_cos_cutoff.xyz,
-                       u_lights[i].intensity_exponent.rgb, 1.0, s, m, terms);
+        addDirectLight(lightAt(i).direction_one_minus_cos_cutoff.xyz,
+                       lightAt(i).intensity_exponent.rgb, 1.0, s, m, terms);
 #endif
 #ifdef GBR_HAS_POINT
-    for (uint i = u_light_ranges.x; i < u_light_ranges.y; ++i)
-        addPointOrSpot(u_lights[i], false, s, m, terms);
+    addReachingLights(u_light_ranges.x, u_light_ranges.y, false, s, m, terms);
 #endif
 #ifdef GBR_HAS_SPOT
-    for (uint i = u_light_ranges.y; i < u_light_ranges.z; ++i)
-        addPointOrSpot(u_lights[i], true, s, m, terms);
+    addReachingLights(u_light_ranges.y, u_light_ranges.z, true, s, m, terms);
 #endif
     return terms;
 }

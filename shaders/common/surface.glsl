@@ -93,7 +93,7 @@ vec4 diffuseColorAndAlpha() {
 
 // Emission x emissive texture.
 vec3 surfaceEmission() {
-    vec3 e = u_materials[u_material].emission_toon_bands.rgb;
+    vec3 e = materialAt(u_material).emission_toon_bands.rgb;
 #ifdef GBR_HAS_EMISSIVE_TEXTURE
     if (u_emissive_texture_uv >= 0) {
         vec2 uv = u_emissive_texture_uv == 0 ? v_uv0 : v_uv1;
@@ -106,7 +106,7 @@ vec3 surfaceEmission() {
 // glTF metallic and roughness: the material's factors, times the metallicRoughness texture's
 // blue and green (linear) where it has one.
 vec2 surfaceMetallicRoughness() {
-    vec2 mr = u_materials[u_material].metallic_roughness.xy;
+    vec2 mr = materialAt(u_material).metallic_roughness.xy;
 #ifdef GBR_HAS_METALLIC_ROUGHNESS_TEXTURE
     if (u_metallic_roughness_texture_uv >= 0) {
         vec2 uv = u_metallic_roughness_texture_uv == 0 ? v_uv0 : v_uv1;

@@ -93,11 +93,7 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
     while (std::getline(lines, line))
         if (std::regex_search(line, m, define)) glsl[m[1]] = unsigned(std::stoul(m[2]));
     const std::map<std::string, unsigned> cpp = {
-        {"GBR_BINDING_LIGHTS", binding::kLights},
-        {"GBR_BINDING_MATERIALS", binding::kMaterials},
         {"GBR_BINDING_FRAME", binding::kFrame},
-        {"GBR_BINDING_LIGHT_CELLS", binding::kLightCells},
-        {"GBR_BINDING_LIGHT_INDICES", binding::kLightIndices},
         {"GBR_BINDING_COUNTERS", binding::kCounters},
         {"GBR_BINDING_VOLUME_VERTICES", binding::kVolumeVertices},
         {"GBR_BINDING_VOLUME_INSTANCES", binding::kVolumeInstances},
@@ -105,6 +101,11 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
         {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
         {"GBR_UNIT_NORMAL_TEXTURE", binding::kUnitNormalTexture},
         {"GBR_UNIT_METALLIC_ROUGHNESS_TEXTURE", binding::kUnitMetallicRoughnessTexture},
+        {"GBR_UNIT_LIGHT_TABLE", binding::kUnitLightTable},
+        {"GBR_UNIT_LIGHT_REACH_TABLE", binding::kUnitLightReachTable},
+        {"GBR_UNIT_MATERIAL_TABLE", binding::kUnitMaterialTable},
+        {"GBR_UNIT_LIGHT_CELLS", binding::kUnitLightCells},
+        {"GBR_UNIT_LIGHT_INDICES", binding::kUnitLightIndices},
     };
     EXPECT_EQ(glsl, cpp);
 }
