@@ -50,6 +50,10 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         if (!local_lights) features.point = features.spot = false;
         features.light_lists = light_lists;
         features.tile_size = light_lists > 0 ? unsigned(frame.options.tile_size) : 0u;
+        // A pixel of a culled strategy loops over its cell's list (and the directional lights).
+        if (light_lists > 0)
+            features.long_light_loops = frame.culling->stats.max_list + frame.plan.lights.directional_end >
+                                            kPlainLightLoopLimit || frame.options.disable_skips;
         features.textures = false;  // textures were sampled by the geometry pass
         features.write_ids = false;
         features.write_terms = terms && res.has(resource::kTerms);

@@ -6,7 +6,7 @@
 
 struct VolumeInstance {
     mat4 model;   // unit proxy -> view space
-    uvec4 light;  // x: index into u_lights
+    uvec4 light;  // x: index into the light table (lightAt)
 };
 layout(std430, binding = GBR_BINDING_VOLUME_VERTICES) readonly buffer VolumeVertices {
     vec4 u_volume_vertices[];  // the unit sphere's triangles, then the unit cone's

@@ -58,6 +58,11 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
                std::to_string(n) + " " + type_names[t] + " light" + (n == 1 ? "" : "s") + " kept",
                std::string("no ") + type_names[t] + " light kept");
     }
+    const std::size_t looped = lights.lights.size();
+    decide(f.long_light_loops, "long-light-loops", looped > kPlainLightLoopLimit,
+           std::to_string(looped) + " lights a pixel may loop over, more than " +
+               std::to_string(kPlainLightLoopLimit) + " (llvmpipe's loop limit)",
+           "at most " + std::to_string(kPlainLightLoopLimit) + " lights a pixel loops over");
     std::vector<bool> used(scene.materials.size(), false);
     for (const Instance& i : scene.instances) {
         const int m = i.material(scene.meshes);

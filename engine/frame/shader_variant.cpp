@@ -20,6 +20,7 @@ constexpr Flag kFlags[] = {
     {&ShaderFeatures::metallic_roughness_textures, "GBR_HAS_METALLIC_ROUGHNESS_TEXTURE", "metallic-roughness-textures"},
     {&ShaderFeatures::write_ids, "GBR_WRITE_IDS", "ids"},
     {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},
+    {&ShaderFeatures::long_light_loops, "GBR_LONG_LIGHT_LOOPS", "long-light-loops"},
 };
 constexpr GBufferLayoutKind kLayouts[] = {GBufferLayoutKind::Full, GBufferLayoutKind::Compact};
 struct ListVariant {

@@ -6,6 +6,7 @@
 
 #include "frame/gbuffer_layout.h"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct ShaderFeatures {
     bool metallic_roughness_textures = false;
     bool write_ids = false;    // GBR_WRITE_IDS: the geometry pass writes object/primitive ids
     bool write_terms = false;  // GBR_WRITE_TERMS: lighting also writes its four terms (dumps)
+    // GBR_LONG_LIGHT_LOOPS: a pixel may loop over more than kPlainLightLoopLimit lights, which
+    // the plain loop form would take past llvmpipe's 65535 loop iterations per shader
+    // invocation (shaders/common/shading.glsl, addReachingLights).
+    bool long_light_loops = false;
     // Enumerated values.
     GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;  // the layout's defines (gbuffer_layout.h)
     unsigned tile_size = 0;    // GBR_TILE_SIZE N for tiled/clustered shaders; 0 = none
@@ -37,6 +42,10 @@ struct ShaderFeatures {
     std::string describe() const;  // "directional point specular", for --explain and cache keys
     bool operator==(const ShaderFeatures&) const = default;
 };
+
+// The most lights one pixel's loops may cover in the plain form: N / 32 + 2 N iterations,
+// below llvmpipe's 65535 with room for the directional loop.
+inline constexpr std::size_t kPlainLightLoopLimit = 32000;
 
 // A representative set of variants for offline validation: none, all, each flag alone, all
 // but each flag, each under every enumerated value. Covers every #ifdef branch on its own

@@ -27,6 +27,16 @@ uint lightCell(ivec2 pixel, float depth) {
     return cell;
 }
 
+// reachBits4 for list entries k .. k + 3 of `list` (offset, count).
+uint listedReachBits4(uvec2 list, uint k, vec3 p) {
+    uint bits = 0u;
+    if (k < list.y) bits |= insideReach(listedLight(list.x + k), p);
+    if (k + 1u < list.y) bits |= insideReach(listedLight(list.x + k + 1u), p) << 1;
+    if (k + 2u < list.y) bits |= insideReach(listedLight(list.x + k + 2u), p) << 2;
+    if (k + 3u < list.y) bits |= insideReach(listedLight(list.x + k + 3u), p) << 3;
+    return bits;
+}
+
 // shadeAllLights with the cell's list instead of every light; `evaluated` counts the lights
 // actually evaluated (the dump's light-count channel, the --stats pair count).
 LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
@@ -44,16 +54,26 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
     // full evaluation of the set bits, in list (ascending) order.
     uvec2 list = texelFetch(u_light_cells, int(cell)).xy;
     for (uint first = 0u; first < list.y; first += 32u) {
-        uint count = min(32u, list.y - first);
         uint reaching = 0u;
+#ifdef GBR_LONG_LIGHT_LOOPS
+        for (uint j = 0u; j < 32u; j += 4u) reaching |= listedReachBits4(list, first + j, s.position) << j;
+        while (reaching != 0u) {
+            uint index = listedLight(list.x + first + takeLowestBit(reaching));
+            addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
+            if (reaching != 0u) {
+                index = listedLight(list.x + first + takeLowestBit(reaching));
+                addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
+            }
+        }
+#else
+        uint count = min(32u, list.y - first);
         for (uint j = 0u; j < count; ++j)
             reaching |= insideReach(listedLight(list.x + first + j), s.position) << j;
         while (reaching != 0u) {
-            uint j = uint(findLSB(reaching));
-            reaching &= reaching - 1u;
-            uint index = listedLight(list.x + first + j);
+            uint index = listedLight(list.x + first + takeLowestBit(reaching));
             addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
         }
+#endif
     }
     evaluated += list.y;
 #endif

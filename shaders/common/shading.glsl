@@ -217,22 +217,45 @@ uint insideReach(uint index, vec3 p) {
     return uint(dot(v, v) <= sphere.w);
 }
 
+// insideReach of lights i .. i + 3 as bits 0 .. 3, lights from `end` on counting as 0: four
+// tests written out, so that a loop over them takes a quarter of the iterations.
+uint reachBits4(uint i, uint end, vec3 p) {
+    return (i < end ? insideReach(i, p) : 0u) | (i + 1u < end ? insideReach(i + 1u, p) << 1 : 0u) |
+           (i + 2u < end ? insideReach(i + 2u, p) << 2 : 0u) | (i + 3u < end ? insideReach(i + 3u, p) << 3 : 0u);
+}
+
+// Takes the lowest set bit of `reaching` (at least one is set) and returns its position.
+uint takeLowestBit(inout uint reaching) {
+    uint j = uint(findLSB(reaching));
+    reaching &= reaching - 1u;
+    return j;
+}
+
 // Point or spot lights [begin, end) that reach s, in ascending order. llvmpipe runs both
 // sides of every branch on masked SIMD lanes, so an early return saves no work; only a loop
 // ends once all its lanes are done. So the lights are tested 32 at a time into a bit mask, a
 // few operations each, and the full evaluation loops over the set bits: as often as the most
-// lights reaching one lane of the group, instead of once per light.
+// lights reaching one lane of the group needs, instead of once per light.
+//
+// llvmpipe also ends a shader's loops after 65535 iterations in all. The plain form takes up
+// to N / 32 + 2 N for N lights, safe to 32000 (ShaderFeatures::long_light_loops); beyond,
+// GBR_LONG_LIGHT_LOOPS tests 4 lights and evaluates 2 an iteration, N / 32 + N / 4 + N / 2,
+// safe to 84000 lights all reaching one pixel, at about 25% more time per pixel.
 void addReachingLights(uint begin, uint end, bool spot, Surface s, GpuMaterial m,
                        inout LightingTerms terms) {
     for (uint first = begin; first < end; first += 32u) {
-        uint count = min(32u, end - first);
         uint reaching = 0u;
-        for (uint j = 0u; j < count; ++j) reaching |= insideReach(first + j, s.position) << j;
+#ifdef GBR_LONG_LIGHT_LOOPS
+        for (uint j = 0u; j < 32u; j += 4u) reaching |= reachBits4(first + j, end, s.position) << j;
         while (reaching != 0u) {
-            uint j = uint(findLSB(reaching));
-            reaching &= reaching - 1u;
-            addPointOrSpot(lightAt(first + j), spot, s, m, terms);
+            addPointOrSpot(lightAt(first + takeLowestBit(reaching)), spot, s, m, terms);
+            if (reaching != 0u) addPointOrSpot(lightAt(first + takeLowestBit(reaching)), spot, s, m, terms);
         }
+#else
+        uint count = min(32u, end - first);
+        for (uint j = 0u; j < count; ++j) reaching |= insideReach(first + j, s.position) << j;
+        while (reaching != 0u) addPointOrSpot(lightAt(first + takeLowestBit(reaching)), spot, s, m, terms);
+#endif
     }
 }
 

@@ -201,7 +201,7 @@ TEST(ShaderVariants, RepresentativeSetCoversEveryFlagAloneAndWithEverythingElse)
     ShaderFeatures all;
     for (bool* f : {&all.directional, &all.point, &all.spot, &all.specular, &all.toon, &all.textures,
                     &all.normal_maps, &all.emissive_textures, &all.metallic_roughness_textures,
-                    &all.write_ids, &all.write_terms})
+                    &all.write_ids, &all.write_terms, &all.long_light_loops})
         *f = true;
     const auto flags = all.defines();
     for (const std::string& flag : flags) {

@@ -186,32 +186,45 @@ TEST(LightBounds, UnboundedSpotContainsItsWholeCone) {
         EXPECT_TRUE(boundsContain(b, spot.position + d * glm::normalize(glm::dvec3(0.2, -1.0, 0.1)))) << d;
 }
 
+// Random lights for the bounds' properties: points and spots, 1 m .. 10 km from the eye,
+// every falloff, narrow and wide cones, with and without range, EPS 0 and 1e-3. Every third
+// light sits in shading space: within a few metres of the space's origin with the eye 1 m ..
+// 10 km away from it (a long lens), so the float rounding is small but SPEC 4.1's
+// on-the-point tolerance, 1e-6 (1 + |p - eye|), is not.
+struct RandomLight {
+    Light light;
+    glm::dvec3 eye{0.0};
+    double eps = 1e-3;
+};
+
+RandomLight randomLight(int n, SplitMix64& random) {
+    RandomLight r;
+    Light& light = r.light;
+    light.type = n % 2 ? LightType::Spot : LightType::Point;
+    const double far_away = std::pow(10.0, 4.0 * random.nextUnit());
+    light.position = glm::dvec3(random.nextUnit() - 0.5, random.nextUnit() - 0.5, -1.0) * far_away;
+    if (n % 3 == 2) {
+        r.eye = glm::dvec3(0.0, 0.0, far_away);
+        light.position *= 3.0 / far_away;
+    }
+    light.intensity = {random.nextUnit() * 10.0, random.nextUnit(), random.nextUnit()};
+    const int falloff = n % 4;
+    light.attenuation = falloff == 0 ? glm::dvec3(1, 0, 1)
+                      : falloff == 1 ? glm::dvec3(0, 0, 1)
+                      : falloff == 2 ? glm::dvec3(0.5, 2.0, 0.0)
+                                     : glm::dvec3(1, 0, 0);  // no falloff: range or nothing
+    if (n % 3 == 0 || falloff == 3) light.range = 0.01 + 20.0 * random.nextUnit();
+    light.direction = glm::normalize(glm::dvec3(random.nextUnit() - 0.5, -1.0, random.nextUnit() - 0.5));
+    light.cutoff_deg = n % 5 == 0 ? 0.001 : n % 5 == 1 ? 89.999 : 1.0 + 88.0 * random.nextUnit();
+    r.eps = n % 7 == 0 ? 0.0 : 1e-3;
+    return r;
+}
+
 TEST(LightBounds, ShaderNeverLightsOutsideTheBounds) {
     SplitMix64 random(2024);
     std::size_t lit = 0, probes = 0;
     for (int n = 0; n < 400; ++n) {
-        Light light;
-        light.type = n % 2 ? LightType::Spot : LightType::Point;
-        const double far_away = std::pow(10.0, 4.0 * random.nextUnit());  // 1 m .. 10 km from the eye
-        light.position = glm::dvec3(random.nextUnit() - 0.5, random.nextUnit() - 0.5, -1.0) * far_away;
-        // Every third light in shading space: the light within a few metres of the space's
-        // origin and the eye 1 m .. 10 km away from it (a long lens), so the float rounding
-        // is small but SPEC 4.1's on-the-point tolerance, 1e-6 (1 + |p - eye|), is not.
-        glm::dvec3 eye(0.0);
-        if (n % 3 == 2) {
-            eye = glm::dvec3(0.0, 0.0, far_away);
-            light.position *= 3.0 / far_away;
-        }
-        light.intensity = {random.nextUnit() * 10.0, random.nextUnit(), random.nextUnit()};
-        const int falloff = n % 4;
-        light.attenuation = falloff == 0 ? glm::dvec3(1, 0, 1)
-                          : falloff == 1 ? glm::dvec3(0, 0, 1)
-                          : falloff == 2 ? glm::dvec3(0.5, 2.0, 0.0)
-                                         : glm::dvec3(1, 0, 0);  // no falloff: range or nothing
-        if (n % 3 == 0 || falloff == 3) light.range = 0.01 + 20.0 * random.nextUnit();
-        light.direction = glm::normalize(glm::dvec3(random.nextUnit() - 0.5, -1.0, random.nextUnit() - 0.5));
-        light.cutoff_deg = n % 5 == 0 ? 0.001 : n % 5 == 1 ? 89.999 : 1.0 + 88.0 * random.nextUnit();
-        const double eps = n % 7 == 0 ? 0.0 : 1e-3;
+        const auto [light, eye, eps] = randomLight(n, random);
         const LightBounds bounds = lightBounds(light, eps, eye);
         const double reach = lightReach(light, eps);
         for (int k = 0; k < 500; ++k) {
@@ -232,6 +245,42 @@ TEST(LightBounds, ShaderNeverLightsOutsideTheBounds) {
     // The probes must exercise both sides of the boundary, or the test proves nothing.
     EXPECT_GT(lit, probes / 5);
     EXPECT_LT(lit, probes * 4 / 5);
+}
+
+// The shaders' reach test (shading.glsl insideReach: float dot(p - c, p - c) > w) may skip a
+// light only where the shader itself would add exactly nothing, so skipping changes no bit;
+// and it must skip nearly everything beyond the reach, or the loops gain nothing.
+TEST(LightBounds, ShaderReachTestSkipsOnlyLightsThatAddNothing) {
+    SplitMix64 random(7);
+    std::size_t skipped = 0, beyond = 0, skipped_beyond = 0;
+    for (int n = 0; n < 400; ++n) {
+        const auto [light, eye, eps] = randomLight(n, random);
+        const LightBounds bounds = lightBounds(light, eps, eye);
+        const glm::vec4 sphere = shaderReachSphere(bounds);
+        const double reach = lightReach(light, eps);
+        for (int k = 0; k < 500; ++k) {
+            const Probe probe = probeNear(light, reach, random);
+            const glm::vec3 v = probe.shaded - glm::vec3(sphere);
+            const bool skip = !(glm::dot(v, v) <= sphere.w);
+            // Clearly outside the padded sphere: beyond 1e-5 of its radius and of |centre|.
+            const double radius = bounds.sphere.radius, centre = glm::length(bounds.sphere.centre);
+            const bool far = std::isfinite(radius) && radius >= 0.0 &&
+                             glm::length(probe.exact - bounds.sphere.centre) > (radius + 1e-5 * centre) * (1.0 + 1e-5);
+            beyond += far;
+            skipped_beyond += far && skip;
+            if (!skip) continue;
+            ++skipped;
+            const glm::vec3 normal = -glm::vec3(light.direction);
+            for (bool rule : {false, true})
+                ASSERT_FALSE(shaderLetsThrough(light, probe.shaded, normal, float(eps), rule, glm::vec3(eye)))
+                    << "light " << n << " probe " << k << " skipped at distance "
+                    << glm::length(probe.exact - light.position) << " of reach " << reach;
+        }
+    }
+    // Of the 200,000 probes, most lie near the boundary or inside; thousands beyond it.
+    EXPECT_GT(skipped, std::size_t(10000));
+    ASSERT_GT(beyond, std::size_t(1000));
+    EXPECT_EQ(skipped_beyond, beyond);
 }
 
 // The light list carries each kept light's bounds, in view space and in the list's order,
