@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace gbr {
 
@@ -99,6 +100,11 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
         out.tiles_x = grid.tilesX();
         out.tiles_y = grid.tilesY();
         Result<LightBins> bins = std::unexpected(Error{});
+        // The GL driver is idle while the CPU bins (the depth bounds were read back), so many
+        // lights are binned on every core (the lists do not depend on the thread count); below
+        // 4096 the threads' start-up measured as much as it saved.
+        BinningOptions binning;
+        if (bounds.size() >= 4096) binning.threads = int(std::max(1u, std::thread::hardware_concurrency()));
         ClusterGrid clusters{grid, frame.options.cluster_slices, 1.0, 2.0};
         if (clustered) {
             // Slices span the visible geometry's depth, not the camera's (possibly infinite) far.
@@ -106,12 +112,12 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
                 clusters.near = std::max(depths.visible.min, 1e-6);
                 clusters.far = std::max(depths.visible.max, clusters.near * (1.0 + 1e-6));
             }
-            bins = binLightsToClusters(bounds, frame.view.projection, clusters, depths.tiles);
+            bins = binLightsToClusters(bounds, frame.view.projection, clusters, depths.tiles, binning);
             out.slices = clusters.slices;
             out.slice_scale = clusters.sliceScale();
             out.slice_bias = clusters.sliceBias();
         } else {
-            bins = binLightsToTiles(bounds, frame.view.projection, grid, depths.tiles);
+            bins = binLightsToTiles(bounds, frame.view.projection, grid, depths.tiles, binning);
             out.slices = 1;
         }
         if (!bins) return std::unexpected(bins.error());

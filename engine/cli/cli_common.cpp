@@ -41,6 +41,10 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
                        "lighting strategy: auto, forward, deferred-naive, volumes, tiled, clustered")
         ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "volumes", "tiled", "clustered"}))
         ->capture_default_str();
+    command.add_option("--tile-size", o.tile_size,
+                       "tiled and clustered: pixels per tile side (smaller tiles: tighter lists, more cells to bin)")
+        ->check(CLI::IsMember({4, 8, 16, 32}))
+        ->capture_default_str();
     command.add_option("--gbuffer", o.gbuffer,
                        "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
                        "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
@@ -136,12 +140,13 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     RenderOptions r;
     if (auto strategy = strategyFromName(o.lighting)) r.strategy = *strategy;
-    else return badInput("--lighting " + o.lighting + ": unknown strategy (available: auto, forward, deferred-naive, tiled, clustered)");
+    else return badInput("--lighting " + o.lighting + ": unknown strategy (available: auto, forward, deferred-naive, volumes, tiled, clustered)");
     if (o.gbuffer == "compact") r.gbuffer = GBufferLayoutKind::Compact;
     else if (o.gbuffer != "full") return badInput("--gbuffer " + o.gbuffer + ": unknown layout (available: full, compact)");
     if (!(o.cutoff >= 0.0) || o.cutoff > 1e30)
         return badInput("--cutoff: must be a finite number >= 0");
     r.cutoff = o.cutoff;
+    r.tile_size = o.tile_size;
     return r;
 }
 

@@ -27,6 +27,7 @@ struct CommonOptions {
     std::string lighting = "auto";
     std::string gbuffer = "full";
     double cutoff = 1e-3;
+    int tile_size = 16;  // --tile-size: tiled and clustered, pixels per tile side
     bool explain = false;
     std::string stats_path;
     bool quiet = false;

@@ -59,6 +59,44 @@ TEST(CulledStrategies, ManyMixedLightsAgreeWithDeferredNaive) {
     expectAgreesWithNaive(s, "300 mixed lights");
 }
 
+// `--tile-size`: smaller tiles make shorter lists, but a list differs from another only by
+// lights that add exactly zero at its pixels, and every list sums in ascending light order,
+// so the image is the same to the bit at every tile size; the evaluated pairs shrink with
+// the tiles and stay at least the oracle's.
+TEST(CulledStrategies, EveryTileSizeGivesTheSameImageToTheBit) {
+    Scene s = floorScene(128, 72);
+    lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
+    for (int k = 0; k < 200; ++k) {
+        const double a = k * 0.53;
+        Light l = pointLight({3.0 * std::cos(a) * (0.1 + 0.004 * k), 0.3, 3.0 * std::sin(a) * (0.1 + 0.004 * k)}, 0.05);
+        l.range = 0.8;
+        if (k % 2) {
+            l.type = LightType::Spot;
+            l.direction = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
+            l.cutoff_deg = 40.0;
+        }
+        s.lights.push_back(l);
+    }
+    for (LightingStrategy strategy : {LightingStrategy::Tiled, LightingStrategy::Clustered}) {
+        RenderOptions o{.strategy = strategy, .oracle = true};
+        const FrameResult base = renderOrFail(s, o);
+        ASSERT_GT(peakOf(base.radiance), 0.0);
+        for (int tile : {4, 8, 32}) {
+            o.tile_size = tile;
+            const FrameResult other = renderOrFail(s, o);
+            ASSERT_EQ(other.radiance.pixels.size(), base.radiance.pixels.size());
+            std::size_t differing = 0;
+            for (std::size_t i = 0; i < base.radiance.pixels.size(); ++i)
+                differing += other.radiance.pixels[i] != base.radiance.pixels[i];
+            EXPECT_EQ(differing, 0u) << strategyName(strategy) << " tile " << tile;
+            EXPECT_GE(other.pixel_light_pairs, other.oracle_pairs) << strategyName(strategy) << " tile " << tile;
+            if (tile < 16) {
+                EXPECT_LT(other.pixel_light_pairs, base.pixel_light_pairs) << strategyName(strategy) << " tile " << tile;
+            }
+        }
+    }
+}
+
 TEST(CulledStrategies, CameraInsideALightsReachAndReachAcrossTheNearPlane) {
     Scene s = floorScene(96, 54);
     lookAt(s, {0, 1.0, 2.5}, {0, 0.3, 0});

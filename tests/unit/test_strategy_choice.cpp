@@ -1,6 +1,6 @@
 // `--lighting auto`'s cost model (frame/strategy_choice.h): the crossover it was fitted to and
 // the choices on the rows of the benchmark run in docs/benchmarks.md, where auto must be
-// within 1.25x of the fastest strategy (measured there: it picks the fastest or one within 1.08x).
+// within 1.25x of the fastest strategy (measured there: it picks the fastest or one within 1.09x).
 #include "frame/strategy_choice.h"
 
 #include <gtest/gtest.h>
@@ -18,24 +18,24 @@ LightList localLights(std::size_t directional, std::size_t local) {
 }
 
 TEST(StrategyChoice, FollowsTheBenchmarkRowsAt1280x720) {
-    // The benchmark's rows: 1 and 16 lights were fastest with deferred-naive (79 and 160 ms
-    // against 87 and 227 for clustered), 256 and more with clustered or tiled.
-    EXPECT_EQ(chooseStrategy(localLights(0, 1), 1280, 720).strategy, LightingStrategy::DeferredNaive);
-    EXPECT_EQ(chooseStrategy(localLights(0, 16), 1280, 720).strategy, LightingStrategy::DeferredNaive);
-    for (std::size_t n : {256u, 1024u, 4096u, 16384u, 65536u})
+    // The benchmark's rows: 1 to 32 lights were fastest with deferred-naive, 64 within 1.03x
+    // of tiled, 128 and more fastest with clustered or tiled.
+    for (std::size_t n : {1u, 16u, 32u, 64u})
+        EXPECT_EQ(chooseStrategy(localLights(0, n), 1280, 720).strategy, LightingStrategy::DeferredNaive) << n;
+    for (std::size_t n : {128u, 256u, 1024u, 4096u, 16384u, 65536u})
         EXPECT_EQ(chooseStrategy(localLights(0, n), 1280, 720).strategy, LightingStrategy::Clustered) << n;
 }
 
-TEST(StrategyChoice, CrossoverAt21LightsAt1280x720AndDirectionalLightsDoNotCount) {
-    EXPECT_EQ(chooseStrategy(localLights(3, 21), 1280, 720).strategy, LightingStrategy::DeferredNaive);
-    EXPECT_EQ(chooseStrategy(localLights(0, 22), 1280, 720).strategy, LightingStrategy::Clustered);
+TEST(StrategyChoice, CrossoverAt64LightsAt1280x720AndDirectionalLightsDoNotCount) {
+    EXPECT_EQ(chooseStrategy(localLights(3, 64), 1280, 720).strategy, LightingStrategy::DeferredNaive);
+    EXPECT_EQ(chooseStrategy(localLights(0, 65), 1280, 720).strategy, LightingStrategy::Clustered);
     EXPECT_EQ(chooseStrategy(localLights(1000, 0), 1280, 720).strategy, LightingStrategy::DeferredNaive);
 }
 
 TEST(StrategyChoice, TheReasonNamesTheEstimates) {
     const StrategyChoice c = chooseStrategy(localLights(0, 1024), 1280, 720);
     EXPECT_NE(c.reason.find("1024 point/spot lights at 1280x720"), std::string::npos) << c.reason;
-    EXPECT_NE(c.reason.find("culled ~129 ms"), std::string::npos) << c.reason;
+    EXPECT_NE(c.reason.find("culled ~35 ms"), std::string::npos) << c.reason;
 }
 
 }  // namespace
