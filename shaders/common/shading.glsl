@@ -102,15 +102,20 @@ float twoAtanhSeries(float s) {
 // log(1.0 - v) would keep only the absolute precision of 1 - v (6e-8), which pow(x, 1e4)
 // multiplies by 1e4, and GL guarantees log only to 2^-21 absolute near 1. Near 1 the argument
 // is reduced by 1 - v = (1 + s) / (1 - s), s = -v / (2 - v); below 1/sqrt(2) by the exponent.
+//
+// Both reductions share one series: llvmpipe executes both sides of a branch, so an early
+// return for the first case would evaluate the series twice. The result is the same to the
+// bit as choosing with a branch.
 float logOfOneMinus(float v) {
-    if (v <= 0.29289322) return twoAtanhSeries(-v / (2.0 - v));  // 1 - v >= 1/sqrt(2)
+    bool near_one = v <= 0.29289322;  // 1 - v >= 1/sqrt(2)
     int k;
-    float m = frexp(1.0 - v, k);  // 1 - v = m 2^k, m in [0.5, 1): exact for v this large
+    float m = frexp(1.0 - v, k);  // 1 - v = m 2^k, m in [0.5, 1): used only where v > 0.29
     if (m < 0.70710678) {
         m *= 2.0;
         k -= 1;
     }
-    return float(k) * 0.69314718 + twoAtanhSeries((m - 1.0) / (m + 1.0));
+    float series = twoAtanhSeries(near_one ? -v / (2.0 - v) : (m - 1.0) / (m + 1.0));
+    return near_one ? series : float(k) * 0.69314718 + series;
 }
 
 // x^e for x = 1 - v, v in [0, 1] (the base already clamped to >= 0: 4.3), with x^0 = 1 for
