@@ -27,14 +27,30 @@ uint lightCell(ivec2 pixel, float depth) {
     return cell;
 }
 
-// reachBits4 for list entries k .. k + 3 of `list` (offset, count).
-uint listedReachBits4(uvec2 list, uint k, vec3 p) {
-    uint bits = 0u;
-    if (k < list.y) bits |= insideReach(listedLight(list.x + k), p);
-    if (k + 1u < list.y) bits |= insideReach(listedLight(list.x + k + 1u), p) << 1;
-    if (k + 2u < list.y) bits |= insideReach(listedLight(list.x + k + 2u), p) << 2;
-    if (k + 3u < list.y) bits |= insideReach(listedLight(list.x + k + 3u), p) << 3;
-    return bits;
+// For list entry k of `list` (offset, count) as bit 0: x whether its light reaches p, y
+// whether it is a spot light; entries from the list's end on count as (0, 0).
+uvec2 listedBits(uvec2 list, uint k, vec3 p) {
+    if (k >= list.y) return uvec2(0u);
+    uint index = listedLight(list.x + k);
+    return uvec2(insideReach(index, p), uint(index >= u_light_ranges.y));
+}
+
+// listedBits of entries k .. k + 3 as bits 0 .. 3, written out (no loop) so that the
+// long form's loop takes a quarter of the iterations (see addReachingLights).
+uvec2 listedBits4(uvec2 list, uint k, vec3 p) {
+    return listedBits(list, k, p) | listedBits(list, k + 1u, p) << 1 | listedBits(list, k + 2u, p) << 2 |
+           listedBits(list, k + 3u, p) << 3;
+}
+
+// Evaluates list entries base + j for the set bits j of `bits`, lowest first, as point or
+// spot lights (`spot` is a constant at each call, so the point lights' loop has no cone).
+void addListedLights(uint base, uint bits, bool spot, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    while (bits != 0u) {
+        addPointOrSpot(lightAt(listedLight(base + takeLowestBit(bits))), spot, s, m, terms);
+#ifdef GBR_LONG_LIGHT_LOOPS
+        if (bits != 0u) addPointOrSpot(lightAt(listedLight(base + takeLowestBit(bits))), spot, s, m, terms);
+#endif
+    }
 }
 
 // shadeAllLights with the cell's list instead of every light; `evaluated` counts the lights
@@ -51,28 +67,22 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
 #endif
 #if defined(GBR_HAS_POINT) || defined(GBR_HAS_SPOT)
     // As addReachingLights, over the list's entries: 32 reach tests into a mask, then the
-    // full evaluation of the set bits, in list (ascending) order.
+    // full evaluation of the set bits. A list is ascending, so its point lights come before
+    // its spot lights, and evaluating a group's points, then its spots keeps the order.
     uvec2 list = texelFetch(u_light_cells, int(cell)).xy;
     for (uint first = 0u; first < list.y; first += 32u) {
-        uint reaching = 0u;
+        uvec2 bits = uvec2(0u);  // x: reaching, y: spot lights
 #ifdef GBR_LONG_LIGHT_LOOPS
-        for (uint j = 0u; j < 32u; j += 4u) reaching |= listedReachBits4(list, first + j, s.position) << j;
-        while (reaching != 0u) {
-            uint index = listedLight(list.x + first + takeLowestBit(reaching));
-            addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
-            if (reaching != 0u) {
-                index = listedLight(list.x + first + takeLowestBit(reaching));
-                addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
-            }
-        }
+        for (uint j = 0u; j < 32u; j += 4u) bits |= listedBits4(list, first + j, s.position) << j;
 #else
         uint count = min(32u, list.y - first);
-        for (uint j = 0u; j < count; ++j)
-            reaching |= insideReach(listedLight(list.x + first + j), s.position) << j;
-        while (reaching != 0u) {
-            uint index = listedLight(list.x + first + takeLowestBit(reaching));
-            addPointOrSpot(lightAt(index), index >= u_light_ranges.y, s, m, terms);
-        }
+        for (uint j = 0u; j < count; ++j) bits |= listedBits(list, first + j, s.position) << j;
+#endif
+#ifdef GBR_HAS_POINT
+        addListedLights(list.x + first, bits.x & ~bits.y, false, s, m, terms);
+#endif
+#ifdef GBR_HAS_SPOT
+        addListedLights(list.x + first, bits.x & bits.y, true, s, m, terms);
 #endif
     }
     evaluated += list.y;

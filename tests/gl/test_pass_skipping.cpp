@@ -197,7 +197,10 @@ Scene sceneWithRemovableWork() {
 
 TEST(PassSkipping, SkippingChangesNoPixel) {
     const Scene s = sceneWithRemovableWork();
-    for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Forward}) {
+    // Tiled and clustered too: the forced plan also compiles their long light loops
+    // (GBR_LONG_LIGHT_LOOPS), which must give the same image as the plain ones.
+    for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Forward,
+                                      LightingStrategy::Tiled, LightingStrategy::Clustered}) {
         const FrameResult skipped = renderOrFail(s, {.strategy = strategy, .cutoff = 0.0});
         const FrameResult kept = renderOrFail(s, {.strategy = strategy, .cutoff = 0.0, .disable_skips = true});
         // The forced plan really carries the extra work...
