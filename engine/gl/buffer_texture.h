@@ -1,7 +1,8 @@
 // A buffer that shaders read as a texture (samplerBuffer or usamplerBuffer, texelFetch): how
 // gbr hands read-only tables (lights, materials, light lists) to its shaders. On llvmpipe a
 // texel fetch from a per-pixel index is a vector gather, where a storage-buffer load is a loop
-// over the SIMD lanes with a branch per lane and component (docs/benchmarks.md, "Tables").
+// over the SIMD lanes with a branch per lane and component (docs/light-culling.md, "The
+// shaders' reach test").
 #pragma once
 
 #include "gl/buffer.h"

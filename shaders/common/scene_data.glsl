@@ -18,8 +18,8 @@ struct GpuMaterial {
 
 // The tables are buffer textures, read with texelFetch: on llvmpipe a fetch at a per-pixel
 // index is a vector gather, where a storage-buffer load loops over the SIMD lanes
-// (docs/benchmarks.md, "Tables"). Each accessor fetches only what its caller uses: the
-// compiler drops the fetches of unused members.
+// (docs/light-culling.md, "The shaders' reach test"). Each accessor fetches only what its
+// caller uses: the compiler drops the fetches of unused members.
 layout(binding = GBR_UNIT_LIGHT_TABLE) uniform samplerBuffer u_light_table;      // 4 texels a light
 layout(binding = GBR_UNIT_LIGHT_REACH_TABLE) uniform samplerBuffer u_light_reach; // 1 texel a light
 layout(binding = GBR_UNIT_MATERIAL_TABLE) uniform samplerBuffer u_material_table; // 5 texels a material

@@ -2,6 +2,7 @@
 // G-buffer stores them as 32-bit floats), so they must agree to float rounding. Bound: 1e-5
 // absolute in linear radiance (the bound), on scenes whose radiance is O(1).
 #include "support/gl_test_support.h"
+#include "support/strategy_scenes.h"
 
 #include "scene/scene_loader.h"
 
@@ -42,15 +43,8 @@ TEST(StrategiesAgree, OnTheShowcaseScene) {
 }
 
 TEST(StrategiesAgree, OnManyGeneratedLightsOfEveryType) {
-    Scene s = emptyScene(96, 64);
-    Material m;
-    m.name = "shiny";
-    m.k_specular = 0.35;
-    m.k_diffuse = 0.55;
-    const int mat = addMaterial(s, m);
-    addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(10, 1, 10)), mat);
-    addInstance(s, addMesh(s, PrimitiveKind::Sphere), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.5, 0)), mat);
-    addInstance(s, addMesh(s, PrimitiveKind::Torus), glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0.3, 0.5)), 0);
+    Scene s = floorScene(96, 64, 10.0);
+    s.ambient = glm::dvec3(0.0);  // this test's scene has no ambient
     lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
     for (int k = 0; k < 60; ++k) {
         Light l;
