@@ -20,7 +20,7 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
     const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
     std::vector<std::string> reads;
     for (const GBufferAttachment& a : present)
-        if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or depth-tested
+        if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
     reads.push_back(resource::kLights);
     if (light_lists > 0) {
         reads.push_back(resource::kLightCells);

@@ -1,5 +1,6 @@
-// Lighting pass, strategy deferred-naive: a fullscreen triangle depth-tested against the
-// G-buffer so only covered pixels run; each loops over the whole light list.
+// Lighting pass, strategy deferred-naive: a fullscreen triangle with no depth test; the
+// G-buffer decode discards the pixels without geometry (depth 0), and each covered pixel
+// loops over the whole light list.
 // Reads: the G-buffer (through common/gbuffer.glsl's decode), depth, lights.
 // Creates: the HDR radiance (cleared to the background, alpha 0) and, for dumps, the terms.
 #pragma once

@@ -29,8 +29,8 @@ void addOutlinePass(PassGraph& graph, const FrameContext& frame) {
         features.gbuffer = layout.kind;
         auto program = frame.programs->get("fullscreen.vert", "outline.frag", features);
         if (!program) return std::unexpected(program.error());
-        // The lighting's framebuffer has the depth attached, which this pass samples: drawing
-        // there would be a feedback loop, so the radiance is drawn through one of its own.
+        // The radiance alone is attached: this pass samples the G-buffer depth, so attaching it
+        // too would be a feedback loop.
         auto fb = res.framebuffer({resource::kRadiance});
         if (!fb) return std::unexpected(fb.error());
         (*fb)->bind();

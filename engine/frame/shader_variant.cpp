@@ -49,7 +49,8 @@ std::string ShaderFeatures::describe() const {
     std::string out;
     for (const Flag& f : kFlags)
         if (this->*f.member) out += (out.empty() ? "" : " ") + std::string(f.name);
-    // The default layout and no tile size stay implicit, so --explain reads as before.
+    // The default layout and no tile size stay implicit, so a frame that uses them names
+    // only its flags in --explain.
     if (gbuffer != GBufferLayoutKind::Full)
         out += (out.empty() ? "" : " ") + std::string("gbuffer=") + gbufferLayoutName(gbuffer);
     if (tile_size > 0) out += (out.empty() ? "" : " ") + std::string("tile=") + std::to_string(tile_size);

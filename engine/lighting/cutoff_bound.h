@@ -1,5 +1,5 @@
 // The error the light cutoff of SPEC 4.4 can introduce, stated for a scene: what `--explain`
-// and `--stats` report, so that "0 lights dropped" no longer hides an image that differs from
+// and `--stats` report, so that "0 lights dropped" cannot hide an image that differs from
 // the exact one. Plain data: no GL.
 //
 // Where a light is culled by the cutoff, max(intensity) / D(d) < EPS, and its exact

@@ -92,7 +92,7 @@ if ((LIMITED)); then
     expect_limited 2000000 1 "reference image larger than memory" -- \
         "$GBR" reference "$SCENE" --size 16384x16384 -q -o "$WORK/a.exr"
     expect_stderr "reference: out of memory for a 16384x16384 image" "reference image size named"
-    # The example of issue 13: a GPU render whose readback does not fit.
+    # A GPU render whose readback does not fit.
     expect_limited 4000000 1 "render larger than memory" -- \
         "$GBR" render "$SCENE" --size 6000x6000 -o "$WORK/a.png"
     expect_stderr "memory|bytes" "render larger than memory: says why"

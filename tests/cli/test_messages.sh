@@ -1,4 +1,4 @@
-# What a user reads when something is wrong (issue 14): option-parser errors in the form
+# What a user reads when something is wrong: option-parser errors in the form
 # "gbr: error: ..." with plain wording, --quiet with --verbose refused, scene problems all at
 # once, the energy rule's terms and defaults, a warning for a scene without light, Draco
 # named, and --help marking what is not built.

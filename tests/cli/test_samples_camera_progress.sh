@@ -1,4 +1,4 @@
-# --samples, --camera and progress on the command line (SPEC 1, 3; issue 14).
+# --samples, --camera and progress on the command line (SPEC 1, 3).
 #  - --samples 1 writes exactly the bytes of a run without --samples (render PNG and EXR, dump,
 #    reference); --samples N writes the output size; bad values and a too large image exit 2
 #    before any work.

@@ -1,4 +1,4 @@
-// The accuracy suite (issue 5): the GL renderer, with both `forward` and `deferred-naive`,
+// The accuracy suite: the GL renderer, with both `forward` and `deferred-naive`,
 // measured against the CPU double-precision reference (SPEC 8) with `--cutoff 0` on both
 // sides, so the only differences left are float arithmetic, rasterisation versus ray coverage
 // at edges, and (for textured scenes) mipmapping, which the reference does not model by design.
@@ -50,12 +50,12 @@ struct Bounds {
 // per-light falloff, cone and pow), and pow(x, shininess) multiplies the relative error of
 // its base by the shininess (256 at most here): a few 1e-7 relative on typical pixels and up
 // to ~1e-5 on a highlight of shininess 256, which is why RMSE (an average) gets 1e-5 and the
-// worst pixel 1e-4 of the peak. Both are the issue's numbers; we measure relative RMSE
+// worst pixel 1e-4 of the peak. We measure relative RMSE
 // 9e-8..3e-6 and worst pixels 6e-7..2e-5 of the peak, 4x to 100x below (docs/accuracy.md).
 // Coverage: the rasteriser (vertices snapped to a sub-pixel grid, top-left fill rule) and
 // Möller–Trumbore in double disagree only on pixels whose centre lies within a snapping step
-// (1/256 pixel on llvmpipe) of an edge, and on shared edges either triangle is right. 0.5% is
-// the issue's bound; measured: at most 0.09% on the scene files, 0.35% on the Duck, whose
+// (1/256 pixel on llvmpipe) of an edge, and on shared edges either triangle is right. The bound is
+// 0.5%; measured: at most 0.09% on the scene files, 0.35% on the Duck, whose
 // 4212 triangles over ~1450 pixels put an edge near most pixel centres.
 constexpr Bounds kUntexturedBounds{1e-5, 1e-4, 0.005};
 
@@ -444,9 +444,7 @@ TEST(Accuracy, AlphaMaskedVertexColours) {
     measureAndCheck("alpha-mask (in code)", s, kUntexturedBounds);
 }
 
-// Transparency is not measured yet: the GL path renders transparent materials opaque (with a
-// warning) until the forward transparency pass exists, while the reference composites them.
-// Transparent materials against the reference: tests/gl/test_transparency.cpp
+// Transparency is not measured here. Transparent materials against the reference: tests/gl/test_transparency.cpp
 // (Transparency.*Reference*), max abs error 7.6e-7 on a scene with sorted, double-sided and
 // overlapping transparent surfaces.
 

@@ -1,5 +1,5 @@
-// The compact G-buffer (SPEC 5, issue 11): at most 16 bytes per pixel in the plan, what it
-// decodes to against what `full` stores (each encoding's own error), and the issue's targets
+// The compact G-buffer (SPEC 5): at most 16 bytes per pixel in the plan, what it
+// decodes to against what `full` stores (each encoding's own error), and the targets
 // on the showcase and the benchmark scene against the CPU reference: PSNR of the tonemapped
 // image >= 50 dB and no tonemapped pixel off by more than 2/255. Each test prints
 // "[compact] ..." lines: the numbers of docs/accuracy.md, "Compact G-buffer".
@@ -172,7 +172,7 @@ void checkTargets(const char* name, const Scene& scene) {
         std::fflush(stdout);
         SCOPED_TRACE(std::string(name) + " " + gbufferLayoutName(layout));
         ASSERT_GT(m.compared_pixels, 1000u);
-        // The issue's targets for the compact layout; full meets them with room to spare.
+        // The targets for the compact layout; full meets them with room to spare.
         EXPECT_GE(m.psnr_db, 50.0);
         EXPECT_LE(t.worst_step, 2);
     }

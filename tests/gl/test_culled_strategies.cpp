@@ -2,7 +2,7 @@
 // strategies give the same image up to float rounding): culling may drop a light only where
 // it contributes less than the cutoff, which deferred-naive's shader also treats as zero, so
 // the images agree to float rounding of a different summation order. Bound: 1e-5 of the peak
-// linear radiance (the bound). Scenes: many mixed lights, the camera inside a light's
+// linear radiance (float rounding of a sum of ~300 terms, with room). Scenes: many mixed lights, the camera inside a light's
 // reach, a light whose reach crosses the near plane, lights behind the camera, spot cones
 // seen edge-on. Counts: the pairs a strategy evaluates are at least the oracle's.
 #include "support/strategy_scenes.h"

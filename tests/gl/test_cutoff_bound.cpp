@@ -1,4 +1,4 @@
-// The error bound of the light cutoff (SPEC 4.4; issue 11): at every pixel, what --cutoff EPS
+// The error bound of the light cutoff (SPEC 4.4): at every pixel, what --cutoff EPS
 // removes from the image is less than EPS x R x (the lights the cutoff culls at that pixel),
 // R the largest material reflectance (lighting/cutoff_bound.h), and never more than the
 // scene-wide bound --explain and --stats report.

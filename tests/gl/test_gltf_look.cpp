@@ -1,4 +1,4 @@
-// What a user sees when rendering a Khronos sample without any option (SPEC 3, issue 14):
+// What a user sees when rendering a Khronos sample without any option (SPEC 3):
 // the framing camera fills most of the frame with the model, centred, and the default rig
 // lights it so that it reads clearly against the neutral background. Measured on the
 // rendered images of every sample in ../shared/gltf-samples, with the figures of
@@ -46,8 +46,8 @@ constexpr double kMinFill = 0.8;
 // The fit centres the model's projection exactly (tests/unit/test_default_view.cpp); on pixels
 // the box's centre moves by up to a pixel (0.009 of the short side) per side.
 constexpr double kMaxCentreOffset = 0.02;
-// The issue's bound: a median covered pixel at 0.35 in sRGB reads as a clearly lit surface
-// against the 0.25 background. The old build's DamagedHelmet measured 0.21.
+// The bound: a median covered pixel at 0.35 in sRGB reads as a clearly lit surface against
+// the 0.25 background.
 constexpr double kMinMedian = 0.35;
 
 // Below kMinMedian for a reason outside the framing and the lights, stated, printed, and not

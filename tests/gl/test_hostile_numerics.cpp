@@ -1,4 +1,4 @@
-// The hostile scenes of issue 11 against the CPU reference (SPEC 4.1, 4.3): a 0.001-degree
+// The hostile scenes of SPEC 4.1 and 4.3 against the CPU reference (SPEC 4.1, 4.3): a 0.001-degree
 // spot cone, exponent and shininess 1e4, a 1e38 light next to a surface, and a light exactly
 // at a pixel's hit point. Each test prints one "[numerics] ..." line per strategy; those are
 // the numbers of docs/accuracy.md, "Hostile numerics". Both images are always checked for NaN
@@ -207,8 +207,8 @@ TEST(HostileNumerics, NarrowSpotConeLightsTheReferencePixels) {
 // off by about e (1 - x) times their relative rounding (~1e-7 rad from the interpolated
 // normal and position): ~1e-5 where the power is 1e-3 of its peak (e (1 - x) = 7), less
 // towards the peak. Bounds: relative RMSE 1e-5 (the untextured bound of
-// test_accuracy.cpp), worst value 1e-4 (issue 11's bound where pow(x, 1e4) amplifies the
-// rounding of x), over the values at least 1e-3 of the peak.
+// test_accuracy.cpp), worst value 1e-4 (where pow(x, 1e4) amplifies the rounding of x:
+// ten times the ~1e-5 estimated), over the values at least 1e-3 of the peak.
 void expectPowerKeepsFloatPrecision(const char* label, const Scene& s) {
     const ChannelImage reference = referenceOrFail(s);
     for (LightingStrategy strategy : kStrategies) {
@@ -316,8 +316,8 @@ TEST(HostileNumerics, OverflowSaturatesWithoutWipingThePixel) {
         // Everywhere else float against double, with the light 5 cm above the floor: far
         // from it the light grazes the floor, and f = h / d takes the rounding of the
         // view-space positions (~2e-7 m at 1.5 m from the eye) relative to h = 0.05 m, ~4e-6
-        // (measured worst 1.4e-5; 8e-5 with h = 1 cm). Issue 11's bound for 1/d^2 next to a
-        // light on a surface: 1e-4.
+        // (measured worst 1.4e-5; 8e-5 with h = 1 cm). The bound for 1/d^2 next to a light
+        // on a surface: 1e-4, seven times the measured worst.
         EXPECT_LE(worst, 1e-4) << strategyName(strategy);
     }
 }
@@ -393,7 +393,7 @@ TEST(HostileNumerics, LightAtAHitPointShinesStraightOntoIt) {
         }
         // Elsewhere 1/d^2 next to a light lying on the surface: d is a few mm at the
         // neighbouring pixels, and the error of d (float positions, ~2e-7 m at 3.6 m from the
-        // eye) is ~1e-4 of it there: issue 11's bound 1e-4 for that case.
+        // eye) is ~1e-4 of it there: the bound 1e-4 for 1/d^2 next to a light on a surface.
         const RelativeError e = relativeError(pair, 0.0);
         double worst_elsewhere = 0.0;
         for (std::size_t i = 0; i < pair.ref.size(); ++i) {

@@ -1,4 +1,4 @@
-// glTF metallicRoughness textures sampled per pixel (issue 14, SPEC 3): the geometry pass
+// glTF metallicRoughness textures sampled per pixel (SPEC 3): the geometry pass
 // samples metallic (B) and roughness (G), the G-buffer carries them in both layouts, and the
 // lighting derives the Phong terms per pixel with docs/gltf.md's rule, as the CPU reference
 // does per hit. Checked against the reference, against the per-material approximation it

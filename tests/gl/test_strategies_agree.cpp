@@ -1,6 +1,6 @@
 // forward and deferred-naive run the same GLSL shading on the same float inputs (the full
 // G-buffer stores them as 32-bit floats), so they must agree to float rounding. Bound: 1e-5
-// absolute in linear radiance (the bound), on scenes whose radiance is O(1).
+// absolute in linear radiance (float rounding of two summation orders, with room), on scenes whose radiance is O(1).
 #include "support/gl_test_support.h"
 #include "support/strategy_scenes.h"
 

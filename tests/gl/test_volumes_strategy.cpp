@@ -3,7 +3,7 @@
 // light contributes less than the cutoff, which deferred-naive's shader also treats as zero,
 // and both run the same per-light function (addPointOrSpot) on the same G-buffer, so the images
 // agree to float rounding of a different summation order (each light added by blending).
-// Bound: 1e-5 of the peak linear radiance (issue 10's bound). Scenes: many mixed lights, the
+// Bound: 1e-5 of the peak linear radiance, as for tiled and clustered. Scenes: many mixed lights, the
 // camera inside point and spot volumes, volumes across the near and the far plane, lights
 // behind the camera, spot cones seen edge-on, both G-buffer layouts. Counts: every light at
 // most once per pixel, the per-pixel channel is the shader's counter, no pixel with direct

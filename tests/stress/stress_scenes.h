@@ -1,4 +1,4 @@
-// The scenes of the stress suite (issue 11): one small multi-light, multi-material scene and
+// The scenes of the stress suite: one small multi-light, multi-material scene and
 // its hostile copies (moved far from the origin, scaled, seen through a long lens), plus one
 // scene per hostile case of SPEC 4.1 and 4.3. Built in code because several cases (NaN
 // normals, zero-area triangles, a light placed exactly on a pixel's hit point) cannot be

@@ -1,4 +1,4 @@
-// The stress suite of issue 11: hostile scenes (tests/stress/stress_scenes.h) rendered by GL
+// The stress suite: hostile scenes (tests/stress/stress_scenes.h) rendered by GL
 // with deferred-naive on both G-buffer layouts, with forward and volumes, and by the CPU reference
 // (all with --cutoff 0). For every scene and every GL image:
 //   - no NaN or Inf anywhere: radiance (R, G, B, A), and the dump's decoded G-buffer and
@@ -32,7 +32,7 @@ struct Bound {
     const char* reason;
 };
 
-// The bounds of SPEC 4 as the issue states them: relative RMSE 1e-5 where float rounding is
+// The bounds of SPEC 4: relative RMSE 1e-5 where float rounding is
 // all that separates GL from the reference, 1e-4 where a written reason applies.
 //
 // Full layout and forward: float (unit roundoff 6e-8) against double through ~50 dependent
@@ -265,7 +265,7 @@ const StressCase kCases[] = {
      // x^e is off by e times the absolute rounding of x = 1 - v: v = |r - v_eye|^2 / 2 of two
      // float unit vectors is good to ~1e-7 theta (theta the angle to the mirror direction),
      // so the relative error is e theta 1e-7, up to 3e-4 on the flank of a 1e6 highlight
-     // (theta ~ 3e-3): the issue's "pow(x, 1e4) amplifies the rounding of x", 100x over.
+     // (theta ~ 3e-3): the case "pow(x, 1e4) amplifies the rounding of x", 100x over.
      .full = {1e-4, "pow(x, 1e6) amplifies the rounding of x = 1 - r.v: e theta 1e-7 relative"},
      // The same with the octahedral normal (9e-5 rad for the reflected vector): e x theta x
      // 9e-5 is 0.3 on the flank (theta ~ 3e-3; measured RMS 9.4e-3).
@@ -280,7 +280,7 @@ const StressCase kCases[] = {
     {.name = "intensity_1e38", .scene = [] { return intensityScene(1e38); }},
     {.name = "65536_lights", .scene = manyLightsOnePixelScene,
      // Each of 65536 float additions rounds by up to 6e-8 of the running sum: a random walk
-     // of sqrt(65536) x 6e-8 = 1.5e-5 (the issue's "float sum of 65536 terms").
+     // of sqrt(65536) x 6e-8 = 1.5e-5 (the case "float sum of 65536 terms").
      .full = {1e-4, "a float sum of 65536 terms: sqrt(65536) x 6e-8 = 1.5e-5 as a random walk"},
      .coverage = {0.02, "32x18 pixels: one edge pixel of its ~290 surface pixels is 0.34%"}},
     {.name = "grazing_plane", .scene = grazingPlaneScene,

@@ -112,7 +112,7 @@ TEST(ScenesDir, ManyLightsSceneGeneratesItsLights) {
         << "hues spread evenly, so the mean colour is near grey";
 }
 
-// SPEC 9 / issue 10: at every benchmark count an average floor point is reached by 16 to 64
+// SPEC 9: at every benchmark count an average floor point is reached by 16 to 64
 // lights. Counted on the generated lights: each light's exact reach (range, cutoff radius at
 // the default EPS 1e-3, spot cone) against floor points on a grid over the lights' footprint.
 TEST(ScenesDir, ManyLightsKeepsItsDensityAtEveryCount) {

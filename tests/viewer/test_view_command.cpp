@@ -2,7 +2,7 @@
 // run_under_xvfb.sh): its scripted screenshots against `gbr render` and `gbr dump` of the same
 // scene and size, after a resize between frames, and without a display.
 //
-// Tolerances, and why (the issue's: at most 0.1% of pixels off by more than 2/255):
+// Tolerances, and why (at most 0.1% of pixels off by more than 2/255):
 // - The window's context (GLX or EGL under Xvfb) and the headless one of render and dump
 //   (EGL, OSMesa) reach the same driver here, so the radiance is the same; what differs is
 //   the encoding: float on the GPU, double on the CPU, which round 255 v differently only
