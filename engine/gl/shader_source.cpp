@@ -1,13 +1,22 @@
 #include "gl/shader_source.h"
 
 #include "util/resources.h"
+#include "util/shading_constants.h"
 
+#include <optional>
 #include <set>
 #include <sstream>
 
 namespace gbr::gl {
 
 namespace {
+
+// Files that shaders include but that are generated from C++, not embedded: their text comes
+// from the one C++ source of what they hold. Looked up before the embedded files.
+std::optional<std::string> generatedShaderSource(std::string_view path) {
+    if (path == "generated/shading_constants.glsl") return shadingConstantsGlsl();
+    return std::nullopt;
+}
 
 // GLSL #line takes a source-string number, not a name: files are numbered in the order they
 // are first included, and the numbering is written as a comment at the top.
@@ -18,12 +27,17 @@ struct Assembler {
 
     Result<void> append(const std::string& path, int depth) {
         if (depth > 16) return runtimeError("shaders/" + path + ": #include nested too deeply");
+        if (auto generated = generatedShaderSource(path)) return appendText(path, *generated, depth);
         auto text = findResource("shaders/" + path);
         if (!text) return runtimeError("shaders/" + path + ": no such embedded shader");
+        return appendText(path, std::string(*text), depth);
+    }
+
+    Result<void> appendText(const std::string& path, const std::string& text, int depth) {
         const int file_number = int(files.size());
         files.push_back(path);
         out += "#line 1 " + std::to_string(file_number) + "\n";
-        std::istringstream lines{std::string(*text)};
+        std::istringstream lines{text};
         std::string line;
         int line_number = 0;
         while (std::getline(lines, line)) {
@@ -49,6 +63,15 @@ struct Assembler {
         }
         return {};
     }
+
+    std::string withHeader(const std::vector<std::string>& defines) const {
+        std::string header = "#version 450 core\n// source strings:";
+        for (std::size_t i = 0; i < files.size(); ++i)
+            header += " " + std::to_string(i) + "=" + files[i];
+        header += "\n";
+        for (const std::string& d : defines) header += "#define " + d + "\n";
+        return header + out;
+    }
 };
 
 }  // namespace
@@ -57,12 +80,15 @@ Result<std::string> assembleShader(std::string_view path, const std::vector<std:
     Assembler assembler;
     auto ok = assembler.append(std::string(path), 0);
     if (!ok) return std::unexpected(ok.error());
-    std::string header = "#version 450 core\n// source strings:";
-    for (std::size_t i = 0; i < assembler.files.size(); ++i)
-        header += " " + std::to_string(i) + "=" + assembler.files[i];
-    header += "\n";
-    for (const std::string& d : defines) header += "#define " + d + "\n";
-    return header + assembler.out;
+    return assembler.withHeader(defines);
+}
+
+Result<std::string> assembleShaderText(std::string_view name, std::string_view text,
+                                       const std::vector<std::string>& defines) {
+    Assembler assembler;
+    auto ok = assembler.appendText(std::string(name), std::string(text), 0);
+    if (!ok) return std::unexpected(ok.error());
+    return assembler.withHeader(defines);
 }
 
 }  // namespace gbr::gl

@@ -1,25 +1,11 @@
 #include "lighting/gpu_tables.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numbers>
 
 namespace gbr {
 
-double oneMinusCosDegrees(double deg) {
-    constexpr double kRadians = std::numbers::pi / 180.0;
-    // cos <= 1/2 from 60 degrees: no cancellation. cos(theta) as sin(90 - theta), because
-    // 90 - deg is exact there, so 90 degrees gives exactly 1 (1 - cos(pi / 2) would round to
-    // 1 - 1.1e-16 in double and exclude cos_phi = 0 from a 90-degree cone).
-    if (deg >= 60.0) return 1.0 - std::sin((90.0 - deg) * kRadians);
-    const double half_sine = std::sin(0.5 * deg * kRadians);
-    return 2.0 * half_sine * half_sine;
-}
-
 float saturatedFloat(double x) {
-    constexpr double kMax = std::numeric_limits<float>::max();
-    return float(std::clamp(x, -kMax, kMax));
+    return float(std::clamp(x, -kMaxFloat, kMaxFloat));
 }
 
 glm::vec3 saturatedVec3(const glm::dvec3& v) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "util/shading_constants.h"
 
 #include <glm/glm.hpp>
 
@@ -16,7 +17,7 @@ struct GpuLight {
     glm::vec4 position_range;         // shading-space position; w: range (0 = none)
     glm::vec4 direction_one_minus_cos_cutoff;   // direction of travel (view axes); w: 1 - cos(cutoff)
     glm::vec4 intensity_exponent;     // rgb; w: spot exponent
-    glm::vec4 attenuation_one_minus_cos_inner;  // (a, b, c); w: 1 - cos(inner) or kUseExponent
+    glm::vec4 attenuation_one_minus_cos_inner;  // (a, b, c); w: 1 - cos(inner) or kUseExponent (util/shading_constants.h)
 };
 static_assert(sizeof(GpuLight) == 64);
 
@@ -45,11 +46,8 @@ struct FrameUniforms {
 };
 static_assert(sizeof(FrameUniforms) == 2 * 64 + 6 * 16);
 
-inline constexpr float kUseExponent = 2.0f;  // GBR_USE_EXPONENT in shading.glsl
-
-// 1 - cos(deg) in double without cancellation (2 sin^2(theta / 2) below 60 degrees, where
-// float(cos) would round to 1 below 0.014 degrees), exactly 1 at 90: what a spot cone compares.
-double oneMinusCosDegrees(double deg);
+// The cone's 1 - cos(cutoff) and 1 - cos(inner) come from oneMinusCosDegrees and the marker
+// kUseExponent, both in util/shading_constants.h.
 // A double as float, saturated at the largest finite float (never Inf: SPEC 4.3).
 float saturatedFloat(double x);
 glm::vec3 saturatedVec3(const glm::dvec3& v);

@@ -1,5 +1,7 @@
 #include "lighting/light_bounds.h"
 
+#include "util/shading_constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,7 +10,6 @@ namespace gbr {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kMinAttenuation = 1e-8;  // the D(d) floor of SPEC 4.1 (GBR_MIN_ATTENUATION)
 // Cones padded wider than this bound nothing a sphere does not (and past 90 degrees they
 // are no longer convex), so culling falls back to the sphere.
 const double kMinConeCos = std::cos(89.0 * 3.14159265358979323846 / 180.0);

@@ -1,5 +1,7 @@
 #include "lighting/light_list.h"
 
+#include "util/shading_constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -72,7 +74,7 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
             glm::vec4(saturatedVec3(light.intensity), saturatedFloat(light.exponent));
         g.attenuation_one_minus_cos_inner = glm::vec4(
             saturatedVec3(light.attenuation),
-            light.inner_deg ? float(oneMinusCosDegrees(*light.inner_deg)) : kUseExponent);
+            float(light.inner_deg ? oneMinusCosDegrees(*light.inner_deg) : kUseExponent));
         by_type[std::size_t(light.type)].push_back(g);
         bounds_by_type[std::size_t(light.type)].push_back(bounds);
         reach_by_type[std::size_t(light.type)].push_back(shaderReachSphere(shading_bounds));

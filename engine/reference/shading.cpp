@@ -6,20 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace gbr::reference {
-
-namespace {
-// 1 - cos(deg) without cancellation: 2 sin^2(theta / 2), or 1 - sin(90 - deg) where
-// cos <= 1/2 (90 - deg is exact there, so 90 degrees gives exactly 1, as on the GL side).
-double oneMinusCosDegrees(double deg) {
-    constexpr double kRadians = std::numbers::pi / 180.0;
-    if (deg >= 60.0) return 1.0 - std::sin((90.0 - deg) * kRadians);
-    const double half_sine = std::sin(0.5 * deg * kRadians);
-    return 2.0 * half_sine * half_sine;
-}
-}  // namespace
 
 ShadingLight prepareLight(const Light& light) {
     ShadingLight g;
@@ -112,7 +100,7 @@ double spotCone(const ShadingLight& light, const glm::dvec3& l) {
     const double one_minus_cos_inner = light.one_minus_cos_inner;
     if (one_minus_cos_inner == kUseExponent) return powOfOneMinus(one_minus_cos_phi, light.exponent);
     const double t = std::clamp((one_minus_cos_cutoff - one_minus_cos_phi) /
-                                    std::max(1e-3, one_minus_cos_cutoff - one_minus_cos_inner),
+                                    std::max(kMinSmoothConeWidth, one_minus_cos_cutoff - one_minus_cos_inner),
                                 0.0, 1.0);
     return t * t;
 }
@@ -192,7 +180,6 @@ glm::dvec3 totalRadiance(const LightingTerms& t) {
 }
 
 glm::dvec3 finiteRadiance(const glm::dvec3& c) {
-    static constexpr double kMaxFloat = std::numeric_limits<float>::max();
     auto finite = [](double x) { return std::isnan(x) ? 0.0 : std::min(x, kMaxFloat); };
     return {finite(c.r), finite(c.g), finite(c.b)};
 }

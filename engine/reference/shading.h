@@ -8,6 +8,7 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "util/shading_constants.h"
 
 #include <glm/glm.hpp>
 
@@ -15,13 +16,8 @@
 
 namespace gbr::reference {
 
-inline constexpr double kUseExponent = 2.0;           // ShadingLight::one_minus_cos_inner: no smooth cone
-inline constexpr double kMinAttenuation = 1e-8;       // D(d) floor of 4.1
-inline constexpr double kMinSquaredLength = 1e-30;    // below this a vector is treated as zero
-// 4.1: a light within this fraction of (1 + distance to the eye) of the point lies on it.
-inline constexpr double kOnThePoint = 1e-6;
-// dot(-l, n) at or below this counts as "light behind the surface" (see shading.glsl).
-inline constexpr double kMinCosIncidence = 1e-6;
+// The constants both sides use (kUseExponent, kMinAttenuation, kOnThePoint, ...) come from
+// util/shading_constants.h, from which the GLSL's are generated.
 
 // GpuLight in double: a Scene light with its cone as 1 - cos, computed once.
 struct ShadingLight {

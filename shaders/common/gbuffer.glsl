@@ -18,8 +18,8 @@
 // (docs/accuracy.md, "Compact G-buffer", has the measurements that chose them)
 
 // Octahedral normal (Meyer et al. 2010; Cigolle et al. 2014, JCGT 3(2)), each coordinate in
-// [-1, 1] as an integer 0..65534 so that 0 is exact: steps of 1/32767.
-const float GBR_OCT_SCALE = 32767.0;
+// [-1, 1] as an integer 0..65534 so that 0 is exact: steps of 1/32767 (GBR_OCT_SCALE, from
+// engine/util/shading_constants.h through common/shading.glsl).
 
 vec2 octWrap(vec2 v) {
     return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);

@@ -12,21 +12,15 @@
 // gives an exact zero and an overflow gives FLT_MAX, never inf * 0 = NaN; cones and powers
 // work on 1 - cos, computed from the vectors themselves, never on a cos that rounds to 1.
 //
-// Variant defines (from ShaderFlags): GBR_HAS_DIRECTIONAL, GBR_HAS_POINT, GBR_HAS_SPOT,
-// GBR_HAS_SPECULAR, GBR_HAS_TOON, GBR_HAS_METALLIC_ROUGHNESS_TEXTURE.
-
-const float GBR_USE_EXPONENT = 2.0;     // GpuLight.attenuation_one_minus_cos_inner.w: no smooth cone
-const float GBR_MIN_ATTENUATION = 1e-8; // D(d) floor of 4.1
-const float GBR_MIN_SQUARED_LENGTH = 1e-30; // below this a vector is treated as zero (4.3)
-const float GBR_MAX_FLOAT = 3.4028234e38;   // the largest finite float: where radiance saturates
-// 4.1: a light within this fraction of (1 + distance to the eye) of the shaded point lies on
-// it, within the precision of the positions.
-const float GBR_ON_THE_POINT = 1e-6;
-// dot(-l, n) at or below this counts as "light behind the surface". SPEC 4.2's gate is at 0,
-// but a light lying in the surface's plane gives dot(-l, n) = +-1e-8 after float rounding of
-// view-space positions, and the gate then lets the full highlight through on one side (for
-// shininess 0 it is k_s I). Below 1e-6 the diffuse term is below 1e-6 of its peak anyway.
-const float GBR_MIN_COS_INCIDENCE = 1e-6;
+// Variant defines (from ShaderFeatures, engine/frame/shader_variant.h): GBR_HAS_DIRECTIONAL,
+// GBR_HAS_POINT, GBR_HAS_SPOT, GBR_HAS_SPECULAR, GBR_HAS_TOON,
+// GBR_HAS_METALLIC_ROUGHNESS_TEXTURE.
+//
+// The constants shared with the C++ (GBR_USE_EXPONENT, GBR_MIN_ATTENUATION,
+// GBR_MIN_SQUARED_LENGTH, GBR_MAX_FLOAT, GBR_ON_THE_POINT, GBR_MIN_COS_INCIDENCE,
+// GBR_MIN_SMOOTH_CONE_WIDTH, GBR_OCT_SCALE) are generated from engine/util/shading_constants.h,
+// which says what each one means.
+#include "generated/shading_constants.glsl"
 
 // A surface point ready to be lit: position, unit shading normal (already facing the viewer
 // for double-sided materials), unit direction towards the eye, and its material.
@@ -154,7 +148,7 @@ float spotCone(GpuLight light, vec3 l) {
     if (one_minus_cos_inner == GBR_USE_EXPONENT)
         return powOfOneMinus(one_minus_cos_phi, light.intensity_exponent.w);
     float t = clamp((one_minus_cos_cutoff - one_minus_cos_phi) /
-                        max(1e-3, one_minus_cos_cutoff - one_minus_cos_inner), 0.0, 1.0);
+                        max(GBR_MIN_SMOOTH_CONE_WIDTH, one_minus_cos_cutoff - one_minus_cos_inner), 0.0, 1.0);
     return t * t;
 }
 
