@@ -6,8 +6,8 @@
 // Formats, channels and limits are described in docs/image-formats.md.
 #pragma once
 
+#include "image/max_image_side.h"
 #include "image/tonemap.h"
-#include "scene/scene.h"
 #include "util/error.h"
 
 #include <cstddef>
@@ -89,7 +89,7 @@ std::size_t countSaturatedFloats(const std::vector<float>& values);
 
 // Reads PNG (8 or 16 bit, grey or RGB, with or without alpha; colour decoded to linear with
 // the inverse sRGB transfer, alpha linear) or EXR (R, G, B, A of the data window; missing A = 1,
-// a file with only Y is grey), told apart by their signatures. Refuses sides > kMaxImageSide (scene.h).
+// a file with only Y is grey), told apart by their signatures. Refuses sides > kMaxImageSide.
 Result<ImageRGBA> readImage(const std::filesystem::path& path);
 // Every channel as float, plus the string and M44f (and M44d, narrowed) attributes.
 Result<ChannelImage> readExrChannels(const std::filesystem::path& path);

@@ -5,7 +5,7 @@
 // 8-bit images made by it, so a PNG on disk and the PSNR printed by `gbr diff` always agree.
 #pragma once
 
-#include "scene/scene.h"
+#include "image/tonemap_kind.h"
 
 #include <cstdint>
 

@@ -5,6 +5,9 @@
 // until the renderer makes them camera-relative; mesh-local vertex data is float.
 #pragma once
 
+#include "image/max_image_side.h"
+#include "image/tonemap_kind.h"
+
 #include <glm/glm.hpp>
 
 #include <cmath>
@@ -16,8 +19,6 @@
 #include <vector>
 
 namespace gbr {
-
-enum class Tonemap { Clamp, Reinhard, Aces };
 
 struct Outline {
     double width_px = 1.0;
@@ -232,8 +233,7 @@ struct Scene {
                                   // which follows the camera when another is chosen
 };
 
-// Limits of SPEC section 11.
-inline constexpr int kMaxImageSide = 16384;
+// Limits of SPEC section 11 (kMaxImageSide: image/max_image_side.h).
 inline constexpr std::size_t kMaxLights = 1u << 20;
 // --samples N (N x N per pixel): 256 samples per pixel at most, the reference already takes
 // hundreds of times longer there.
