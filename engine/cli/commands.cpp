@@ -51,18 +51,6 @@ int runCli(int argc, char** argv) {
     app.fallthrough(false);
     std::vector<std::unique_ptr<cli::Subcommand>> commands = cli::makeSubcommands();
     for (auto& c : commands) c->attach(app);
-    // SPEC 1's commands that are not built yet are named as such in --help (and drop out of
-    // this note by themselves once they are attached above).
-    const auto attached = [&app](const std::string& name) {
-        for (const CLI::App* sub : app.get_subcommands({}))
-            if (sub->get_name() == name) return true;
-        return false;
-    };
-    std::string planned;
-    for (const auto& [name, what] : {std::pair{"bench", "the many-lights benchmark"},
-                                     std::pair{"view", "an interactive window"}})
-        if (!attached(name)) planned += std::string(planned.empty() ? "" : ", ") + name + " (" + what + ")";
-    if (!planned.empty()) app.footer("Not implemented yet: " + planned + ".\n");
     // CLI11 answers an unknown first word with "A subcommand is required"; name it instead.
     if (argc > 1) {
         bool known = false;
@@ -80,9 +68,8 @@ int runCli(int argc, char** argv) {
             return int(ExitCode::BadInput);
         }
         if (!known && !word.starts_with("-")) {
-            const bool is_planned = word == "bench" || word == "view";
-            std::fprintf(stderr, "gbr: error: %s '%s' (commands: %s; see gbr --help)\n",
-                         is_planned ? "not implemented yet:" : "unknown command", word.c_str(), names.c_str());
+            std::fprintf(stderr, "gbr: error: unknown command '%s' (commands: %s; see gbr --help)\n", word.c_str(),
+                         names.c_str());
             return int(ExitCode::BadInput);
         }
     }

@@ -1,7 +1,7 @@
 # What a user reads when something is wrong: option-parser errors in the form
 # "gbr: error: ..." with plain wording, --quiet with --verbose refused, scene problems all at
 # once, the energy rule's terms and defaults, a warning for a scene without light, Draco
-# named, and --help marking what is not built.
+# named, and --help listing every command.
 source "$(dirname "$0")/lib.sh" "$@"
 
 # expect_usage DESCRIPTION PATTERN -- ARGS...: exit 2 with one line "gbr: error: PATTERN",
@@ -78,12 +78,9 @@ expect_exit 2 "Draco glTF" -- "$GBR" render "$WORK/draco.gltf" --size 16x16 -o "
 expect_stderr "^gbr: error: $WORK/draco\.gltf: extensionsRequired: unsupported extension KHR_draco_mesh_compression \(.*no Draco decoder\)" "Draco named"
 if grep -q "invalid bufferView" "$WORK/err.txt"; then fail "tinygltf's accessor message leaked"; else pass "no accessor message"; fi
 
-# --help: commands of SPEC 1 not built yet are marked as such, and refused by name.
+# --help lists every command of SPEC 1.
 "$GBR" --help > "$WORK/help.txt"
-for planned in bench view; do
-    if grep -qE "^  $planned " "$WORK/help.txt"; then pass "$planned is built: listed as a command"; continue; fi
-    grep -qE "^Not implemented yet: .*\b$planned\b" "$WORK/help.txt" && pass "--help marks $planned as not implemented yet" ||
-        fail "--help neither lists nor marks $planned"
-    expect_usage "$planned refused by name" "not implemented yet: '$planned'" -- $planned
+for command in render dump reference diff info bench view; do
+    grep -qE "^  $command " "$WORK/help.txt" && pass "--help lists $command" || fail "--help does not list $command"
 done
 finish
