@@ -6,6 +6,7 @@
 # left in build/fuzz/findings/. Prints executions per second and total executions per target.
 #   FUZZ_SECONDS=N       time per target
 #   FUZZ_TARGETS="a b"   a subset of: scene_json gltf glb image
+#   FUZZ_JOBS=N          targets fuzzed at a time (default: the number of cores)
 #   FUZZ_KEEP_CORPUS=1   keep the corpus of earlier runs (grown by those runs) instead of
 #                        starting again from the seeds
 # docs/hardening.md explains what is fuzzed and what to do with a finding.
@@ -39,27 +40,37 @@ dictionary() {
     esac
 }
 
-status=0
-summary=()
-for target in "${TARGETS[@]}"; do
-    binary="build/fuzz/tests/fuzz/fuzz_$target"
-    corpus="$RUN/corpus-$target"
-    log="$RUN/$target.log"
+# One libFuzzer process per core: the targets are independent and single-threaded, so two at
+# a time on two cores give each the same executions per second as one alone, in half the time.
+JOBS="${FUZZ_JOBS:-$(nproc)}"
+run_target() {  # run_target NAME: fuzzes one target; its exit status is libFuzzer's
+    local target="$1"
+    local corpus="$RUN/corpus-$target"
     mkdir -p "$corpus"
-    echo "fuzz: $target for ${SECONDS_EACH}s"
     # -timeout: one input taking this long is a hang. -rss_limit_mb: the largest image the
     # limits allow (16384^2 RGBA float, 4 GiB) is not decoded from a fuzz input, so 2.5 GiB
     # of resident memory already means an allocation that was not bounded.
-    set +e
-    "$binary" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2560 \
+    "build/fuzz/tests/fuzz/fuzz_$target" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2560 \
         -print_final_stats=1 -artifact_prefix="$FINDINGS/$target-" $(dictionary "$target") \
-        "$corpus" "$RUN/seeds/$target" >"$log" 2>&1
-    rc=$?
-    set -e
+        "$corpus" "$RUN/seeds/$target" >"$RUN/$target.log" 2>&1
+}
+for target in "${TARGETS[@]}"; do
+    while (($(jobs -rp | wc -l) >= JOBS)); do wait -n || true; done
+    echo "fuzz: $target for ${SECONDS_EACH}s"
+    rm -f "$RUN/$target.rc"
+    { rc=0; run_target "$target" || rc=$?; echo "$rc" >"$RUN/$target.rc"; } &
+done
+wait
+
+status=0
+summary=()
+for target in "${TARGETS[@]}"; do
+    rc="$(cat "$RUN/$target.rc" 2>/dev/null || echo 1)"
+    log="$RUN/$target.log"
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
     rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
     peak=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
-    units=$(find "$corpus" -type f | wc -l)
+    units=$(find "$RUN/corpus-$target" -type f | wc -l)
     line=$(printf '%-10s %10s exec/s %12s execs %6s MiB peak %6s corpus units' \
         "$target" "${rate:-?}" "${execs:-?}" "${peak:-?}" "$units")
     if ((rc != 0)); then

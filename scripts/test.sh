@@ -1,24 +1,22 @@
 #!/usr/bin/env bash
-# README command 2 (and CI): install what is missing, build everything with warnings as
-# errors, run the whole test suite through CTest; then the hardening stages of
-# docs/hardening.md: the test suite under ASan + UBSan + LSan (scripts/sanitize.sh) and the
-# fuzzers (scripts/fuzz.sh). Each stage prints its wall-clock seconds; the first failing
-# stage ends the run.
-#   GBR_STAGES="ci sanitize fuzz"  the stages to run (default: all three, in this order)
-#   GBR_SANITIZE_TESTS=REGEX       CTest tests of the sanitizer stage, and
-#   GBR_SANITIZE_EXCLUDE=REGEX     those it leaves out (defaults below)
-#   FUZZ_SECONDS=N                 seconds per fuzz target (default 60)
+# README command 2 (and CI): install what is missing, build, run the whole test suite. Three
+# stages, each timed; the first failing stage ends the run (docs/hardening.md has the
+# measurements and the reasons for the split):
+#   suite    the CTest suite once, built with ASan + UBSan (LeakSanitizer at every exit) and
+#            warnings as errors: every unit, CLI and viewer test and the GL tests on EGL, plus
+#            the OSMesa smoke set (scripts/sanitize.sh)
+#   release  the shipped Release build of gbr (-O3, warnings as errors), the checks a
+#            sanitizer build cannot make (address-space limits) and the showcase render
+#            (scripts/release-check.sh)
+#   fuzz     the libFuzzer targets, FUZZ_SECONDS each (scripts/fuzz.sh)
+#   GBR_STAGES="suite release fuzz"  the stages to run (default: all three, in this order)
+#   GBR_TESTS=REGEX, GBR_TESTS_EXCLUDE=REGEX, GBR_ALL_BACKENDS=1  the suite's selection
+#                                    (scripts/sanitize.sh)
+#   FUZZ_SECONDS=N                   seconds per fuzz target (default 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The sanitizer stage runs every unit and CLI test and the GL tests on one backend (EGL): the
-# OSMesa runs repeat the same gbr code through another context front end and would add about
-# half again to the stage. Also left out: the shader-variant test, whose time (150 s under
-# ASan) goes to running glslangValidator, not gbr code. docs/hardening.md has the timings.
-export GBR_SANITIZE_TESTS="${GBR_SANITIZE_TESTS:-^(unit|egl|cli)\.}"
-export GBR_SANITIZE_EXCLUDE="${GBR_SANITIZE_EXCLUDE:-ShaderVariants\.EveryVariantCompilesWithGlslangValidator}"
-
-STAGES=(${GBR_STAGES:-ci sanitize fuzz})
+STAGES=(${GBR_STAGES:-suite release fuzz})
 TIMES=()
 summary() {
     ((${#TIMES[@]})) || return 0
@@ -27,19 +25,13 @@ summary() {
 }
 trap summary EXIT
 
-stage_ci() {
-    bash scripts/install-deps.sh
-    cmake --preset ci
-    cmake --build --preset ci -j"$(nproc)"
-    # llvmpipe uses every core per context; two test processes at a time share them well.
-    LP_NUM_THREADS="${LP_NUM_THREADS:-2}" ctest --preset ci -j2
-}
-stage_sanitize() { bash scripts/sanitize.sh; }
+stage_suite() { bash scripts/sanitize.sh; }
+stage_release() { bash scripts/release-check.sh; }
 stage_fuzz() { FUZZ_SECONDS="${FUZZ_SECONDS:-60}" bash scripts/fuzz.sh; }
 
 for stage in "${STAGES[@]}"; do
     if ! declare -F "stage_$stage" >/dev/null; then
-        echo "test.sh: unknown stage '$stage' (known: ci sanitize fuzz)" >&2
+        echo "test.sh: unknown stage '$stage' (known: suite release fuzz)" >&2
         exit 2
     fi
     echo "=== test.sh: stage $stage"

@@ -26,27 +26,39 @@ endforeach()
 # The fuzz findings replay through the fuzz targets' own entry points and property checks.
 target_sources(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.cpp)
 
-# Tier 2: GL tests, run once per headless backend (GBR_TEST_BACKEND selects it).
+# Tier 2: GL tests, run once per headless backend (GBR_TEST_BACKEND selects it). Both
+# backends drive the same Mesa llvmpipe through different context front ends, so only the
+# tests of what a front end can change run on OSMesa in CI (GBR_BACKEND_SMOKE_TESTS: context
+# and limits, GL object lifetimes, readback of every target format, end-to-end pixels, the
+# shading functions); the OSMesa copies of the others carry the label `osmesa-full`, which
+# CI leaves out (`ctest -LE osmesa-full`) and a plain `ctest` runs. docs/hardening.md has
+# the measurements behind the split.
+set(GBR_BACKEND_SMOKE_TESTS test_frame_graph_gl test_analytic_pixels test_gbuffer_dump
+  test_shading_parity test_display_passes)
 file(GLOB GBR_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 foreach(file ${GBR_GL_TESTS})
   gbr_test_executable(${file} "gbr_cli")
   add_dependencies(${GBR_LAST_TEST} gbr)
-  foreach(backend egl osmesa)
-    gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "${backend}." DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=${backend};LP_NUM_THREADS=2")
-  endforeach()
+  set(osmesa_label osmesa-full)
+  if(GBR_LAST_TEST IN_LIST GBR_BACKEND_SMOKE_TESTS)
+    set(osmesa_label osmesa-smoke)
+  endif()
+  gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "egl." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=egl;LP_NUM_THREADS=2" LABELS "gl;egl")
+  gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "osmesa." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=osmesa;LP_NUM_THREADS=2" LABELS "gl;${osmesa_label}")
 endforeach()
 
-# The stress suite (issue 11): hostile scenes against the reference, GL tests like tier 2,
-# run under both backends.
+# The stress suite: hostile scenes against the reference, GL tests like tier 2 (the OSMesa
+# copy is `osmesa-full`: the same code through the other front end).
 file(GLOB GBR_STRESS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/test_*.cpp)
 foreach(file ${GBR_STRESS_TESTS})
   gbr_test_executable(${file} "gbr_cli")
   add_dependencies(${GBR_LAST_TEST} gbr)
-  foreach(backend egl osmesa)
-    gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "${backend}.stress." DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=${backend};LP_NUM_THREADS=2")
-  endforeach()
+  gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "egl.stress." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=egl;LP_NUM_THREADS=2" LABELS "gl;egl")
+  gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "osmesa.stress." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=osmesa;LP_NUM_THREADS=2" LABELS "gl;osmesa-full")
 endforeach()
 
 # Tier 3: the command line, driven as a user would (exit codes, atomic writes, outputs).
