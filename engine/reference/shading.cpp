@@ -77,7 +77,7 @@ double oneMinusCosBetween(const glm::dvec3& a, const glm::dvec3& b) {
 double logOfOneMinus(double v) { return std::log1p(-v); }
 
 double powOfOneMinus(double v, double e) {
-    if (e == 0.0) return 1.0;
+    if (e == 0.0 || v == 0.0) return 1.0;
     if (v >= 1.0) return 0.0;
     return std::exp(e * logOfOneMinus(v));
 }

@@ -116,9 +116,11 @@ float logOfOneMinus(float v) {
 // every x >= 0 (GLSL's pow is undefined for x = 0 when e <= 0) and 0^e = 0 otherwise.
 // exp(e log1p(-v)) keeps the relative precision of v: the result is off by about e v times
 // the relative rounding of v, against e times the absolute rounding of x (5e-4 at e = 1e4)
-// for pow(x, e).
+// for pow(x, e). v = 0 returns 1 without the exp: drivers may evaluate exp(e L) as
+// exp2((e log2(e)) L), which for e above FLT_MAX / log2(e) is inf x 0 = NaN at L = 0
+// (tests/gl/test_shading_parity.cpp found it on llvmpipe); for smaller e, exp(0) is 1 anyway.
 float powOfOneMinus(float v, float e) {
-    if (e == 0.0) return 1.0;
+    if (e == 0.0 || v == 0.0) return 1.0;
     if (v >= 1.0) return 0.0;
     return exp(e * logOfOneMinus(v));
 }
