@@ -11,7 +11,10 @@ namespace gbr {
 std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
     std::vector<ResourceCreation> out = {{resource::kRadiance, TextureDesc{PixelFormat::RGBA32F}}};
     if (with_terms)
-        out.push_back({resource::kTerms, TextureDesc{.format = PixelFormat::RGBA32F, .layers = kTermLayers}, true});
+        out.push_back({resource::kTerms,
+                       TextureDesc{.format = PixelFormat::RGBA32F, .kind = TextureKind::Texture2DArray,
+                                   .layers = kTermLayers},
+                       true});
     return out;
 }
 

@@ -13,18 +13,57 @@ std::string gib(std::size_t bytes) {
     return text;
 }
 
+GLenum glTextureTarget(TextureKind kind) {
+    switch (kind) {
+        case TextureKind::Texture2D: return GL_TEXTURE_2D;
+        case TextureKind::Texture2DArray: return GL_TEXTURE_2D_ARRAY;
+        case TextureKind::CubeMap: return GL_TEXTURE_CUBE_MAP;
+        case TextureKind::CubeMapArray: return GL_TEXTURE_CUBE_MAP_ARRAY;
+    }
+    return GL_NONE;
+}
+
+// The GL implementation's limits for one texture descriptor; empty when it fits.
+std::string glLimitProblem(const std::string& name, const TextureDesc& desc, int width, int height) {
+    auto limit = [](GLenum which) {
+        GLint value = 0;
+        glGetIntegerv(which, &value);
+        return value;
+    };
+    const TextureExtent e = textureExtent(desc, width, height);
+    const GLint side = limit(desc.isCube() ? GL_MAX_CUBE_MAP_TEXTURE_SIZE : GL_MAX_TEXTURE_SIZE);
+    const std::string what = "render target '" + name + "' (" + describeResource(desc) + ")";
+    if (side > 0 && (e.width > side || e.height > side))
+        return what + " is " + std::to_string(e.width) + "x" + std::to_string(e.height) +
+               ", more than the GL implementation's largest " + (desc.isCube() ? "cube-map " : "") +
+               "texture side (" + std::to_string(side) + ")";
+    const GLint layers = limit(GL_MAX_ARRAY_TEXTURE_LAYERS);
+    const bool array = desc.kind == TextureKind::Texture2DArray || desc.kind == TextureKind::CubeMapArray;
+    if (array && layers > 0 && desc.images() > layers)
+        return what + " has " + std::to_string(desc.images()) + " layers, more than the GL implementation's " +
+               std::to_string(layers);
+    return {};
+}
+
 }  // namespace
 
 Result<void> TargetPool::allocate(const PassGraph& graph, int width, int height) {
-    // What the frame needs, checked before any allocation.
-    std::size_t needed = 0;
+    // What the frame needs, checked before any allocation: this frame's resources, and the
+    // persistent ones kept from earlier frames that this frame does not declare.
     std::vector<std::pair<std::string, const ResourceDesc*>> live;
-    for (const std::string& name : graph.allocatedResources()) {
-        const ResourceDesc* desc = graph.descriptor(name);
-        if (!desc) continue;  // an input: owned elsewhere
-        live.emplace_back(name, desc);
-        needed += resourceBytes(*desc, width, height);
-    }
+    for (const std::string& name : graph.allocatedResources())
+        if (const ResourceDesc* desc = graph.descriptor(name)) live.emplace_back(name, desc);  // else an input
+    const bool resized = width != width_ || height != height_;
+    auto keeps = [&](const std::string& name, const Entry& e) {
+        const auto l = std::find_if(live.begin(), live.end(), [&](const auto& x) { return x.first == name; });
+        if (l == live.end()) return isPersistent(e.desc);  // an owner's cache, not this frame's
+        return *l->second == e.desc && !(resized && isFrameRelative(e.desc));
+    };
+    std::size_t needed = 0;
+    for (const auto& [name, desc] : live) needed += resourceBytes(*desc, width, height);
+    for (const auto& [name, e] : entries_)
+        if (std::none_of(live.begin(), live.end(), [&](const auto& x) { return x.first == name; }) && keeps(name, e))
+            needed += e.bytes;
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (needed > kMaxFrameTargetBytes)
         return runtimeError("a " + size + " frame needs " + std::to_string(needed) + " bytes (" + gib(needed) +
@@ -35,42 +74,27 @@ Result<void> TargetPool::allocate(const PassGraph& graph, int width, int height)
     if (max_side > 0 && (width > max_side || height > max_side))
         return runtimeError("image size " + size + " exceeds the GL implementation's largest texture side (" +
                             std::to_string(max_side) + ")");
+    for (const auto& [name, desc] : live)
+        if (const auto* t = std::get_if<TextureDesc>(desc))
+            if (const std::string problem = glLimitProblem(name, *t, width, height); !problem.empty())
+                return runtimeError(problem);
 
     // Release first what this frame does not use as it is, so peak memory stays at one frame's.
-    const bool resized = width != width_ || height != height_;
     bool changed = false;
     for (auto it = entries_.begin(); it != entries_.end();) {
-        const auto keep = std::find_if(live.begin(), live.end(), [&](const auto& l) {
-            return l.first == it->first && *l.second == it->second.desc;
-        });
-        const bool is_texture = std::holds_alternative<TextureDesc>(it->second.desc);
-        if (keep == live.end() || (resized && is_texture)) {
+        if (keeps(it->first, it->second)) {
+            ++it;
+        } else {
             it = entries_.erase(it);
             changed = true;
-        } else {
-            ++it;
         }
     }
     width_ = width;
     height_ = height;
     for (const auto& [name, desc] : live) {
         if (entries_.contains(name)) continue;
-        Entry e;
-        e.desc = *desc;
-        e.bytes = resourceBytes(*desc, width, height);
-        if (const auto* t = std::get_if<TextureDesc>(desc)) {
-            const int w = std::max(1, int(double(width) * t->scale));
-            const int h = std::max(1, int(double(height) * t->scale));
-            for (int layer = 0; layer < t->layers; ++layer) {
-                const std::string label = t->layers > 1 ? name + "[" + std::to_string(layer) + "]" : name;
-                e.textures.push_back(gl::Texture2D::create(label, t->format, w, h));
-            }
-        } else {
-            const auto& b = std::get<BufferDesc>(*desc);
-            e.buffer = gl::Buffer::create(name, b.element_bytes * b.count, nullptr, true);
-        }
+        entries_.emplace(name, make(name, *desc, width, height));
         ++allocations_;
-        entries_.emplace(name, std::move(e));
         changed = true;
     }
     if (changed) framebuffers_.clear();  // they may name released textures
@@ -78,6 +102,25 @@ Result<void> TargetPool::allocate(const PassGraph& graph, int width, int height)
         return runtimeError("out of GPU memory allocating the " + size + " frame's render targets (" +
                             std::to_string(needed) + " bytes, " + gib(needed) + "); use a smaller --size");
     return {};
+}
+
+TargetPool::Entry TargetPool::make(const std::string& name, const ResourceDesc& desc, int width, int height) {
+    Entry e;
+    e.desc = desc;
+    e.bytes = resourceBytes(desc, width, height);
+    if (const auto* t = std::get_if<TextureDesc>(&desc)) {
+        const TextureExtent size = textureExtent(*t, width, height);
+        e.texture = gl::Texture::createOfKind(name, glTextureTarget(t->kind), gl::glInternalFormat(t->format),
+                                              size.width, size.height, t->layers, t->levels);
+        if (t->kind != TextureKind::Texture2D)
+            for (int image = 0; image < t->images(); ++image)
+                e.image_views.push_back(
+                    gl::Texture::layerView(name + "[" + std::to_string(image) + "]", e.texture, image));
+    } else {
+        const auto& b = std::get<BufferDesc>(desc);
+        e.buffer = gl::Buffer::create(name, b.element_bytes * b.count, nullptr, true);
+    }
+    return e;
 }
 
 const TargetPool::Entry& TargetPool::entry(std::string_view name) const {
@@ -89,14 +132,24 @@ const TargetPool::Entry& TargetPool::entry(std::string_view name) const {
 
 bool TargetPool::has(std::string_view name) const { return entries_.find(name) != entries_.end(); }
 
-const gl::Texture2D& TargetPool::texture(std::string_view name, int layer) const {
+const gl::Texture& TargetPool::texture(std::string_view name, int layer) const {
     const Entry& e = entry(name);
-    if (layer < 0 || std::size_t(layer) >= e.textures.size())
+    if (e.image_views.empty() && layer == 0 && e.texture) return e.texture;
+    if (layer < 0 || std::size_t(layer) >= e.image_views.size())
         throw std::logic_error("target pool: '" + std::string(name) + "' has no texture layer " + std::to_string(layer));
-    return e.textures[std::size_t(layer)];
+    return e.image_views[std::size_t(layer)];
 }
 
-int TargetPool::layers(std::string_view name) const { return int(entry(name).textures.size()); }
+const gl::Texture& TargetPool::wholeTexture(std::string_view name) const {
+    const Entry& e = entry(name);
+    if (!e.texture) throw std::logic_error("target pool: '" + std::string(name) + "' is not a texture");
+    return e.texture;
+}
+
+int TargetPool::layers(std::string_view name) const {
+    const Entry& e = entry(name);
+    return e.image_views.empty() ? (e.texture ? 1 : 0) : int(e.image_views.size());
+}
 
 const gl::Buffer& TargetPool::buffer(std::string_view name) const {
     const Entry& e = entry(name);
@@ -106,19 +159,49 @@ const gl::Buffer& TargetPool::buffer(std::string_view name) const {
 
 Result<const gl::Framebuffer*> TargetPool::framebuffer(const std::vector<std::string>& colors,
                                                        std::string_view depth) {
+    std::vector<AttachmentRef> refs(colors.begin(), colors.end());
+    return framebuffer(refs, AttachmentRef(std::string(depth)));
+}
+
+Result<const gl::Framebuffer*> TargetPool::framebuffer(const std::vector<AttachmentRef>& colors,
+                                                       const AttachmentRef& depth) {
+    auto keyOf = [](const AttachmentRef& a) {
+        return a.name + (a.layer >= 0 ? "[" + std::to_string(a.layer) + "]" : "") +
+               (a.level > 0 ? "@" + std::to_string(a.level) : "");
+    };
     std::string key;
-    for (const std::string& c : colors) key += c + ",";
-    key += "depth=" + std::string(depth);
+    for (const AttachmentRef& c : colors) key += keyOf(c) + ",";
+    key += "depth=" + (depth.name.empty() ? std::string() : keyOf(depth));
     if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return &it->second;
     gl::Framebuffer fb = gl::Framebuffer::create(key);
     int index = 0;
-    for (const std::string& c : colors)
-        for (const gl::Texture2D& t : entry(c).textures) fb.attachColor(index++, t);
-    if (!depth.empty()) fb.attachDepth(texture(depth));
+    for (const AttachmentRef& c : colors) {
+        if (c.layer >= 0) {
+            fb.attachColor(index++, texture(c.name, c.layer), c.level);
+            continue;
+        }
+        for (int image = 0; image < layers(c.name); ++image) fb.attachColor(index++, texture(c.name, image), c.level);
+    }
+    if (!depth.name.empty()) fb.attachDepth(texture(depth.name, std::max(0, depth.layer)), depth.level);
     fb.setDrawBuffers(index);
     const std::string what = "'" + key + "' at " + std::to_string(width_) + "x" + std::to_string(height_);
     if (auto ok = fb.checkComplete(what); !ok) return std::unexpected(ok.error());
     return &framebuffers_.emplace(key, std::move(fb)).first->second;
+}
+
+bool TargetPool::contentsValid(std::string_view name) const {
+    const auto it = entries_.find(name);
+    return it != entries_.end() && it->second.contents_valid;
+}
+
+void TargetPool::markStale(std::string_view name) {
+    if (const auto it = entries_.find(name); it != entries_.end()) it->second.contents_valid = false;
+}
+
+void TargetPool::markWritten(const PassDeclaration& pass) {
+    for (const std::string& w : pass.writes)
+        if (const auto it = entries_.find(w); it != entries_.end() && isPersistent(it->second.desc))
+            it->second.contents_valid = true;
 }
 
 std::size_t TargetPool::allocatedBytes() const {
@@ -140,9 +223,19 @@ bool PassResources::has(std::string_view name) const {
     return pool_.has(name);
 }
 
-const gl::Texture2D& PassResources::texture(std::string_view name, int layer) const {
+const gl::Texture& PassResources::texture(std::string_view name, int layer) const {
     checkDeclared(name);
     return pool_.texture(name, layer);
+}
+
+const gl::Texture& PassResources::wholeTexture(std::string_view name) const {
+    checkDeclared(name);
+    return pool_.wholeTexture(name);
+}
+
+bool PassResources::contentsValid(std::string_view name) const {
+    checkDeclared(name);
+    return pool_.contentsValid(name);
 }
 
 int PassResources::layers(std::string_view name) const {
@@ -159,6 +252,13 @@ Result<const gl::Framebuffer*> PassResources::framebuffer(const std::vector<std:
                                                           std::string_view depth) const {
     for (const std::string& c : colors) checkDeclared(c);
     if (!depth.empty()) checkDeclared(depth);
+    return pool_.framebuffer(colors, depth);
+}
+
+Result<const gl::Framebuffer*> PassResources::framebuffer(const std::vector<AttachmentRef>& colors,
+                                                          const AttachmentRef& depth) const {
+    for (const AttachmentRef& c : colors) checkDeclared(c.name);
+    if (!depth.name.empty()) checkDeclared(depth.name);
     return pool_.framebuffer(colors, depth);
 }
 

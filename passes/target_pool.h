@@ -1,8 +1,10 @@
 // The GL side of the frame graph: the textures and buffers of a frame's live resources,
 // allocated from descriptors and kept across frames. A frame of the same size and the same
-// graph allocates nothing; a resource that is no longer live, or whose descriptor or the
-// frame size changed, is released before anything new is made. Framebuffers over pooled
-// targets are cached with them.
+// graph allocates nothing. A transient resource that is no longer live, or whose descriptor
+// changed, or whose size follows the frame's when the frame was resized, is released before
+// anything new is made; a persistent one (a shadow map) survives resizes and frames that do
+// not declare it, with its texels, until a frame declares it otherwise or its owner marks it
+// stale. Framebuffers over pooled targets are cached with them.
 #pragma once
 
 #include "frame/pass_graph.h"
@@ -23,6 +25,16 @@ namespace gbr {
 // clear error, not a crash); checked before anything is allocated.
 inline constexpr std::size_t kMaxFrameTargetBytes = std::size_t(12) << 30;
 
+// One colour or depth attachment: a resource, and which of its 2D images (a layer of an
+// array, a face of a cube: TextureDesc::images()) at which mip level; layer -1 attaches every
+// image in order to consecutive colour attachments (the dump's terms).
+struct AttachmentRef {
+    std::string name;
+    int layer = -1;
+    int level = 0;
+    explicit AttachmentRef(std::string n, int l = -1, int lv = 0) : name(std::move(n)), layer(l), level(lv) {}
+};
+
 class TargetPool {
 public:
     // Makes every resource `graph` allocates exist at width x height, and
@@ -30,13 +42,27 @@ public:
     Result<void> allocate(const PassGraph& graph, int width, int height);
 
     bool has(std::string_view name) const;
-    const gl::Texture2D& texture(std::string_view name, int layer = 0) const;
-    int layers(std::string_view name) const;
+    // A 2D texture: of a 2D resource, itself (layer 0); of an array or cube, a 2D view of
+    // image `layer` (TextureDesc::images()).
+    const gl::Texture& texture(std::string_view name, int layer = 0) const;
+    // The whole texture of any kind (a shader samples a 2D array or cube through it).
+    const gl::Texture& wholeTexture(std::string_view name) const;
+    int layers(std::string_view name) const;  // its 2D images: 1, array layers, 6 per cube
     const gl::Buffer& buffer(std::string_view name) const;
 
-    // A framebuffer whose colour attachment i is colors[i] (layers of a multi-layer resource
-    // in order) and whose depth is `depth` (empty: none); all draw buffers enabled.
+    // A framebuffer whose colour attachments are `colors` in order (every image of a
+    // multi-image resource where its layer is -1) and whose depth is `depth` (empty name:
+    // none); all draw buffers enabled.
+    Result<const gl::Framebuffer*> framebuffer(const std::vector<AttachmentRef>& colors, const AttachmentRef& depth);
     Result<const gl::Framebuffer*> framebuffer(const std::vector<std::string>& colors, std::string_view depth);
+
+    // Persistent resources: whether the texels were written by an earlier frame (a pass that
+    // declared the write ran) and not marked stale since; the owner marks them stale when
+    // what they show changed (a light moved). Both are false/no-ops for unknown names.
+    bool contentsValid(std::string_view name) const;
+    void markStale(std::string_view name);
+    // After `pass` ran: its persistent writes hold valid contents now.
+    void markWritten(const PassDeclaration& pass);
 
     std::size_t allocatedBytes() const;     // what the pool holds now
     std::size_t allocationCount() const { return allocations_; }  // GL allocations ever made
@@ -46,11 +72,14 @@ public:
 private:
     struct Entry {
         ResourceDesc desc;
-        std::vector<gl::Texture2D> textures;
+        gl::Texture texture;                 // the resource, of its kind
+        std::vector<gl::Texture> image_views;  // arrays and cubes: a 2D view per image
         gl::Buffer buffer;
         std::size_t bytes = 0;
+        bool contents_valid = false;  // persistent: written by a frame, not marked stale since
     };
     const Entry& entry(std::string_view name) const;
+    static Entry make(const std::string& name, const ResourceDesc& desc, int width, int height);
 
     std::map<std::string, Entry, std::less<>> entries_;
     std::map<std::string, gl::Framebuffer> framebuffers_;
@@ -67,11 +96,16 @@ public:
 
     // Whether the resource is allocated this frame (a declared write may be culled).
     bool has(std::string_view name) const;
-    const gl::Texture2D& texture(std::string_view name, int layer = 0) const;
+    const gl::Texture& texture(std::string_view name, int layer = 0) const;
+    const gl::Texture& wholeTexture(std::string_view name) const;
     int layers(std::string_view name) const;
     const gl::Buffer& buffer(std::string_view name) const;
     Result<const gl::Framebuffer*> framebuffer(const std::vector<std::string>& colors,
                                                std::string_view depth = {}) const;
+    Result<const gl::Framebuffer*> framebuffer(const std::vector<AttachmentRef>& colors,
+                                               const AttachmentRef& depth) const;
+    // Persistent resources the pass declared: see TargetPool::contentsValid.
+    bool contentsValid(std::string_view name) const;
     int width() const { return pool_.width(); }
     int height() const { return pool_.height(); }
 

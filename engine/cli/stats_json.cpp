@@ -22,10 +22,12 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
     for (const PassTiming& t : frame.timings) timings[t.pass] = t.ms;
     json attachments = json::array();
     for (const TargetInfo& a : plan.attachments)
-        attachments.push_back({{"name", a.name}, {"format", a.format}, {"bytes_per_pixel", a.bytes_per_pixel}});
+        attachments.push_back(
+            {{"name", a.name}, {"format", a.format}, {"bytes_per_pixel", a.bytes_per_pixel}, {"bytes", a.bytes}});
     json targets = json::array();
     for (const TargetInfo& t : plan.targets)
-        targets.push_back({{"name", t.name}, {"format", t.format}, {"bytes_per_pixel", t.bytes_per_pixel}});
+        targets.push_back({{"name", t.name}, {"format", t.format}, {"bytes_per_pixel", t.bytes_per_pixel},
+                           {"bytes", t.bytes}, {"frame_relative", t.frame_relative}});
     // Every shader path of the variant, compiled in or out, with the reason (SPEC 5's skips).
     json shader_paths = json::array();
     for (const ShaderPathDecision& d : plan.shader_paths)

@@ -140,7 +140,7 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
     return plan;
 }
 
-void recordGraph(FramePlan& plan, const PassGraph& graph) {
+void recordGraph(FramePlan& plan, const PassGraph& graph, int width, int height) {
     plan.passes.clear();
     for (const GraphPass& p : graph.passes())
         plan.passes.push_back({p.declaration.name, p.runs, p.reason, p.declaration.reads,
@@ -175,13 +175,17 @@ void recordGraph(FramePlan& plan, const PassGraph& graph) {
         for (const GBufferAttachment& a : layout.attachments)
             if (std::find(graph.allocatedResources().begin(), graph.allocatedResources().end(), a.resource()) !=
                 graph.allocatedResources().end()) {
-                plan.attachments.push_back({a.name, pixelFormatName(a.format), pixelFormatBytes(a.format)});
+                plan.attachments.push_back({a.name, pixelFormatName(a.format), pixelFormatBytes(a.format),
+                                            std::size_t(pixelFormatBytes(a.format)) * std::size_t(width) *
+                                                std::size_t(height)});
                 plan.gbuffer_bytes_per_pixel += pixelFormatBytes(a.format);
             }
     for (const std::string& r : graph.allocatedResources()) {
         const ResourceDesc* desc = graph.descriptor(r);
         if (!desc || (geometry_runs && isGBuffer(r))) continue;
-        plan.targets.push_back({r, describeResource(*desc), int(resourceBytes(*desc, 1, 1))});
+        const bool relative = isFrameRelative(*desc);
+        plan.targets.push_back({r, describeResource(*desc), relative ? int(resourceBytes(*desc, 1, 1)) : 0,
+                                resourceBytes(*desc, width, height), relative});
     }
 }
 
@@ -222,8 +226,16 @@ std::string FramePlan::explain() const {
             out << "  " << a.name << " " << a.format << " " << a.bytes_per_pixel << " B\n";
     }
     out << "other targets:\n";
-    for (const TargetInfo& t : targets)
-        out << "  " << t.name << " " << t.format << " " << t.bytes_per_pixel << " B\n";
+    for (const TargetInfo& t : targets) {
+        out << "  " << t.name << " " << t.format << " ";
+        if (t.frame_relative) out << t.bytes_per_pixel << " B";
+        else out << t.bytes << " B (fixed size)";
+        out << "\n";
+    }
+    std::size_t total = 0;
+    for (const TargetInfo& t : attachments) total += t.bytes;
+    for (const TargetInfo& t : targets) total += t.bytes;
+    out << "target bytes at this size: " << total << "\n";
     out << "shader variant: " << features.describe() << "\n";
     for (const ShaderPathDecision& d : shader_paths)
         out << "  " << (d.compiled ? "in " : "out") << "  " << d.name << ": " << d.reason << "\n";

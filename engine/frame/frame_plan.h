@@ -72,7 +72,9 @@ struct ShaderPathDecision {
 struct TargetInfo {
     std::string name;
     std::string format;
-    int bytes_per_pixel = 0;
+    int bytes_per_pixel = 0;     // of a target sized by the frame; 0 for fixed-size ones
+    std::size_t bytes = 0;       // at this frame's size: every level, layer and face
+    bool frame_relative = true;  // sized by the frame (else fixed: a shadow map)
 };
 
 struct FramePlan {
@@ -100,8 +102,9 @@ struct FramePlan {
 // The decisions that precede the graph: strategy, lights, variant, counts.
 FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightList lights);
 
-// Copies what the compiled graph decided into the plan (passes, live resources, targets) and
-// narrows the variant to what is live (ids and terms are written only where something reads).
-void recordGraph(FramePlan& plan, const PassGraph& graph);
+// Copies what the compiled graph decided into the plan (passes, live resources, targets with
+// their bytes at a frame of width x height) and narrows the variant to what is live (ids and
+// terms are written only where something reads).
+void recordGraph(FramePlan& plan, const PassGraph& graph, int width, int height);
 
 }  // namespace gbr

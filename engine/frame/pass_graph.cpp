@@ -21,11 +21,48 @@ Result<void> declarationError(const std::string& pass, const std::string& proble
 
 }  // namespace
 
+const char* textureKindName(TextureKind kind) {
+    switch (kind) {
+        case TextureKind::Texture2D: return "2D";
+        case TextureKind::Texture2DArray: return "2D array";
+        case TextureKind::CubeMap: return "cube";
+        case TextureKind::CubeMapArray: return "cube array";
+    }
+    return "?";
+}
+
+TextureExtent textureExtent(const TextureDesc& desc, int frame_width, int frame_height) {
+    if (!desc.frameRelative()) return {desc.width, desc.height};
+    return {int(std::max(1.0, double(frame_width) * desc.scale)), int(std::max(1.0, double(frame_height) * desc.scale))};
+}
+
+std::string textureDescProblem(const TextureDesc& desc) {
+    if (!desc.frameRelative() && (desc.width < 1 || desc.height < 1)) return "a size below 1 texel";
+    if (desc.frameRelative() && !(desc.scale > 0.0)) return "a frame scale that is not positive";
+    if (desc.layers < 1) return "fewer than one layer";
+    if (desc.layers > 1 && (desc.kind == TextureKind::Texture2D || desc.kind == TextureKind::CubeMap))
+        return std::to_string(desc.layers) + " layers on a " + textureKindName(desc.kind) +
+               " texture (use an array kind)";
+    if (desc.isCube() && (desc.frameRelative() || desc.width != desc.height))
+        return "a cube map that is not square (cube faces need an absolute width = height)";
+    if (desc.levels < 1) return "fewer than one mip level";
+    if (!desc.frameRelative()) {
+        int full_chain = 1;  // levels until the larger side halves to 1
+        for (int side = std::max(desc.width, desc.height); side > 1; side /= 2) ++full_chain;
+        if (desc.levels > full_chain)
+            return std::to_string(desc.levels) + " mip levels where " + std::to_string(desc.width) + "x" +
+                   std::to_string(desc.height) + " has " + std::to_string(full_chain);
+    }
+    return {};
+}
+
 std::size_t resourceBytes(const ResourceDesc& desc, int width, int height) {
     if (const auto* t = std::get_if<TextureDesc>(&desc)) {
-        const auto w = std::size_t(std::max(1.0, double(width) * t->scale));
-        const auto h = std::size_t(std::max(1.0, double(height) * t->scale));
-        return w * h * std::size_t(pixelFormatBytes(t->format)) * std::size_t(t->layers);
+        const TextureExtent e = textureExtent(*t, width, height);
+        std::size_t texels = 0;  // per image, over the mip chain
+        for (int level = 0; level < t->levels; ++level)
+            texels += std::size_t(std::max(1, e.width >> level)) * std::size_t(std::max(1, e.height >> level));
+        return texels * std::size_t(pixelFormatBytes(t->format)) * std::size_t(t->images());
     }
     const auto& b = std::get<BufferDesc>(desc);
     return b.element_bytes * b.count;
@@ -34,12 +71,28 @@ std::size_t resourceBytes(const ResourceDesc& desc, int width, int height) {
 std::string describeResource(const ResourceDesc& desc) {
     if (const auto* t = std::get_if<TextureDesc>(&desc)) {
         std::string out = pixelFormatName(t->format);
-        if (t->layers > 1) out = std::to_string(t->layers) + " x " + out;
-        if (t->scale != 1.0) out += " at " + std::to_string(t->scale) + "x";
+        if (!t->frameRelative()) out = std::to_string(t->width) + "x" + std::to_string(t->height) + " " + out;
+        if (t->kind == TextureKind::Texture2DArray) out = "2D array of " + std::to_string(t->layers) + " x " + out;
+        if (t->kind == TextureKind::CubeMap) out = "cube " + out;
+        if (t->kind == TextureKind::CubeMapArray) out = "cube array of " + std::to_string(t->layers) + " x " + out;
+        if (t->frameRelative() && t->scale != 1.0) out += " at " + std::to_string(t->scale) + "x";
+        if (t->levels > 1) out += ", " + std::to_string(t->levels) + " levels";
+        if (t->lifetime == Lifetime::Persistent) out += ", persistent";
         return out;
     }
     const auto& b = std::get<BufferDesc>(desc);
-    return "buffer " + std::to_string(b.count) + " x " + std::to_string(b.element_bytes) + " B";
+    return "buffer " + std::to_string(b.count) + " x " + std::to_string(b.element_bytes) + " B" +
+           (b.lifetime == Lifetime::Persistent ? ", persistent" : "");
+}
+
+bool isFrameRelative(const ResourceDesc& desc) {
+    const auto* t = std::get_if<TextureDesc>(&desc);
+    return t && t->frameRelative();
+}
+
+bool isPersistent(const ResourceDesc& desc) {
+    if (const auto* t = std::get_if<TextureDesc>(&desc)) return t->lifetime == Lifetime::Persistent;
+    return std::get<BufferDesc>(desc).lifetime == Lifetime::Persistent;
 }
 
 void PassGraph::addInput(std::string resource, bool available, std::string why_not) {
@@ -90,6 +143,9 @@ Result<void> PassGraph::compile() {
             if (!declared.contains(r))
                 return declarationError(d.name, "reads '" + r + "', which no input or earlier pass provides");
         for (const ResourceCreation& c : d.creates) {
+            if (const auto* t = std::get_if<TextureDesc>(&c.desc))
+                if (const std::string problem = textureDescProblem(*t); !problem.empty())
+                    return declarationError(d.name, "creates '" + c.name + "' with " + problem);
             if (created.contains(c.name) ? d.enabled && created_enabled.contains(c.name) : declared.contains(c.name))
                 return declarationError(d.name, "creates '" + c.name + "' again");
             if (d.enabled) created_enabled.insert(c.name);

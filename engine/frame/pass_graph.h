@@ -11,6 +11,7 @@
 #include "util/error.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -23,7 +24,7 @@ namespace gbr {
 namespace resource {
 inline constexpr const char* kOpaqueSurfaces = "scene.opaque";           // input
 inline constexpr const char* kTransparentSurfaces = "scene.transparent"; // input
-inline constexpr const char* kLights = "lights";                         // input (light SSBO)
+inline constexpr const char* kLights = "lights";                         // input (light table)
 inline constexpr const char* kOutlineRequest = "image.outline";          // input
 inline constexpr const char* kDepth = "depth";  // the G-buffer's, or forward's own
 inline constexpr const char* kRadiance = "hdr.radiance";
@@ -34,26 +35,62 @@ inline constexpr const char* kDecodedAlbedo = "decoded.albedo";      // C_dif
 // G-buffer attachments are named by their layout (frame/gbuffer_layout.h): "gbuffer.NAME".
 }  // namespace resource
 
-// A 2D target the size of the frame (times `scale`, for reduced-resolution targets).
+// What a texture is: one 2D image, a 2D array, a cube map or an array of cube maps.
+enum class TextureKind : std::uint8_t { Texture2D, Texture2DArray, CubeMap, CubeMapArray };
+const char* textureKindName(TextureKind kind);  // "2D", "2D array", "cube", "cube array"
+
+// How long a resource's contents live. Transient: the frame's; released when a frame no
+// longer declares it, and resized with the frame when its size is frame-relative. Persistent:
+// kept across frames and resizes (a shadow map, a light's cached data) until a frame declares
+// it with another descriptor or its owner marks it stale (TargetPool::markStale).
+enum class Lifetime : std::uint8_t { Transient, Persistent };
+
+// A texture the graph allocates. Its size is the frame's times `scale` (frame-relative), or
+// `width` x `height` texels when both are set (absolute: a shadow map's resolution).
 struct TextureDesc {
     PixelFormat format = PixelFormat::RGBA32F;
-    double scale = 1.0;
-    int layers = 1;  // several same-format targets under one name (the dump's terms)
+    double scale = 1.0;  // frame-relative size: the frame's, times this
+    int width = 0;       // absolute size, when width and height are > 0
+    int height = 0;
+    TextureKind kind = TextureKind::Texture2D;
+    int layers = 1;  // array layers (2D arrays: the dump's terms) or cubes (cube arrays)
+    int levels = 1;  // mip levels
+    Lifetime lifetime = Lifetime::Transient;
     bool operator==(const TextureDesc&) const = default;
+
+    bool frameRelative() const { return width <= 0 || height <= 0; }
+    bool isCube() const { return kind == TextureKind::CubeMap || kind == TextureKind::CubeMapArray; }
+    // 2D images it holds at each level: layers, times six faces per cube.
+    int images() const { return (isCube() ? 6 : 1) * layers; }
 };
+
+struct TextureExtent {
+    int width = 0;
+    int height = 0;
+};
+// The texels of level 0 at a frame of frame_width x frame_height.
+TextureExtent textureExtent(const TextureDesc& desc, int frame_width, int frame_height);
+// What makes a descriptor impossible (a cube that is not square, layers on a 2D texture, more
+// levels than the size halves to 1x1, a size below 1); empty when it is fine.
+std::string textureDescProblem(const TextureDesc& desc);
 
 // A storage buffer of `count` elements of `element_bytes`.
 struct BufferDesc {
     std::size_t element_bytes = 4;
     std::size_t count = 0;
+    Lifetime lifetime = Lifetime::Transient;
     bool operator==(const BufferDesc&) const = default;
 };
 
 using ResourceDesc = std::variant<TextureDesc, BufferDesc>;
 
-// Bytes a resource takes at a frame of width x height.
+// Bytes a resource takes at a frame of width x height: every level, layer and face.
 std::size_t resourceBytes(const ResourceDesc& desc, int width, int height);
-std::string describeResource(const ResourceDesc& desc);  // "RGBA32F", "5 x RGBA32F", "buffer 64 x 16 B"
+// "RGBA32F", "2D array of 5 x RGBA32F", "cube 1024x1024 Depth32F, 11 levels, persistent",
+// "RGBA32F at 0.5x", "buffer 64 x 16 B".
+std::string describeResource(const ResourceDesc& desc);
+bool isFrameRelative(const ResourceDesc& desc);  // textures sized by the frame; buffers are not
+bool isPersistent(const ResourceDesc& desc);
 
 struct ResourceCreation {
     std::string name;

@@ -11,12 +11,20 @@ Framebuffer Framebuffer::create(std::string_view label) {
     return Framebuffer(id);
 }
 
-void Framebuffer::attachColor(int index, const Texture2D& texture) const {
-    glNamedFramebufferTexture(id(), GL_COLOR_ATTACHMENT0 + GLenum(index), texture.id(), 0);
+void Framebuffer::attachColor(int index, const Texture& texture, int level) const {
+    glNamedFramebufferTexture(id(), GL_COLOR_ATTACHMENT0 + GLenum(index), texture.id(), level);
 }
 
-void Framebuffer::attachDepth(const Texture2D& texture) const {
-    glNamedFramebufferTexture(id(), GL_DEPTH_ATTACHMENT, texture.id(), 0);
+void Framebuffer::attachDepth(const Texture& texture, int level) const {
+    glNamedFramebufferTexture(id(), GL_DEPTH_ATTACHMENT, texture.id(), level);
+}
+
+void Framebuffer::attachColorLayer(int index, const Texture& texture, int layer, int level) const {
+    glNamedFramebufferTextureLayer(id(), GL_COLOR_ATTACHMENT0 + GLenum(index), texture.id(), level, layer);
+}
+
+void Framebuffer::attachDepthLayer(const Texture& texture, int layer, int level) const {
+    glNamedFramebufferTextureLayer(id(), GL_DEPTH_ATTACHMENT, texture.id(), level, layer);
 }
 
 void Framebuffer::setDrawBuffers(int count) const {

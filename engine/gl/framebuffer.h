@@ -19,8 +19,13 @@ class Framebuffer : public GlObject<detail::deleteFramebuffer, ObjectKind::Frame
 public:
     Framebuffer() = default;
     static Framebuffer create(std::string_view label);
-    void attachColor(int index, const Texture2D& texture) const;
-    void attachDepth(const Texture2D& texture) const;
+    // Level `level` of a 2D texture (or of a 2D view of a layer).
+    void attachColor(int index, const Texture& texture, int level = 0) const;
+    void attachDepth(const Texture& texture, int level = 0) const;
+    // One layer of a 2D array, one face of a cube map (0..5: +X -X +Y -Y +Z -Z) or one face
+    // of a cube array (6 x cube + face), at `level`: what a shadow pass draws into.
+    void attachColorLayer(int index, const Texture& texture, int layer, int level = 0) const;
+    void attachDepthLayer(const Texture& texture, int layer, int level = 0) const;
     // Sets draw buffers 0..count-1 to the colour attachments of the same index.
     void setDrawBuffers(int count) const;
     // Draw buffer i goes to colour attachment i where used[i], to nothing elsewhere.

@@ -2,17 +2,57 @@
 
 namespace gbr::gl {
 
-Texture2D Texture2D::create(std::string_view label, GLenum internal_format, int width, int height,
-                            int levels) {
-    GLuint id = 0;
-    glCreateTextures(GL_TEXTURE_2D, 1, &id);
-    glTextureStorage2D(id, levels, internal_format, width, height);
+namespace {
+
+// Nearest filtering and clamped edges: the frame's targets are read texel for texel.
+void setTargetSampling(GLuint id, int levels) {
     glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST);
     glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+}  // namespace
+
+Texture Texture::create(std::string_view label, GLenum internal_format, int width, int height, int levels) {
+    return createOfKind(label, GL_TEXTURE_2D, internal_format, width, height, 1, levels);
+}
+
+Texture Texture::createOfKind(std::string_view label, GLenum target, GLenum internal_format, int width,
+                              int height, int layers, int levels) {
+    GLuint id = 0;
+    glCreateTextures(target, 1, &id);
+    int gl_layers = 1;
+    switch (target) {
+        case GL_TEXTURE_2D:
+        case GL_TEXTURE_CUBE_MAP:  // six faces from one 2D storage call
+            glTextureStorage2D(id, levels, internal_format, width, height);
+            gl_layers = target == GL_TEXTURE_CUBE_MAP ? 6 : 1;
+            break;
+        case GL_TEXTURE_2D_ARRAY:
+            glTextureStorage3D(id, levels, internal_format, width, height, layers);
+            gl_layers = layers;
+            break;
+        case GL_TEXTURE_CUBE_MAP_ARRAY:  // depth counts faces: six per cube
+            glTextureStorage3D(id, levels, internal_format, width, height, 6 * layers);
+            gl_layers = 6 * layers;
+            break;
+        default: break;  // not a kind gbr makes; the GL error names it
+    }
+    setTargetSampling(id, levels);
+    if (target == GL_TEXTURE_CUBE_MAP || target == GL_TEXTURE_CUBE_MAP_ARRAY)
+        glTextureParameteri(id, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     setLabel(GL_TEXTURE, id, label);
-    return Texture2D(id, internal_format, width, height);
+    return Texture(id, target, internal_format, width, height, gl_layers, levels);
+}
+
+Texture Texture::layerView(std::string_view label, const Texture& source, int layer) {
+    GLuint id = 0;
+    glGenTextures(1, &id);  // a view needs a name that was never bound: not glCreateTextures
+    glTextureView(id, GL_TEXTURE_2D, source.id(), source.format(), 0, GLuint(source.levels()), GLuint(layer), 1);
+    setTargetSampling(id, source.levels());
+    setLabel(GL_TEXTURE, id, label);
+    return Texture(id, GL_TEXTURE_2D, source.format(), source.width(), source.height(), 1, source.levels());
 }
 
 GLenum glInternalFormat(PixelFormat format) {

@@ -55,7 +55,7 @@ Result<void> checkLayoutFits(const Scene& scene, const RenderOptions& options) {
 Result<PassGraph> compileInto(FramePlan& plan, const FrameContext& context) {
     auto graph = buildFrameGraph(context);
     if (!graph) return std::unexpected(graph.error());
-    recordGraph(plan, *graph);
+    recordGraph(plan, *graph, context.view.width, context.view.height);
     if (context.image.outline && !graph->runs("outline"))
         plan.warnings.push_back("the outline needs a deferred lighting strategy (it reads the "
                                 "G-buffer's depth and normals); strategy " +
@@ -143,6 +143,7 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         glFinish();
         result.timings.push_back({pass.declaration.name, msSince(start)});
         if (!ok) return std::unexpected(ok.error());
+        pool_.markWritten(pass.declaration);  // its persistent writes hold this frame's contents
     }
     if (const char* error = gl::takeGlError(); *error)
         return runtimeError(std::string("OpenGL error during the frame: ") + error);

@@ -158,10 +158,77 @@ TEST(PassGraph, AlternativeCreatorsOfOneResourceAreFineWhenOneIsEnabled) {
 
 TEST(PassGraph, ResourceBytesFollowTheDescriptor) {
     EXPECT_EQ(resourceBytes(TextureDesc{PixelFormat::RGBA32F}, 160, 90), 160u * 90u * 16u);
-    EXPECT_EQ(resourceBytes(TextureDesc{.format = PixelFormat::RGBA32F, .layers = 5}, 10, 10), 10u * 10u * 16u * 5u);
+    const TextureDesc terms{.format = PixelFormat::RGBA32F, .kind = TextureKind::Texture2DArray, .layers = 5};
+    EXPECT_EQ(resourceBytes(terms, 10, 10), 10u * 10u * 16u * 5u);
     EXPECT_EQ(resourceBytes(TextureDesc{.format = PixelFormat::Depth32F, .scale = 0.5}, 100, 50), 50u * 25u * 4u);
     EXPECT_EQ(resourceBytes(BufferDesc{16, 1000}, 1920, 1080), 16000u);
-    EXPECT_EQ(describeResource(TextureDesc{.format = PixelFormat::RGBA32F, .layers = 5}), "5 x RGBA32F");
+    EXPECT_EQ(describeResource(terms), "2D array of 5 x RGBA32F");
+}
+
+// Absolute sizes ignore the frame; cubes count six faces; mip chains add a level's quarter
+// each (down to 1 texel per side, never 0).
+TEST(PassGraph, FixedSizeCubeArrayAndMipBytesAreCountedWhole) {
+    const TextureDesc spot{.format = PixelFormat::Depth32F, .width = 1024, .height = 512};
+    EXPECT_EQ(resourceBytes(spot, 160, 90), 1024u * 512u * 4u);
+    EXPECT_EQ(resourceBytes(spot, 3840, 2160), 1024u * 512u * 4u) << "the frame size does not enter";
+    const TextureDesc cube{.format = PixelFormat::R32F, .width = 256, .height = 256, .kind = TextureKind::CubeMap};
+    EXPECT_EQ(resourceBytes(cube, 1, 1), 6u * 256u * 256u * 4u);
+    const TextureDesc cubes{.format = PixelFormat::R32F, .width = 64, .height = 64, .kind = TextureKind::CubeMapArray,
+                            .layers = 3};
+    EXPECT_EQ(resourceBytes(cubes, 1, 1), 18u * 64u * 64u * 4u);
+    EXPECT_EQ(cubes.images(), 18);
+    // 8x2 with 4 levels: 8x2 + 4x1 + 2x1 + 1x1 texels.
+    const TextureDesc mips{.format = PixelFormat::RGBA8, .width = 8, .height = 2, .levels = 4};
+    EXPECT_EQ(resourceBytes(mips, 1, 1), (16u + 4u + 2u + 1u) * 4u);
+    const TextureDesc cascades{.format = PixelFormat::Depth32F, .width = 2048, .height = 2048,
+                               .kind = TextureKind::Texture2DArray, .layers = 4, .lifetime = Lifetime::Persistent};
+    EXPECT_EQ(describeResource(cascades), "2D array of 4 x 2048x2048 DEPTH32F, persistent");
+    EXPECT_EQ(describeResource(cube), "cube 256x256 R32F");
+    EXPECT_EQ(describeResource(mips), "8x2 RGBA8, 4 levels");
+    EXPECT_TRUE(isPersistent(cascades));
+    EXPECT_FALSE(isFrameRelative(cascades));
+    EXPECT_TRUE(isFrameRelative(TextureDesc{}));
+    EXPECT_FALSE(isFrameRelative(BufferDesc{4, 4})) << "a buffer's size is its own";
+    const TextureExtent half = textureExtent(TextureDesc{.scale = 0.5}, 3, 3);
+    EXPECT_EQ(half.width, 1);
+    EXPECT_EQ(half.height, 1);
+}
+
+// A descriptor no GL texture can have is a programmer error the graph reports by name.
+TEST(PassGraph, ImpossibleTextureDescriptorsAreDeclarationErrors) {
+    struct Case {
+        TextureDesc desc;
+        const char* message;
+    };
+    const Case cases[] = {
+        {{.width = 64, .height = 32, .kind = TextureKind::CubeMap}, "not square"},
+        {{.kind = TextureKind::CubeMap}, "not square"},  // frame-relative cubes: faces need a fixed side
+        {{.layers = 2}, "2 layers on a 2D texture"},
+        {{.width = 4, .height = 4, .levels = 4}, "4 mip levels where 4x4 has 3"},
+        {{.scale = 0.0}, "not positive"},
+        {{.kind = TextureKind::Texture2DArray, .layers = 0}, "fewer than one layer"},
+        {{.levels = 0}, "fewer than one mip level"},
+    };
+    for (const Case& c : cases) {
+        PassGraph g;
+        g.addInput("in", true);
+        PassDeclaration d = pass("maker", {"in"}, {"map"}, true);
+        d.creates = {{"map", c.desc}};
+        g.addPass(std::move(d));
+        g.addOutput("map");
+        const auto result = g.compile();
+        ASSERT_FALSE(result) << c.message;
+        EXPECT_NE(result.error().message.find("'map'"), std::string::npos) << result.error().message;
+        EXPECT_NE(result.error().message.find(c.message), std::string::npos) << result.error().message;
+    }
+    // The same graph with a possible descriptor compiles (the cases fail for their descriptor).
+    PassGraph g;
+    g.addInput("in", true);
+    PassDeclaration d = pass("maker", {"in"}, {"map"}, true);
+    d.creates = {{"map", TextureDesc{.width = 4, .height = 4, .kind = TextureKind::CubeMap, .levels = 3}}};
+    g.addPass(std::move(d));
+    g.addOutput("map");
+    EXPECT_TRUE(g.compile());
 }
 
 TEST(GBufferLayout, FullLayoutIsTheAccuracyBaseline) {
