@@ -182,56 +182,71 @@ TEST(CompactGBuffer, ShowcaseMeetsTheTargets) { checkTargets("showcase", showcas
 
 TEST(CompactGBuffer, BenchmarkSceneMeetsTheTargets) { checkTargets("many-lights", manyLightsScene(320, 180)); }
 
+// The compact layout against full, both GL, so only the encodings differ: tonemapped metrics
+// and the largest difference of a tonemapped 8-bit value.
+struct AgainstFull {
+    ImageMetrics metrics;
+    int worst_step = 0;
+};
+
+AgainstFull compactAgainstFull(const Scene& s) {
+    const FrameResult full = renderOrFail(s, {.gbuffer = GBufferLayoutKind::Full, .cutoff = 0.0});
+    const FrameResult compact = renderOrFail(s, {.gbuffer = GBufferLayoutKind::Compact, .cutoff = 0.0});
+    const ToneMapping mapping{s.image.tonemap, s.image.exposure};
+    AgainstFull out;
+    auto m = compareImages(compact.radiance, full.radiance, {.tonemap = mapping});
+    EXPECT_TRUE(m) << (m ? "" : m.error().message);
+    if (!m) return out;
+    out.metrics = *m;
+    for (std::size_t i = 0; i < full.radiance.pixels.size(); ++i)
+        if (i % 4 != 3)
+            out.worst_step = std::max(out.worst_step, std::abs(int(encodeDisplay8(compact.radiance.pixels[i], mapping)) -
+                                                               int(encodeDisplay8(full.radiance.pixels[i], mapping))));
+    return out;
+}
+
 // The variant with 8-bit C_dif (a metallicRoughness texture in the scene) keeps the targets
 // against the full layout. Against the reference both layouts alike are dominated by GL's
 // fixed-point filtering of the metallicRoughness texture (8-bit weights: ~1/256 of a texel
 // step in roughness, which the rule turns into a few percent of shininess; measured 48 dB
 // full, 47 dB compact), which is not the layout's error.
 TEST(CompactGBuffer, ShowcaseWithMetallicRoughnessKeepsTheTargetsAgainstFull) {
-    const Scene s = showcaseWithMetallicRoughness(480, 270);
-    const FrameResult full = renderOrFail(s, {.gbuffer = GBufferLayoutKind::Full, .cutoff = 0.0});
-    const FrameResult compact = renderOrFail(s, {.gbuffer = GBufferLayoutKind::Compact, .cutoff = 0.0});
-    const ToneMapping mapping{s.image.tonemap, s.image.exposure};
-    auto m = compareImages(compact.radiance, full.radiance, {.tonemap = mapping});
-    ASSERT_TRUE(m);
-    int worst = 0;
-    for (std::size_t i = 0; i < full.radiance.pixels.size(); ++i)
-        if (i % 4 != 3)
-            worst = std::max(worst, std::abs(int(encodeDisplay8(compact.radiance.pixels[i], mapping)) -
-                                             int(encodeDisplay8(full.radiance.pixels[i], mapping))));
+    const AgainstFull d = compactAgainstFull(showcaseWithMetallicRoughness(480, 270));
     std::printf("[compact] showcase+mr  %-7s compact vs full: psnr %.1f dB  rel_rmse %.2e  worst step %d/255\n",
-                backendUnderTestName().c_str(), m->psnr_db, m->relative_rmse, worst);
-    EXPECT_GE(m->psnr_db, 50.0);
-    EXPECT_LE(worst, 2);
+                backendUnderTestName().c_str(), d.metrics.psnr_db, d.metrics.relative_rmse, d.worst_step);
+    EXPECT_GE(d.metrics.psnr_db, 50.0);
+    EXPECT_LE(d.worst_step, 2);
 }
 
-}  // namespace
-}  // namespace gbr::test
-
-namespace gbr::test {
-namespace {
-// Measurement for docs/accuracy.md (disabled; run with --gtest_also_run_disabled_tests):
-// the compact layout against full, both GL (so only the encodings differ), tonemapped PSNR and
-// relative RMSE, on the target scenes, a scene of arbitrary colours and a textured glTF model.
-TEST(CompactGBuffer, DISABLED_EncodingsAgainstFull) {
+// The targets against full on the scenes docs/accuracy.md tabulates beyond the two above: the
+// target scenes, a scene of arbitrary colours and a textured glTF model (16-bit and 8-bit
+// C_dif). Bounds: the targets, PSNR >= 50 dB and no tonemapped value off by more than 2/255,
+// as the reference comparison has them; measured 57 to 82 dB and a worst step of 1/255, so
+// the bounds hold with room and fail only on an encoding that lost precision.
+TEST(CompactGBuffer, EncodingsAgainstFullKeepTheTargets) {
     std::vector<std::pair<std::string, Scene>> scenes;
     scenes.emplace_back("showcase", showcase(480, 270));
     scenes.emplace_back("many-lights", manyLightsScene(320, 180));
-    if (auto s = loadScene(fs::path(GBR_SOURCE_DIR) / "scenes" / "accuracy" / "materials.json", {})) scenes.emplace_back("materials", *s);
+    auto materials = loadScene(fs::path(GBR_SOURCE_DIR) / "scenes" / "accuracy" / "materials.json", {});
+    ASSERT_TRUE(materials) << materials.error().message;
+    scenes.emplace_back("materials", *materials);
     const fs::path helmet = fs::path(GBR_GLTF_SAMPLES) / "DamagedHelmet" / "DamagedHelmet.glb";
-    if (auto s = loadScene(helmet, {})) {
+    if (fs::exists(helmet)) {
+        auto s = loadScene(helmet, {});
+        ASSERT_TRUE(s) << s.error().message;
         s->image.width = 320;
         s->image.height = 180;
         scenes.emplace_back("DamagedHelmet", *s);
     }
     for (auto& [name, scene] : scenes) {
-        const FrameResult full = renderOrFail(scene, {.gbuffer = GBufferLayoutKind::Full, .cutoff = 0.0});
-        const FrameResult compact = renderOrFail(scene, {.gbuffer = GBufferLayoutKind::Compact, .cutoff = 0.0});
-        auto m = compareImages(compact.radiance, full.radiance, {.tonemap = {scene.image.tonemap, scene.image.exposure}});
-        ASSERT_TRUE(m);
-        std::printf("[compact] encodings %-14s vs full: psnr %.1f dB  rel_rmse %.2e  over 1/255 %zu of %zu\n", name.c_str(),
-                    m->psnr_db, m->relative_rmse, m->pixels_over_one_step, m->compared_pixels);
+        SCOPED_TRACE(name);
+        const AgainstFull d = compactAgainstFull(scene);
+        std::printf("[compact] encodings %-14s vs full: psnr %.1f dB  rel_rmse %.2e  worst step %d/255\n", name.c_str(),
+                    d.metrics.psnr_db, d.metrics.relative_rmse, d.worst_step);
+        EXPECT_GE(d.metrics.psnr_db, 50.0);
+        EXPECT_LE(d.worst_step, 2);
     }
 }
+
 }  // namespace
 }  // namespace gbr::test

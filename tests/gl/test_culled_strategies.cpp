@@ -40,23 +40,7 @@ void expectAgreesWithNaive(const Scene& scene, const char* what, double cutoff =
 }
 
 TEST(CulledStrategies, ManyMixedLightsAgreeWithDeferredNaive) {
-    Scene s = floorScene(128, 72);
-    lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
-    for (int k = 0; k < 300; ++k) {
-        Light l;
-        l.type = k % 7 == 0 ? LightType::Directional : (k % 2 ? LightType::Point : LightType::Spot);
-        const double a = k * 0.37;
-        l.position = glm::dvec3(5.0 * std::cos(a) * (0.2 + 0.003 * k), 0.2 + 0.01 * (k % 50), 5.0 * std::sin(a) * (0.2 + 0.003 * k));
-        l.direction = glm::normalize(glm::dvec3(-std::cos(a), -1.0, -std::sin(a)));
-        l.intensity = glm::dvec3(0.02 + 0.01 * (k % 5), 0.03, 0.02);
-        if (l.type == LightType::Directional) l.intensity *= 0.1;
-        l.attenuation = k % 3 ? glm::dvec3(1, 0, 4) : glm::dvec3(0, 0, 1);
-        if (k % 5 == 0) l.range = 1.5;
-        if (k % 4 == 0) l.inner_deg = 15.0;
-        l.cutoff_deg = 35.0;
-        s.lights.push_back(l);
-    }
-    expectAgreesWithNaive(s, "300 mixed lights");
+    expectAgreesWithNaive(manyMixedLights(128, 72, false), "300 mixed lights");
 }
 
 // `--tile-size`: smaller tiles make shorter lists, but a list differs from another only by

@@ -11,8 +11,8 @@
 //           of the pixel's largest channel
 //   black   covered pixels whose 8-bit PNG value is 0 in every channel
 //
-// The old build (one frontal light, a bounding-sphere fit to the vertical field of view)
-// measured fill 0.31..0.69, centre up to 0.11 and medians down to 0.21 at 320x180.
+// A naive default (one frontal light, a bounding-sphere fit to the vertical field of view)
+// measures fill 0.31..0.69, centre up to 0.11 and medians down to 0.21 at 320x180.
 #include "support/gl_test_support.h"
 
 #include "image/tonemap.h"
@@ -40,10 +40,10 @@ constexpr int kHeight = 108;
 // the centre to the frame's edge on its limiting axis, so the covered box spans 0.9 of that
 // side. 0.8 leaves a pixel or two of rasterisation at either end (1/108 = 0.009 per pixel)
 // and thin parts (the MeshPrimitiveModes lines are skipped, a triangle's tip covers no pixel
-// centre) while failing the old framing, under which every sample without a camera measured
-// 0.47..0.69.
+// centre) while failing that naive framing, under which every sample without a camera
+// measures 0.47..0.69.
 constexpr double kMinFill = 0.8;
-// The fit centres the model's projection exactly (tests/unit/test_default_view.cpp); on pixels
+// The fit centres the model's projection exactly (tests/unit/test_framing_camera.cpp); on pixels
 // the box's centre moves by up to a pixel (0.009 of the short side) per side.
 constexpr double kMaxCentreOffset = 0.02;
 // The bound: a median covered pixel at 0.35 in sRGB reads as a clearly lit surface against
@@ -51,12 +51,12 @@ constexpr double kMaxCentreOffset = 0.02;
 constexpr double kMinMedian = 0.35;
 
 // Below kMinMedian for a reason outside the framing and the lights, stated, printed, and not
-// asserted. DamagedHelmet: its metallicRoughness texture enters through its mean (metallic
-// 0.64), so the whole helmet shades as a dark 64% metal: diffuse 0.011 of the base colour
-// (docs/gltf.md). Per-pixel metallic and roughness (issue 14, G-buffer material channels) is
-// what lifts it; remove the entry when that lands and the median passes.
+// asserted. DamagedHelmet: mostly metal (its metallicRoughness texture, sampled per pixel,
+// averages metallic 0.64), and docs/gltf.md's rule leaves a metal little diffuse; Phong's
+// specular shows only where a light's mirror direction meets the eye, so without an
+// environment to reflect most of the helmet stays dark (median 0.21 at 192x108).
 const std::map<std::string, std::string> kDimForAnotherReason = {
-    {"DamagedHelmet", "metallic-roughness texture folded into one material by its mean"},
+    {"DamagedHelmet", "mostly metal: little diffuse and no environment to reflect"},
 };
 
 struct Look {

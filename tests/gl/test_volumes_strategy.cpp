@@ -59,32 +59,13 @@ Light spotLight(glm::dvec3 position, glm::dvec3 direction, double cutoff_deg, do
     return l;
 }
 
-Scene manyMixedLights() {
-    Scene s = floorScene(96, 64);
-    lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
-    for (int k = 0; k < 300; ++k) {
-        Light l;
-        l.type = k % 7 == 0 ? LightType::Directional : (k % 2 ? LightType::Point : LightType::Spot);
-        const double a = k * 0.37;
-        l.position = glm::dvec3(5.0 * std::cos(a) * (0.2 + 0.003 * k), 0.2 + 0.01 * (k % 50), 5.0 * std::sin(a) * (0.2 + 0.003 * k));
-        l.direction = glm::normalize(glm::dvec3(-std::cos(a), -1.0, -std::sin(a)));
-        l.intensity = glm::dvec3(0.02 + 0.01 * (k % 5), 0.03, 0.02);
-        if (l.type == LightType::Directional) l.intensity *= 0.1;
-        l.attenuation = k % 3 ? glm::dvec3(1, 0, 4) : glm::dvec3(0, 0, 1);
-        if (k % 5 == 0) l.range = 1.5;
-        if (k % 4 == 0) l.inner_deg = 15.0;
-        l.cutoff_deg = k % 11 == 0 ? 95.0 : 35.0;  // a few wider than a hemisphere: spheres
-        s.lights.push_back(l);
-    }
-    return s;
-}
-
+// A few spots wider than a hemisphere: their volumes are spheres.
 TEST(VolumesStrategy, ManyMixedLightsAgreeWithDeferredNaive) {
-    expectAgreesWithNaive(manyMixedLights(), "300 mixed lights");
+    expectAgreesWithNaive(manyMixedLights(96, 64, true), "300 mixed lights");
 }
 
 TEST(VolumesStrategy, ManyMixedLightsAgreeWithDeferredNaiveOnTheCompactLayout) {
-    expectAgreesWithNaive(manyMixedLights(), "300 mixed lights", GBufferLayoutKind::Compact);
+    expectAgreesWithNaive(manyMixedLights(96, 64, true), "300 mixed lights", GBufferLayoutKind::Compact);
 }
 
 TEST(VolumesStrategy, CameraInsideVolumesAndVolumesAcrossTheNearPlane) {

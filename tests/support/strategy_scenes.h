@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace gbr::test {
 
@@ -31,6 +32,29 @@ inline Scene floorScene(int width, int height, double side = 12.0) {
     addInstance(s, addMesh(s, PrimitiveKind::Sphere), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.5, 0)), mat);
     addInstance(s, addMesh(s, PrimitiveKind::Torus), glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0.3, 0.5)), 0);
     s.ambient = glm::dvec3(0.05);
+    return s;
+}
+
+// The floor scene under 300 lights of every type, a seventh of them directional, with and
+// without range, distance falloff and inner cones. `wide_spots`: every eleventh light that is a
+// spot is wider than a hemisphere (a light volume bounds it by a sphere, not a cone).
+inline Scene manyMixedLights(int width, int height, bool wide_spots) {
+    Scene s = floorScene(width, height);
+    lookAt(s, {0, 2.5, 4}, {0, 0.3, 0});
+    for (int k = 0; k < 300; ++k) {
+        Light l;
+        l.type = k % 7 == 0 ? LightType::Directional : (k % 2 ? LightType::Point : LightType::Spot);
+        const double a = k * 0.37;
+        l.position = glm::dvec3(5.0 * std::cos(a) * (0.2 + 0.003 * k), 0.2 + 0.01 * (k % 50), 5.0 * std::sin(a) * (0.2 + 0.003 * k));
+        l.direction = glm::normalize(glm::dvec3(-std::cos(a), -1.0, -std::sin(a)));
+        l.intensity = glm::dvec3(0.02 + 0.01 * (k % 5), 0.03, 0.02);
+        if (l.type == LightType::Directional) l.intensity *= 0.1;
+        l.attenuation = k % 3 ? glm::dvec3(1, 0, 4) : glm::dvec3(0, 0, 1);
+        if (k % 5 == 0) l.range = 1.5;
+        if (k % 4 == 0) l.inner_deg = 15.0;
+        l.cutoff_deg = wide_spots && k % 11 == 0 ? 95.0 : 35.0;
+        s.lights.push_back(l);
+    }
     return s;
 }
 

@@ -260,7 +260,7 @@ TEST(GltfSamples, MetalRoughSpheresSpanTheMetallicRange) {
 TEST(GltfSamples, FileWithoutLightsGetsTheDefaultRigAndSaysSo) {
     GBR_REQUIRE_SAMPLES();
     const Scene s = load("Box", "Box.glb", true);
-    ASSERT_EQ(s.lights.size(), 3u);  // key, fill, rim (tests/unit/test_default_view.cpp)
+    ASSERT_EQ(s.lights.size(), 3u);  // key, fill, rim (tests/unit/test_framing_camera.cpp)
     EXPECT_TRUE(s.default_lights);
     EXPECT_EQ(s.lights[0].type, LightType::Directional);
     EXPECT_GT(s.ambient.r, 0.0);

@@ -53,12 +53,7 @@ TEST(ReferenceScenes, ProjectScenesRenderFinite) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         if (entry.path().extension() != ".json") continue;
         auto scene = loadScene(entry.path(), LoadOptions{});
-        if (!scene) {
-            // The loader is another module's business; report and go on.
-            std::printf("skipped %s: %s\n", entry.path().filename().c_str(),
-                        scene.error().message.c_str());
-            continue;
-        }
+        ASSERT_TRUE(scene) << entry.path() << ": " << scene.error().message;
         scene->image.width = 160;
         scene->image.height = 90;
         const auto start = std::chrono::steady_clock::now();
@@ -70,7 +65,7 @@ TEST(ReferenceScenes, ProjectScenesRenderFinite) {
         checkInvariants(*image, *scene);
         ++rendered;
     }
-    if (rendered == 0) GTEST_SKIP() << "no scene file loaded";
+    EXPECT_GT(rendered, 0) << "no scene file in " << dir;
 }
 
 TEST(ReferenceScenes, LargeMeshBuildAndRender) {

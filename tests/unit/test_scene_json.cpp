@@ -621,8 +621,6 @@ TEST(SceneFiles, GltfObjectGetsObjectIndexAndMaterialOverride) {
     const std::string text = R"({"format": "gbr-scene/1", "materials": {"red": {"color": [1, 0, 0]}},
         "objects": [{"mesh": "cube"}, {"mesh": ")" + box.string() + R"(", "material": "red", "translate": [5, 0, 0]}]})";
     auto scene = parseSceneJson(text, "scene.json", {}, {});
-    if (!scene && scene.error().message.find("not implemented") != std::string::npos)
-        GTEST_SKIP() << "glTF loader not available yet";
     ASSERT_TRUE(scene) << scene.error().message;
     ASSERT_GE(scene->instances.size(), 2u);
     for (std::size_t i = 1; i < scene->instances.size(); ++i) {
