@@ -3,25 +3,6 @@
 namespace gbr {
 
 namespace {
-struct Flag {
-    bool ShaderFeatures::*member;
-    const char* define;
-    const char* name;
-};
-constexpr Flag kFlags[] = {
-    {&ShaderFeatures::directional, "GBR_HAS_DIRECTIONAL", "directional"},
-    {&ShaderFeatures::point, "GBR_HAS_POINT", "point"},
-    {&ShaderFeatures::spot, "GBR_HAS_SPOT", "spot"},
-    {&ShaderFeatures::specular, "GBR_HAS_SPECULAR", "specular"},
-    {&ShaderFeatures::toon, "GBR_HAS_TOON", "toon"},
-    {&ShaderFeatures::textures, "GBR_HAS_TEXTURES", "textures"},
-    {&ShaderFeatures::normal_maps, "GBR_HAS_NORMAL_MAP", "normal-maps"},
-    {&ShaderFeatures::emissive_textures, "GBR_HAS_EMISSIVE_TEXTURE", "emissive-textures"},
-    {&ShaderFeatures::metallic_roughness_textures, "GBR_HAS_METALLIC_ROUGHNESS_TEXTURE", "metallic-roughness-textures"},
-    {&ShaderFeatures::write_ids, "GBR_WRITE_IDS", "ids"},
-    {&ShaderFeatures::write_terms, "GBR_WRITE_TERMS", "terms"},
-    {&ShaderFeatures::long_light_loops, "GBR_LONG_LIGHT_LOOPS", "long-light-loops"},
-};
 constexpr GBufferLayoutKind kLayouts[] = {GBufferLayoutKind::Full, GBufferLayoutKind::Compact};
 struct ListVariant {
     unsigned lists;
@@ -32,7 +13,7 @@ constexpr ListVariant kListVariants[] = {{0, 0}, {1, 16}, {2, 16}};
 
 std::vector<std::string> ShaderFeatures::defines() const {
     std::vector<std::string> out;
-    for (const Flag& f : kFlags)
+    for (const ShaderFeatureFlag& f : kShaderFeatureFlags)
         if (this->*f.member) out.push_back(f.define);
     return out;
 }
@@ -47,7 +28,7 @@ std::vector<std::string> ShaderFeatures::preludeDefines() const {
 
 std::string ShaderFeatures::describe() const {
     std::string out;
-    for (const Flag& f : kFlags)
+    for (const ShaderFeatureFlag& f : kShaderFeatureFlags)
         if (this->*f.member) out += (out.empty() ? "" : " ") + std::string(f.name);
     // The default layout and no tile size stay implicit, so a frame that uses them names
     // only its flags in --explain.
@@ -61,10 +42,10 @@ std::string ShaderFeatures::describe() const {
 std::vector<ShaderFeatures> representativeShaderFeatures() {
     std::vector<ShaderFeatures> flag_sets;
     ShaderFeatures none, all;
-    for (const Flag& f : kFlags) all.*f.member = true;
+    for (const ShaderFeatureFlag& f : kShaderFeatureFlags) all.*f.member = true;
     flag_sets.push_back(none);
     flag_sets.push_back(all);
-    for (const Flag& f : kFlags) {
+    for (const ShaderFeatureFlag& f : kShaderFeatureFlags) {
         ShaderFeatures alone = none, all_but = all;
         alone.*f.member = true;
         all_but.*f.member = false;

@@ -12,24 +12,32 @@
 
 namespace gbr {
 
+// The flags, listed once: X(member, define, name) gives each a bool member of ShaderFeatures,
+// its #define and its name in --explain and --stats. A new row is a new flag everywhere: the
+// prelude, describe(), the representative set, and every test that walks kShaderFeatureFlags.
+//   GBR_LONG_LIGHT_LOOPS: a pixel may loop over more than kPlainLightLoopLimit lights, which the
+//   plain loop form would take past llvmpipe's 65535 loop iterations per shader invocation
+//   (shaders/common/shading.glsl, addReachingLights).
+#define GBR_SHADER_FEATURE_FLAGS(X)                                                                           \
+    X(directional, "GBR_HAS_DIRECTIONAL", "directional") /* the scene has directional lights */           \
+    X(point, "GBR_HAS_POINT", "point")                                                                     \
+    X(spot, "GBR_HAS_SPOT", "spot")                                                                        \
+    X(specular, "GBR_HAS_SPECULAR", "specular")    /* some material has k_specular > 0 */                   \
+    X(toon, "GBR_HAS_TOON", "toon")                /* some material uses the toon model */                  \
+    X(textures, "GBR_HAS_TEXTURES", "textures")    /* some material samples a base texture */               \
+    X(normal_maps, "GBR_HAS_NORMAL_MAP", "normal-maps") /* some material has a normal texture */            \
+    X(emissive_textures, "GBR_HAS_EMISSIVE_TEXTURE", "emissive-textures") /* per-pixel emission */          \
+    /* some material samples a glTF metallicRoughness texture; its Phong terms are derived per */          \
+    /* pixel from the G-buffer's metallic and roughness */                                                 \
+    X(metallic_roughness_textures, "GBR_HAS_METALLIC_ROUGHNESS_TEXTURE", "metallic-roughness-textures")    \
+    X(write_ids, "GBR_WRITE_IDS", "ids")       /* the geometry pass writes object/primitive ids */          \
+    X(write_terms, "GBR_WRITE_TERMS", "terms") /* lighting also writes its four terms (dumps) */            \
+    X(long_light_loops, "GBR_LONG_LIGHT_LOOPS", "long-light-loops")
+
 struct ShaderFeatures {
-    bool directional = false;  // GBR_HAS_DIRECTIONAL: the scene has directional lights
-    bool point = false;        // GBR_HAS_POINT
-    bool spot = false;         // GBR_HAS_SPOT
-    bool specular = false;     // GBR_HAS_SPECULAR: some material has k_specular > 0
-    bool toon = false;         // GBR_HAS_TOON: some material uses the toon model
-    bool textures = false;     // GBR_HAS_TEXTURES: some material samples a base texture
-    bool normal_maps = false;  // GBR_HAS_NORMAL_MAP: some material has a normal texture
-    bool emissive_textures = false;  // GBR_HAS_EMISSIVE_TEXTURE: per-pixel emission (G-buffer layer)
-    // GBR_HAS_METALLIC_ROUGHNESS_TEXTURE: some material samples a glTF metallicRoughness
-    // texture; its Phong terms are derived per pixel from the G-buffer's metallic, roughness
-    bool metallic_roughness_textures = false;
-    bool write_ids = false;    // GBR_WRITE_IDS: the geometry pass writes object/primitive ids
-    bool write_terms = false;  // GBR_WRITE_TERMS: lighting also writes its four terms (dumps)
-    // GBR_LONG_LIGHT_LOOPS: a pixel may loop over more than kPlainLightLoopLimit lights, which
-    // the plain loop form would take past llvmpipe's 65535 loop iterations per shader
-    // invocation (shaders/common/shading.glsl, addReachingLights).
-    bool long_light_loops = false;
+#define GBR_SHADER_FEATURE_MEMBER(member, define, name) bool member = false;
+    GBR_SHADER_FEATURE_FLAGS(GBR_SHADER_FEATURE_MEMBER)
+#undef GBR_SHADER_FEATURE_MEMBER
     // Enumerated values.
     GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;  // the layout's defines (gbuffer_layout.h)
     unsigned tile_size = 0;    // GBR_TILE_SIZE N for tiled/clustered shaders; 0 = none
@@ -41,6 +49,18 @@ struct ShaderFeatures {
     std::vector<std::string> preludeDefines() const;
     std::string describe() const;  // "directional point specular", for --explain and cache keys
     bool operator==(const ShaderFeatures&) const = default;
+};
+
+// One flag of GBR_SHADER_FEATURE_FLAGS, for code that walks them all.
+struct ShaderFeatureFlag {
+    bool ShaderFeatures::*member;
+    const char* define;
+    const char* name;
+};
+inline constexpr ShaderFeatureFlag kShaderFeatureFlags[] = {
+#define GBR_SHADER_FEATURE_ROW(member, define, name) {&ShaderFeatures::member, define, name},
+    GBR_SHADER_FEATURE_FLAGS(GBR_SHADER_FEATURE_ROW)
+#undef GBR_SHADER_FEATURE_ROW
 };
 
 // The most lights one pixel's loops may cover in the plain form: N / 32 + 2 N iterations,

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <span>
 #include <sstream>
 #include <vector>
 
@@ -92,36 +93,54 @@ TEST(ShaderVariants, BindingsGlslAgreesWithBindingsH) {
     std::smatch m;
     while (std::getline(lines, line))
         if (std::regex_search(line, m, define)) glsl[m[1]] = unsigned(std::stoul(m[2]));
-    const std::map<std::string, unsigned> cpp = {
-        {"GBR_BINDING_FRAME", binding::kFrame},
-        {"GBR_BINDING_COUNTERS", binding::kCounters},
-        {"GBR_BINDING_VOLUME_VERTICES", binding::kVolumeVertices},
-        {"GBR_BINDING_VOLUME_INSTANCES", binding::kVolumeInstances},
-        {"GBR_UNIT_BASE_TEXTURE", binding::kUnitBaseTexture},
-        {"GBR_UNIT_EMISSIVE_TEXTURE", binding::kUnitEmissiveTexture},
-        {"GBR_UNIT_NORMAL_TEXTURE", binding::kUnitNormalTexture},
-        {"GBR_UNIT_METALLIC_ROUGHNESS_TEXTURE", binding::kUnitMetallicRoughnessTexture},
-        {"GBR_UNIT_LIGHT_TABLE", binding::kUnitLightTable},
-        {"GBR_UNIT_LIGHT_REACH_TABLE", binding::kUnitLightReachTable},
-        {"GBR_UNIT_MATERIAL_TABLE", binding::kUnitMaterialTable},
-        {"GBR_UNIT_LIGHT_CELLS", binding::kUnitLightCells},
-        {"GBR_UNIT_LIGHT_INDICES", binding::kUnitLightIndices},
-    };
+    std::map<std::string, unsigned> cpp;
+    using Table = std::span<const binding::NamedBinding>;
+    for (Table table : {Table(binding::kBufferBindings), Table(binding::kTextureUnits)})
+        for (const binding::NamedBinding& b : table) EXPECT_TRUE(cpp.emplace(b.define, b.point).second) << b.define;
     EXPECT_EQ(glsl, cpp);
 }
 
-// The G-buffer's texture units come from its layout; they must not collide with the
-// material textures' units, which the geometry pass binds while... and the lighting pass
-// never unbinds.
-TEST(ShaderVariants, GBufferUnitsDoNotCollideWithMaterialTextureUnits) {
+// Every texture unit of passes/bindings.h and of each G-buffer layout is bound by one name
+// only: the material textures, the tables and the light lists stay bound across passes (no
+// pass unbinds them), so a G-buffer attachment on one of their units would replace it.
+TEST(ShaderVariants, NoTwoTextureBindingsShareAUnit) {
     skipUnlessEgl();
-    const unsigned material_units[] = {binding::kUnitBaseTexture, binding::kUnitEmissiveTexture,
-                                       binding::kUnitNormalTexture, binding::kUnitMetallicRoughnessTexture};
-    for (GBufferLayoutKind kind : gbufferLayoutKinds())
-        for (const GBufferAttachment& a : gbufferLayout(kind).attachments)
-            for (unsigned u : material_units) {
-                EXPECT_NE(a.unit, int(u)) << gbufferLayoutName(kind) << " " << a.name;
-            }
+    for (GBufferLayoutKind kind : gbufferLayoutKinds()) {
+        std::map<int, std::string> owner;
+        for (const binding::NamedBinding& b : binding::kTextureUnits)
+            EXPECT_TRUE(owner.emplace(int(b.point), b.define).second) << b.define << " on unit " << b.point;
+        for (const GBufferAttachment& a : gbufferLayout(kind).attachments) {
+            if (a.unit < 0) continue;
+            const auto [it, inserted] = owner.emplace(a.unit, a.name);
+            EXPECT_TRUE(inserted) << gbufferLayoutName(kind) << " " << a.name << " on unit " << a.unit << ", held by "
+                                  << it->second;
+        }
+    }
+}
+
+// Every flag of GBR_SHADER_FEATURE_FLAGS is on somewhere in the representative set with all
+// others off and off somewhere with all others on, and some shader tests it: the flags come
+// from the one list, so a new flag is checked without being named here.
+TEST(ShaderVariants, EveryFlagIsValidatedAloneAndWithAllOthersAndReadByAShader) {
+    skipUnlessEgl();
+    const auto set = representativeShaderFeatures();
+    const std::size_t flags = std::size(kShaderFeatureFlags);
+    std::ostringstream shaders;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(GBR_SOURCE_DIR) / "shaders"))
+        if (entry.is_regular_file()) shaders << std::ifstream(entry.path()).rdbuf();
+    const std::string sources = shaders.str();
+    for (const ShaderFeatureFlag& flag : kShaderFeatureFlags) {
+        bool alone = false, all_but = false;
+        for (const ShaderFeatures& f : set) {
+            const std::size_t on = f.defines().size();  // one define per flag that is on
+            alone |= f.*flag.member && on == 1;
+            all_but |= !(f.*flag.member) && on == flags - 1;
+        }
+        EXPECT_TRUE(alone) << flag.define;
+        EXPECT_TRUE(all_but) << flag.define;
+        EXPECT_TRUE(std::regex_search(sources, std::regex(std::string("(ifdef|defined\\()\\s*") + flag.define + "\\b")))
+            << flag.define << " is tested by no shader";
+    }
 }
 
 TEST(ShaderVariants, AssemblerReportsAMissingInclude) {
