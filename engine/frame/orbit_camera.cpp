@@ -1,5 +1,7 @@
 #include "frame/orbit_camera.h"
 
+#include "util/pi.h"
+
 #include <glm/gtx/rotate_vector.hpp>
 
 #include <algorithm>
@@ -9,7 +11,6 @@ namespace gbr {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kPoleMargin = kPi / 180.0;  // 1 degree
 
 glm::dvec3 rightOf(const Camera& c) { return glm::normalize(glm::cross(c.forward, c.up)); }

@@ -1,5 +1,7 @@
 #include "lighting/light_volumes.h"
 
+#include "util/pi.h"
+
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
@@ -26,8 +28,8 @@ std::vector<glm::dvec3> makeSphere() {
     auto at = [](int stack, int slice) {
         // The poles exactly (sin(pi) is not 0 in double): one vertex, no crack.
         if (stack == 0 || stack == kSphereStacks) return glm::dvec3(0.0, 0.0, stack == 0 ? 1.0 : -1.0);
-        const double theta = glm::pi<double>() * double(stack) / kSphereStacks;  // from +z
-        const double phi = 2.0 * glm::pi<double>() * double(slice % kSphereSlices) / kSphereSlices;
+        const double theta = kPi * double(stack) / kSphereStacks;  // from +z
+        const double phi = 2.0 * kPi * double(slice % kSphereSlices) / kSphereSlices;
         return glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
     };
     std::vector<glm::dvec3> out;
@@ -50,9 +52,9 @@ std::vector<glm::dvec3> makeSphere() {
 
 std::vector<glm::dvec3> makeCone() {
     // The cap polygon's inscribed circle is the unit circle: circumradius 1 / cos(pi / N).
-    const double circumradius = 1.0 / std::cos(glm::pi<double>() / kConeSides);
+    const double circumradius = 1.0 / std::cos(kPi / kConeSides);
     auto rim = [&](int k) {
-        const double phi = 2.0 * glm::pi<double>() * double(k % kConeSides) / kConeSides;
+        const double phi = 2.0 * kPi * double(k % kConeSides) / kConeSides;
         return glm::dvec3(circumradius * std::cos(phi), circumradius * std::sin(phi), 1.0);
     };
     const glm::dvec3 apex(0.0), centre(0.0, 0.0, 1.0);

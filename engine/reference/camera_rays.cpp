@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include "reference/message.h"
+#include "util/pi.h"
 
 namespace gbr::reference {
 
 namespace {
 constexpr double kMinSquaredLength = 1e-30;
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 Result<CameraRays> CameraRays::make(const Camera& camera, int width, int height) {

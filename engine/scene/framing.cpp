@@ -1,5 +1,7 @@
 #include "scene/framing.h"
 
+#include "util/pi.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -76,7 +78,7 @@ Camera framingCamera(const Scene& scene, double aspect) {
     const glm::dvec3 forward = -back;
     const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0.0, 1.0, 0.0)));
     const glm::dvec3 up = glm::cross(right, forward);
-    const double tan_y = std::tan(0.5 * kFramingFovYDeg * std::numbers::pi / 180.0);
+    const double tan_y = std::tan(0.5 * kFramingFovYDeg * kPi / 180.0);
     const double tan_x = tan_y * aspect;
 
     // Every vertex in the camera's frame, relative to the centre: x right, y up, z towards

@@ -1,5 +1,7 @@
 #include "scene/gltf_camera.h"
 
+#include "util/pi.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,7 +49,7 @@ Result<SceneCamera> importCamera(const Context& ctx, int index, const glm::dmat4
 
     if (c.type == "perspective") {
         const auto& p = c.perspective;
-        if (!finitePositive(p.yfov) || p.yfov >= std::numbers::pi)
+        if (!finitePositive(p.yfov) || p.yfov >= kPi)
             return std::unexpected(
                 ctx.error(element + ".perspective.yfov", "must be in (0, pi), is " + num(p.yfov)));
         if (!finitePositive(p.znear))
@@ -58,7 +60,7 @@ Result<SceneCamera> importCamera(const Context& ctx, int index, const glm::dmat4
             return std::unexpected(ctx.error(element + ".perspective.zfar",
                                              "must be greater than znear, is " + num(p.zfar)));
         cam.projection = Projection::Perspective;
-        cam.fov_y_deg = p.yfov * 180.0 / std::numbers::pi;
+        cam.fov_y_deg = p.yfov * 180.0 / kPi;
         cam.near = p.znear;
         cam.far = p.zfar == 0.0 ? std::numeric_limits<double>::infinity() : p.zfar;
         if (finitePositive(p.aspectRatio)) out.aspect = p.aspectRatio;

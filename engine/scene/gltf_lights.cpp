@@ -1,5 +1,7 @@
 #include "scene/gltf_lights.h"
 
+#include "util/pi.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -63,14 +65,14 @@ Result<void> importLight(Context& ctx, const tinygltf::Value& ext, const glm::dm
     }
     if (spot) {
         const double outer = g.spot.outerConeAngle, inner = g.spot.innerConeAngle;
-        if (!std::isfinite(outer) || outer <= 0.0 || outer > 0.5 * std::numbers::pi + 1e-9)
+        if (!std::isfinite(outer) || outer <= 0.0 || outer > 0.5 * kPi + 1e-9)
             return std::unexpected(ctx.error(element + ".spot.outerConeAngle",
                                              "must be in (0, pi/2], is " + num(outer)));
         if (!std::isfinite(inner) || inner < 0.0 || inner > outer)
             return std::unexpected(ctx.error(element + ".spot.innerConeAngle",
                                              "must be in [0, outerConeAngle], is " + num(inner)));
-        light.cutoff_deg = std::min(outer * 180.0 / std::numbers::pi, 90.0);
-        light.inner_deg = inner * 180.0 / std::numbers::pi;
+        light.cutoff_deg = std::min(outer * 180.0 / kPi, 90.0);
+        light.inner_deg = inner * 180.0 / kPi;
     }
     ctx.scene.lights.push_back(light);
     return {};

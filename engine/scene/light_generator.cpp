@@ -1,5 +1,7 @@
 #include "scene/light_generator.h"
 
+#include "util/pi.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -20,7 +22,6 @@ double SplitMix64::nextUnit() {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // min + u * (max - min), kept inside [min, max] against rounding of the product.
 double lerpInside(double min, double max, double u) {

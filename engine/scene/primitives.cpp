@@ -4,6 +4,8 @@
 // winding rule cannot be broken by a sign slip in any single generator.
 #include "scene/primitives.h"
 
+#include "util/pi.h"
+
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
@@ -14,7 +16,7 @@
 namespace gbr {
 namespace {
 
-constexpr double kTwoPi = 2.0 * glm::pi<double>();
+constexpr double kTwoPi = 2.0 * kPi;
 
 Vertex makeVertex(glm::dvec3 position, glm::dvec3 normal, glm::dvec2 uv) {
     Vertex v;
@@ -114,7 +116,7 @@ Mesh makeSphere(int segments) {
     mesh.name = "sphere";
     const int rings = std::max(2, segments / 2);
     addGrid(mesh, segments, rings, [](double u, double v) {
-        const double theta = glm::pi<double>() * v;  // 0 at the north pole (+y)
+        const double theta = kPi * v;  // 0 at the north pole (+y)
         // Exact poles, so the collapsed first and last rows are dropped as zero-area.
         const double sin_theta = (v == 0.0 || v == 1.0) ? 0.0 : std::sin(theta);
         const glm::dvec3 n = sin_theta * aroundY(u) + glm::dvec3(0.0, std::cos(theta), 0.0);

@@ -9,6 +9,7 @@
 #include "support/gl_test_support.h"
 
 #include "scene/scene_loader.h"
+#include "util/pi.h"
 
 #include <algorithm>
 #include <cmath>
@@ -282,7 +283,7 @@ TEST(GltfRender, CamerasUsesTheFilesCamera) {
     EXPECT_NEAR(s.camera.position.x, 0.5, 1e-9);
     EXPECT_NEAR(s.camera.position.y, 0.5, 1e-9);
     EXPECT_NEAR(s.camera.position.z, 3.0, 1e-9);
-    EXPECT_NEAR(s.camera.fov_y_deg, 0.7 * 180.0 / 3.14159265358979323846, 1e-6);
+    EXPECT_NEAR(s.camera.fov_y_deg, 0.7 * 180.0 / kPi, 1e-6);
     EXPECT_NEAR(s.camera.forward.z, -1.0, 1e-9);
 
     const FrameResult with_file_camera = renderOrFail(s);

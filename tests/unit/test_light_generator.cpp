@@ -1,6 +1,8 @@
 // Light generators must be reproducible on every platform (docs/scene-format.md).
 #include "scene/light_generator.h"
 
+#include "util/pi.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,7 +138,7 @@ LightGenerator pointGenerator(std::size_t count) {
 TEST(LightDensity, PointModelMatchesTheClosedForm) {
     // n = N / A * (1 / H) * integral over h in [0.5, 1.5] of pi (R^2 - h^2) dh, for R = 2.
     const LightGenerator g = pointGenerator(1000);
-    const double exact = 1000.0 / 400.0 * 3.14159265358979 * (4.0 - (1.5 * 1.5 * 1.5 - 0.125) / 3.0);
+    const double exact = 1000.0 / 400.0 * kPi * (4.0 - (1.5 * 1.5 * 1.5 - 0.125) / 3.0);
     // Midpoint rule over 256 heights of a smooth integrand: error ~1e-6 relative.
     EXPECT_NEAR(expectedLightsPerPoint(g, 2.0), exact, 1e-5 * exact);
     EXPECT_EQ(expectedLightsPerPoint(g, 0.4), 0.0) << "no light is that close to the floor";

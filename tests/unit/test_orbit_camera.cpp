@@ -6,6 +6,7 @@
 #include "frame/orbit_camera.h"
 #include "frame/scene_box.h"
 #include "scene/primitives.h"
+#include "util/pi.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -15,7 +16,6 @@
 namespace gbr {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kWidth = 640;
 constexpr int kHeight = 360;
 
