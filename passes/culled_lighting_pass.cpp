@@ -74,6 +74,103 @@ bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
     return 1.0 - glm::dot(from / d, glm::dvec3(g.direction_one_minus_cos_cutoff)) <= g.direction_one_minus_cos_cutoff.w;
 }
 
+// The point and spot lights (directional lights are never listed: every pixel evaluates
+// them) binned into the tiles of `grid`, or into `clusters` whose slices span the visible
+// geometry's depth, not the camera's (possibly infinite) far. Records the grid in `out`.
+Result<LightBins> binLights(const FrameContext& frame, const TileGrid& grid, const TileDepths& depths,
+                            ClusterGrid* clusters, LightCullingBuffers& out) {
+    const LightList& lights = frame.plan.lights;
+    const std::size_t first = lights.directional_end;
+    const std::span<const LightBounds> bounds(lights.bounds.data() + first, lights.bounds.size() - first);
+    out.tiles_x = grid.tilesX();
+    out.tiles_y = grid.tilesY();
+    // The GL driver is idle while the CPU bins (the depth bounds were read back), so many
+    // lights are binned on every core (the lists do not depend on the thread count); below
+    // 4096 the threads' start-up measured as much as it saved.
+    BinningOptions binning;
+    if (bounds.size() >= 4096) binning.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    if (!clusters) {
+        out.slices = 1;
+        return binLightsToTiles(bounds, frame.view.projection, grid, depths.tiles, binning);
+    }
+    if (!depths.visible.empty()) {
+        clusters->near = std::max(depths.visible.min, 1e-6);
+        clusters->far = std::max(depths.visible.max, clusters->near * (1.0 + 1e-6));
+    }
+    auto bins = binLightsToClusters(bounds, frame.view.projection, *clusters, depths.tiles, binning);
+    out.slices = clusters->slices;
+    out.slice_scale = clusters->sliceScale();
+    out.slice_bias = clusters->sliceBias();
+    return bins;
+}
+
+LightCullingStats listStats(const LightBins& bins) {
+    LightCullingStats stats;
+    stats.cells = bins.cellCount();
+    std::size_t occupied = 0;
+    for (std::size_t c = 0; c < bins.cellCount(); ++c) {
+        stats.listed_pairs += bins.counts[c];
+        stats.max_list = std::max<std::size_t>(stats.max_list, bins.counts[c]);
+        occupied += bins.counts[c] > 0;
+    }
+    stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
+    return stats;
+}
+
+// The cell table (offset, count per cell) and the indices, which refer to the full light list
+// (the bins index the span after the `first` directional lights), into the buffer textures.
+Result<void> uploadLists(const LightBins& bins, std::size_t first, LightCullingBuffers& out) {
+    std::vector<std::uint32_t> indices(bins.indices);
+    for (std::uint32_t& i : indices) i += std::uint32_t(first);
+    std::vector<std::uint32_t> table(2 * bins.cellCount());
+    for (std::size_t c = 0; c < bins.cellCount(); ++c) {
+        table[2 * c] = bins.offsets[c];
+        table[2 * c + 1] = bins.counts[c];
+    }
+    // Texel indices are ints in GLSL, and a buffer texture addresses a limited count.
+    const std::size_t texel_limit = std::min<std::size_t>(gl::maxBufferTextureTexels(), std::size_t(1) << 31);
+    if (indices.size() > texel_limit || bins.cellCount() > texel_limit)
+        return std::unexpected(Error{ExitCode::Runtime, "light lists of " + std::to_string(indices.size()) +
+                                                            " entries in " + std::to_string(bins.cellCount()) +
+                                                            " cells exceed the GL limit of " +
+                                                            std::to_string(texel_limit) + " texels per buffer texture"});
+    out.cells.upload("light.cells", GL_RG32UI, table.data(), table.size() * 4);
+    out.indices.upload("light.indices", GL_R32UI, indices.data(), indices.size() * 4);
+    return {};
+}
+
+// SPEC 9's oracle over the frame: the pixel-light pairs whose incident intensity reaches the
+// cutoff, from the depth buffer in double. Every directional light counts at every covered
+// pixel; the others are tested in the pixel's cell list only, which holds every light that
+// reaches the cell.
+std::uint64_t countOraclePairs(const FrameContext& frame, const TileGrid& grid, const TileDepths& depths,
+                               const ClusterGrid* clusters, const LightBins& bins) {
+    const LightList& lights = frame.plan.lights;
+    const std::size_t first = lights.directional_end;
+    const glm::dmat4 inverse = glm::inverse(frame.view.projection);
+    const int w = grid.width, h = grid.height;
+    std::uint64_t pairs = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const double d = depths.depth[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+            if (!(d > 0.0)) continue;
+            const glm::dvec4 ndc(2.0 * (x + 0.5) / w - 1.0, 2.0 * (y + 0.5) / h - 1.0, d, 1.0);
+            const glm::dvec4 v = inverse * ndc;
+            const glm::dvec3 p = glm::dvec3(v) / v.w;
+            std::size_t cell =
+                std::size_t(y / grid.tile_size) * std::size_t(grid.tilesX()) + std::size_t(x / grid.tile_size);
+            if (clusters) cell += std::size_t(clusters->sliceOf(-p.z)) * grid.tileCount();
+            // The lights live in shading space (frame/shading_origin.h).
+            const glm::dvec3 shaded = p - frame.view.shading_origin;
+            pairs += first;
+            for (std::uint32_t i : bins.list(cell)) {
+                const std::size_t index = first + i;
+                pairs += reaches(lights.lights[index], index >= lights.point_end, shaded, frame.options.cutoff);
+            }
+        }
+    return pairs;
+}
+
 void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered) {
     const int tile = frame.options.tile_size;
     const TileGrid grid{frame.view.width, frame.view.height, tile};
@@ -91,86 +188,16 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
                   " from the depth buffer's bounds",
     };
     pass.execute = [&frame, grid, clustered](PassResources& res) -> Result<void> {
-        const FramePlan& plan = frame.plan;
         const TileDepths depths = tileDepthBounds(res.texture(kDepthAttachment), grid, frame.view.projection);
-        // Directional lights are never listed (every pixel evaluates them).
-        const std::size_t first = plan.lights.directional_end;
-        const std::span<const LightBounds> bounds(plan.lights.bounds.data() + first, plan.lights.bounds.size() - first);
         LightCullingBuffers& out = *frame.culling;
-        out.tiles_x = grid.tilesX();
-        out.tiles_y = grid.tilesY();
-        Result<LightBins> bins = std::unexpected(Error{});
-        // The GL driver is idle while the CPU bins (the depth bounds were read back), so many
-        // lights are binned on every core (the lists do not depend on the thread count); below
-        // 4096 the threads' start-up measured as much as it saved.
-        BinningOptions binning;
-        if (bounds.size() >= 4096) binning.threads = int(std::max(1u, std::thread::hardware_concurrency()));
         ClusterGrid clusters{grid, frame.options.cluster_slices, 1.0, 2.0};
-        if (clustered) {
-            // Slices span the visible geometry's depth, not the camera's (possibly infinite) far.
-            if (!depths.visible.empty()) {
-                clusters.near = std::max(depths.visible.min, 1e-6);
-                clusters.far = std::max(depths.visible.max, clusters.near * (1.0 + 1e-6));
-            }
-            bins = binLightsToClusters(bounds, frame.view.projection, clusters, depths.tiles, binning);
-            out.slices = clusters.slices;
-            out.slice_scale = clusters.sliceScale();
-            out.slice_bias = clusters.sliceBias();
-        } else {
-            bins = binLightsToTiles(bounds, frame.view.projection, grid, depths.tiles, binning);
-            out.slices = 1;
-        }
+        auto bins = binLights(frame, grid, depths, clustered ? &clusters : nullptr, out);
         if (!bins) return std::unexpected(bins.error());
-        // Indices refer to the full light list (the bins index the span after the directionals).
-        std::vector<std::uint32_t> indices(bins->indices);
-        for (std::uint32_t& i : indices) i += std::uint32_t(first);
-        std::vector<std::uint32_t> table(2 * bins->cellCount());
-        LightCullingStats& stats = out.stats;
-        stats = {};
-        stats.cells = bins->cellCount();
-        std::size_t occupied = 0;
-        for (std::size_t c = 0; c < bins->cellCount(); ++c) {
-            table[2 * c] = bins->offsets[c];
-            table[2 * c + 1] = bins->counts[c];
-            stats.listed_pairs += bins->counts[c];
-            stats.max_list = std::max<std::size_t>(stats.max_list, bins->counts[c]);
-            occupied += bins->counts[c] > 0;
-        }
-        stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
-        // Texel indices are ints in GLSL, and a buffer texture addresses a limited count.
-        const std::size_t texel_limit = std::min<std::size_t>(gl::maxBufferTextureTexels(), std::size_t(1) << 31);
-        if (indices.size() > texel_limit || bins->cellCount() > texel_limit)
-            return std::unexpected(Error{ExitCode::Runtime,
-                                         "light lists of " + std::to_string(indices.size()) + " entries in " +
-                                             std::to_string(bins->cellCount()) + " cells exceed the GL limit of " +
-                                             std::to_string(texel_limit) + " texels per buffer texture"});
-        out.cells.upload("light.cells", GL_RG32UI, table.data(), table.size() * 4);
-        out.indices.upload("light.indices", GL_R32UI, indices.data(), indices.size() * 4);
-
+        out.stats = listStats(*bins);
+        if (auto ok = uploadLists(*bins, frame.plan.lights.directional_end, out); !ok) return ok;
         if (frame.options.oracle) {
-            // Pairs whose incident intensity reaches the cutoff, from the depth buffer in double.
-            const glm::dmat4 inverse = glm::inverse(frame.view.projection);
-            const int w = grid.width, h = grid.height;
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) {
-                    const double d = depths.depth[std::size_t(y) * std::size_t(w) + std::size_t(x)];
-                    if (!(d > 0.0)) continue;
-                    const glm::dvec4 ndc(2.0 * (x + 0.5) / w - 1.0, 2.0 * (y + 0.5) / h - 1.0, d, 1.0);
-                    const glm::dvec4 v = inverse * ndc;
-                    const glm::dvec3 p = glm::dvec3(v) / v.w;
-                    std::size_t cell = std::size_t(y / grid.tile_size) * std::size_t(grid.tilesX()) +
-                                       std::size_t(x / grid.tile_size);
-                    if (clustered) cell += std::size_t(clusters.sliceOf(-p.z)) * grid.tileCount();
-                    // The lights live in shading space (frame/shading_origin.h).
-                    const glm::dvec3 shaded = p - frame.view.shading_origin;
-                    stats.oracle_pairs += plan.lights.directional_end;
-                    for (std::uint32_t i : bins->list(cell)) {
-                        const std::size_t index = first + i;
-                        stats.oracle_pairs += reaches(plan.lights.lights[index], index >= plan.lights.point_end, shaded,
-                                                      frame.options.cutoff);
-                    }
-                }
-            stats.oracle_counted = true;
+            out.stats.oracle_pairs = countOraclePairs(frame, grid, depths, clustered ? &clusters : nullptr, *bins);
+            out.stats.oracle_counted = true;
         }
         return {};
     };

@@ -1,6 +1,7 @@
 #include "passes/debug_view_pass.h"
 
 #include "passes/display_target.h"
+#include "passes/draw_fullscreen.h"
 #include "passes/frame_context.h"
 #include "passes/target_pool.h"
 
@@ -67,7 +68,7 @@ void addDebugViewPass(PassGraph& graph, const FrameContext& frame) {
         p.set("u_legend_box", glm::vec4(float(kLegendHeight), float(kLegendMargin), float(kLegendBarBottom),
                                         float(kLegendBarHeight)));
         p.set("u_label_bottom", float(kLegendLabelBottom));
-        drawDisplay(p, frame);
+        drawFullscreen(p, *frame.fullscreen);
         return {};
     };
     graph.addPass(std::move(pass));

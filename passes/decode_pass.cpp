@@ -1,6 +1,7 @@
 #include "passes/decode_pass.h"
 
 #include "frame/gbuffer_layout.h"
+#include "passes/draw_fullscreen.h"
 #include "passes/frame_context.h"
 #include "passes/pass_state.h"
 #include "passes/target_pool.h"
@@ -51,9 +52,7 @@ void addDecodePass(PassGraph& graph, const FrameContext& frame) {
             if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
         // Shading space to world in double, then to float: P_world = R (p - eye_shading) + eye.
         (*program)->set("u_shading_to_world", glm::mat4(glm::inverse(frame.view.worldToShading())));
-        (*program)->use();
-        frame.fullscreen->bind();
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        drawFullscreen(**program, *frame.fullscreen);
         return {};
     };
     graph.addPass(std::move(pass));

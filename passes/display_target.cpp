@@ -18,10 +18,4 @@ Result<const gl::Program*> beginDisplayPass(PassResources& res, const FrameConte
     return *program;
 }
 
-void drawDisplay(const gl::Program& program, const FrameContext& frame) {
-    program.use();
-    frame.fullscreen->bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-}
-
 }  // namespace gbr

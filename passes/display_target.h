@@ -19,10 +19,8 @@ inline constexpr const char* kDisplayColor = "display.color";
 
 // Binds display.color as the target over the whole frame, `source` on the unit the display
 // shaders sample (binding 0), and returns `fragment`'s program over fullscreen.vert; the
-// caller sets its uniforms, then calls drawDisplay.
+// caller sets its uniforms, then draws with drawFullscreen (passes/draw_fullscreen.h).
 Result<const gl::Program*> beginDisplayPass(PassResources& res, const FrameContext& frame, const char* fragment,
                                             const gl::Texture2D& source);
-// The fullscreen triangle with `program`.
-void drawDisplay(const gl::Program& program, const FrameContext& frame);
 
 }  // namespace gbr

@@ -1,8 +1,22 @@
 #include "passes/draw_surfaces.h"
 
 #include "passes/bindings.h"
+#include "passes/pass_state.h"
 
 namespace gbr {
+
+namespace {
+
+// A material texture's UV set (-1 without a texture) and transform, the uniforms of
+// shaders/common/surface.glsl, and the texture on its unit.
+void setSurfaceTexture(const SceneResources& scene, const gl::Program& program, const char* uv_set_uniform,
+                       const char* transform_uniform, const SurfaceTexture& t, unsigned unit) {
+    program.set(uv_set_uniform, t.texture >= 0 ? t.uv_set : -1);
+    program.set(transform_uniform, t.uv_transform);
+    if (t.texture >= 0) scene.textures[std::size_t(t.texture)].bind(unit);
+}
+
+}  // namespace
 
 std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
                         const gl::Program& program, const SurfaceDraw& d, const gl::Buffer* indices) {
@@ -17,29 +31,17 @@ std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
     program.set("u_base_color", d.base_color);
     program.set("u_double_sided", d.double_sided ? 1 : 0);
     program.set("u_alpha_cutoff", d.alpha_cutoff);
-    program.set("u_base_texture_uv", d.base_texture >= 0 ? d.base_texture_uv : -1);
-    program.set("u_base_uv_transform", d.base_uv_transform);
     program.set("u_det_sign", d.flip_winding ? -1.0f : 1.0f);
-    program.set("u_normal_texture_uv", d.normal_texture >= 0 ? d.normal_texture_uv : -1);
-    program.set("u_normal_uv_transform", d.normal_uv_transform);
     program.set("u_normal_scale", d.normal_scale);
-    if (d.normal_texture >= 0)
-        scene.textures[std::size_t(d.normal_texture)].bind(binding::kUnitNormalTexture);
-    program.set("u_emissive_texture_uv", d.emissive_texture >= 0 ? d.emissive_texture_uv : -1);
-    program.set("u_emissive_uv_transform", d.emissive_uv_transform);
-    if (d.emissive_texture >= 0)
-        scene.textures[std::size_t(d.emissive_texture)].bind(binding::kUnitEmissiveTexture);
-    if (d.base_texture >= 0) scene.textures[std::size_t(d.base_texture)].bind(binding::kUnitBaseTexture);
-    program.set("u_metallic_roughness_texture_uv", d.metallic_roughness_texture >= 0 ? d.metallic_roughness_texture_uv : -1);
-    program.set("u_metallic_roughness_uv_transform", d.metallic_roughness_uv_transform);
-    if (d.metallic_roughness_texture >= 0)
-        scene.textures[std::size_t(d.metallic_roughness_texture)].bind(binding::kUnitMetallicRoughnessTexture);
-    if (d.double_sided) {
-        glDisable(GL_CULL_FACE);
-    } else {
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-    }
+    setSurfaceTexture(scene, program, "u_base_texture_uv", "u_base_uv_transform", d.base_texture,
+                      binding::kUnitBaseTexture);
+    setSurfaceTexture(scene, program, "u_normal_texture_uv", "u_normal_uv_transform", d.normal_texture,
+                      binding::kUnitNormalTexture);
+    setSurfaceTexture(scene, program, "u_emissive_texture_uv", "u_emissive_uv_transform", d.emissive_texture,
+                      binding::kUnitEmissiveTexture);
+    setSurfaceTexture(scene, program, "u_metallic_roughness_texture_uv", "u_metallic_roughness_uv_transform",
+                      d.metallic_roughness_texture, binding::kUnitMetallicRoughnessTexture);
+    applyFaceCulling(d.double_sided ? FaceCulling::None : FaceCulling::Back);
     glFrontFace(d.flip_winding ? GL_CW : GL_CCW);
     const GpuMesh& mesh = scene.meshes[std::size_t(d.mesh)];
     mesh.vertex_array.bind();
@@ -53,7 +55,7 @@ std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
 
 void resetSurfaceState() {
     glFrontFace(GL_CCW);
-    glDisable(GL_CULL_FACE);
+    applyFaceCulling(FaceCulling::None);
 }
 
 std::size_t drawSurfaces(const SceneResources& scene, const ViewSetup& view,

@@ -3,6 +3,7 @@
 #include "frame/gbuffer_layout.h"
 #include "passes/frame_context.h"
 #include "passes/bindings.h"
+#include "passes/draw_fullscreen.h"
 #include "passes/pass_state.h"
 #include "passes/target_pool.h"
 
@@ -92,9 +93,7 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
                 p.set("u_slice_bias", float(lists.slice_bias));
             }
         }
-        p.use();
-        frame.fullscreen->bind();
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        drawFullscreen(p, *frame.fullscreen);
         return {};
     };
     graph.addPass(std::move(pass));

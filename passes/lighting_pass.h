@@ -6,6 +6,9 @@
 #pragma once
 
 #include "frame/pass_graph.h"
+#include "passes/readback_pass.h"
+
+#include <iterator>
 
 namespace gbr {
 
@@ -23,9 +26,9 @@ inline constexpr const char* kLightCells = "light.cells";
 inline constexpr const char* kLightIndices = "light.indices";
 }  // namespace resource
 
-// The HDR targets every lighting strategy creates: the radiance, and the five dump terms
-// (ambient, diffuse, specular, emission, light count) when the frame is dumped.
-inline constexpr int kTermLayers = 5;
+// The HDR targets every lighting strategy creates: the radiance, and the dump's terms (one
+// layer each, passes/readback_pass.h's kDumpTerms) when the frame is dumped.
+inline constexpr int kTermLayers = int(std::size(kDumpTerms));
 std::vector<ResourceCreation> hdrTargetCreations(bool with_terms);
 
 }  // namespace gbr

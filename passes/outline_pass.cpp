@@ -1,9 +1,11 @@
 #include "passes/outline_pass.h"
 
 #include "frame/gbuffer_layout.h"
+#include "passes/draw_fullscreen.h"
 #include "passes/frame_context.h"
 #include "passes/pass_state.h"
 #include "passes/target_pool.h"
+#include "util/pi.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,10 +46,8 @@ void addOutlinePass(PassGraph& graph, const FrameContext& frame) {
         p.set("u_outline_color", glm::vec4(glm::vec3(outline.color), 1.0f));
         p.set("u_outline_width", outlineWidthPixels(outline.width_px));
         p.set("u_depth_threshold", float(kOutlineDepthThreshold));
-        p.set("u_crease_cos", float(std::cos(kOutlineCreaseDegrees * 3.14159265358979323846 / 180.0)));
-        p.use();
-        frame.fullscreen->bind();
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        p.set("u_crease_cos", float(std::cos(kOutlineCreaseDegrees * kPi / 180.0)));
+        drawFullscreen(p, *frame.fullscreen);
         return {};
     };
     graph.addPass(std::move(pass));

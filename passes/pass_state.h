@@ -6,6 +6,19 @@
 
 namespace gbr {
 
+// Face culling, chosen per draw: drawSurface culls back faces of single-sided meshes, the
+// light volumes cull front faces of their proxies. applyPassState turns it off.
+enum class FaceCulling { None, Back, Front };
+
+inline void applyFaceCulling(FaceCulling culling) {
+    if (culling == FaceCulling::None) {
+        glDisable(GL_CULL_FACE);
+        return;
+    }
+    glEnable(GL_CULL_FACE);
+    glCullFace(culling == FaceCulling::Back ? GL_BACK : GL_FRONT);
+}
+
 struct PassState {
     bool depth_test = false;
     GLenum depth_func = GL_ALWAYS;
@@ -43,7 +56,7 @@ inline void applyPassState(const PassState& s) {
     }
     if (s.depth_clamp) glEnable(GL_DEPTH_CLAMP);
     else glDisable(GL_DEPTH_CLAMP);
-    glDisable(GL_CULL_FACE);  // per draw, by drawSurface, for the passes that draw meshes
+    applyFaceCulling(FaceCulling::None);  // per draw, by the passes that draw meshes
     glFrontFace(GL_CCW);
     glViewport(0, 0, s.viewport_width, s.viewport_height);
 }

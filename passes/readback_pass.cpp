@@ -41,7 +41,6 @@ void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
                               resource::kTerms})
             reads.push_back(r);
     std::string reason = "linear radiance to the CPU";
-    if (frame.options.png_output) reason += " (the PNG's exposure, tonemap and sRGB encoding run on the CPU)";
     if (dump) reason += ", the decoded G-buffer and the lighting terms for the dump";
     else if (want_ids) reason += ", object and triangle ids";
 
@@ -64,8 +63,8 @@ void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
                 d.world_position = readRgba(res.texture(resource::kDecodedPosition));
                 d.world_normal = readRgba(res.texture(resource::kDecodedNormal));
                 d.albedo = readRgba(res.texture(resource::kDecodedAlbedo));
-                std::vector<float>* terms[] = {&d.ambient, &d.diffuse, &d.specular, &d.emission, &d.light_count};
-                for (int i = 0; i < 5; ++i) *terms[i] = readRgba(res.texture(resource::kTerms, i));
+                for (int i = 0; i < int(std::size(kDumpTerms)); ++i)
+                    d.*kDumpTerms[i].values = readRgba(res.texture(resource::kTerms, i));
                 out.dump = std::move(d);
             }
             if (want_ids) {

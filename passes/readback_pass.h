@@ -7,7 +7,9 @@
 #include "frame/pass_graph.h"
 #include "image/image.h"
 
+#include <iterator>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace gbr {
@@ -22,6 +24,28 @@ struct DumpBuffers {
     std::vector<float> albedo;          // rgb C_dif, a = 1 on surfaces, 0 on background
     std::vector<float> ambient, diffuse, specular, emission, light_count;
 };
+
+// The lighting terms of a dump, listed once, in the layer order of hdr.terms (the order the
+// shaders write them under GBR_WRITE_TERMS): the --layers name, where the readback puts the
+// layer, and whether it is a colour (R, G, B, averaged when supersampled) or the light count
+// (one channel, taken at one sample).
+struct DumpTerm {
+    const char* layer;
+    std::vector<float> DumpBuffers::*values;
+    bool colour;
+};
+inline constexpr DumpTerm kDumpTerms[] = {
+    {"ambient", &DumpBuffers::ambient, true},   {"diffuse", &DumpBuffers::diffuse, true},
+    {"specular", &DumpBuffers::specular, true}, {"emission", &DumpBuffers::emission, true},
+    {"lights", &DumpBuffers::light_count, false},
+};
+
+// The layer of hdr.terms that holds the term named `layer`; -1 for none.
+constexpr int dumpTermLayer(std::string_view layer) {
+    for (int i = 0; i < int(std::size(kDumpTerms)); ++i)
+        if (kDumpTerms[i].layer == layer) return i;
+    return -1;
+}
 
 struct FrameReadback {
     ImageRGBA radiance;  // linear, top-down; A = 1 on surfaces, 0 on background

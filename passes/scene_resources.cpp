@@ -54,6 +54,11 @@ gl::Texture2D uploadTexture(const Texture& t) {
     return texture;
 }
 
+SurfaceTexture surfaceTexture(const TextureRef& ref) {
+    if (!ref.valid()) return {};
+    return {ref.texture, ref.texcoord, glm::mat3(ref.uv_transform())};
+}
+
 }  // namespace
 
 Result<SceneResources> SceneResources::upload(const Scene& scene) {
@@ -77,27 +82,11 @@ Result<SceneResources> SceneResources::upload(const Scene& scene) {
         d.double_sided = m.double_sided;
         d.flip_winding = glm::determinant(glm::dmat3(instance.transform)) < 0.0;
         d.alpha_cutoff = m.alpha_mode == AlphaMode::Mask ? float(m.alpha_cutoff) : -1.0f;
-        if (m.base_texture.valid()) {
-            d.base_texture = m.base_texture.texture;
-            d.base_texture_uv = m.base_texture.texcoord;
-            d.base_uv_transform = glm::mat3(m.base_texture.uv_transform());
-        }
-        if (m.normal_texture.valid()) {
-            d.normal_texture = m.normal_texture.texture;
-            d.normal_texture_uv = m.normal_texture.texcoord;
-            d.normal_uv_transform = glm::mat3(m.normal_texture.uv_transform());
-            d.normal_scale = float(m.normal_scale);
-        }
-        if (m.emissive_texture.valid()) {
-            d.emissive_texture = m.emissive_texture.texture;
-            d.emissive_texture_uv = m.emissive_texture.texcoord;
-            d.emissive_uv_transform = glm::mat3(m.emissive_texture.uv_transform());
-        }
-        if (m.metallic_roughness_texture.valid()) {
-            d.metallic_roughness_texture = m.metallic_roughness_texture.texture;
-            d.metallic_roughness_texture_uv = m.metallic_roughness_texture.texcoord;
-            d.metallic_roughness_uv_transform = glm::mat3(m.metallic_roughness_texture.uv_transform());
-        }
+        d.base_texture = surfaceTexture(m.base_texture);
+        d.normal_texture = surfaceTexture(m.normal_texture);
+        if (m.normal_texture.valid()) d.normal_scale = float(m.normal_scale);
+        d.emissive_texture = surfaceTexture(m.emissive_texture);
+        d.metallic_roughness_texture = surfaceTexture(m.metallic_roughness_texture);
         r.draws.push_back(d);
     }
     return r;

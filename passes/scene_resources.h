@@ -23,6 +23,14 @@ struct GpuMesh {
     GLsizei index_count = 0;
 };
 
+// A material texture as a draw samples it: the texture, the UV set it reads and its
+// KHR_texture_transform.
+struct SurfaceTexture {
+    int texture = -1;  // index into SceneResources::textures; -1: none
+    int uv_set = -1;
+    glm::mat3 uv_transform{1.0f};
+};
+
 // One instance ready to draw, with the material values the vertex/fragment stage needs.
 struct SurfaceDraw {
     int mesh = 0;
@@ -34,19 +42,11 @@ struct SurfaceDraw {
     bool double_sided = false;
     bool flip_winding = false;   // negative determinant: front faces are clockwise on screen
     float alpha_cutoff = -1.0f;  // >= 0 for alpha-masked materials
-    int base_texture = -1;       // index into SceneResources::textures
-    int base_texture_uv = -1;
-    glm::mat3 base_uv_transform{1.0f};  // KHR_texture_transform
-    int normal_texture = -1;
-    int normal_texture_uv = -1;
-    glm::mat3 normal_uv_transform{1.0f};
+    SurfaceTexture base_texture;
+    SurfaceTexture normal_texture;
     float normal_scale = 1.0f;
-    int emissive_texture = -1;
-    int emissive_texture_uv = -1;
-    glm::mat3 emissive_uv_transform{1.0f};
-    int metallic_roughness_texture = -1;
-    int metallic_roughness_texture_uv = -1;
-    glm::mat3 metallic_roughness_uv_transform{1.0f};
+    SurfaceTexture emissive_texture;
+    SurfaceTexture metallic_roughness_texture;
 };
 
 class SceneResources {

@@ -1,6 +1,7 @@
 #include "passes/tonemap_pass.h"
 
 #include "passes/display_target.h"
+#include "passes/draw_fullscreen.h"
 #include "passes/frame_context.h"
 #include "passes/target_pool.h"
 
@@ -31,7 +32,7 @@ void addTonemapPass(PassGraph& graph, const FrameContext& frame) {
         if (!program) return std::unexpected(program.error());
         (*program)->set("u_exposure", float(frame.image.exposure));
         (*program)->set("u_tonemap", int(frame.image.tonemap));
-        drawDisplay(**program, frame);
+        drawFullscreen(**program, *frame.fullscreen);
         return {};
     };
     graph.addPass(std::move(pass));

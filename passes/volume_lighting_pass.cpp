@@ -17,10 +17,10 @@ namespace gbr {
 
 namespace {
 
-// The dump's term layers the volumes blend into (hdrTargetCreations: ambient, diffuse,
-// specular, emission, light count).
-constexpr int kDiffuseTermLayer = 1;
-constexpr int kSpecularTermLayer = 2;
+// The dump's term layers the volumes blend into.
+constexpr int kDiffuseTermLayer = dumpTermLayer("diffuse");
+constexpr int kSpecularTermLayer = dumpTermLayer("specular");
+static_assert(kDiffuseTermLayer >= 0 && kSpecularTermLayer >= 0);
 
 // Mirrors light_volume.vert's VolumeInstance (std430).
 struct GpuVolume {
@@ -143,12 +143,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
             if (count > 0) {
                 // Back faces only: a closed convex proxy covers each pixel with one back face.
                 // The fullscreen triangle faces the camera: drawn unculled.
-                if (shape < 2) {
-                    glEnable(GL_CULL_FACE);
-                    glCullFace(GL_FRONT);
-                } else {
-                    glDisable(GL_CULL_FACE);
-                }
+                applyFaceCulling(shape < 2 ? FaceCulling::Front : FaceCulling::None);
                 p.set("u_first_vertex", unsigned(first_vertex[shape]));
                 p.set("u_first_instance", unsigned(first_instance));
                 p.set("u_everywhere", shape == 2 ? 1 : 0);
@@ -156,24 +151,26 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
             }
             first_instance += count;
         }
-        glDisable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
+        applyFaceCulling(FaceCulling::None);
         // Sums past the largest float saturate at it, as every other strategy's do.
         auto saturate = frame.programs->getCompute("saturate_radiance.comp", features);
         if (!saturate) return std::unexpected(saturate.error());
-        (*saturate)->use();
-        (*saturate)->set("u_size", glm::uvec2(unsigned(w), unsigned(h)));
+        const gl::Program& s = **saturate;
+        s.set("u_size", glm::uvec2(unsigned(w), unsigned(h)));
         std::vector<const gl::Texture2D*> blended = {&res.texture(resource::kRadiance)};
         if (features.write_terms)
             for (int layer : {kDiffuseTermLayer, kSpecularTermLayer}) blended.push_back(&res.texture(resource::kTerms, layer));
+        // The blended sums are complete before the first dispatch reads them; what the passes
+        // after read (sampling, framebuffers, readback) waits for the last one.
         glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-        for (const gl::Texture2D* t : blended) {
-            glBindImageTexture(0, t->id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-            glDispatchCompute(GLuint((w + 7) / 8), GLuint((h + 7) / 8), 1);
+        constexpr GLbitfield kAfterSaturate = GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                                              GL_PIXEL_BUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                                              GL_SHADER_IMAGE_ACCESS_BARRIER_BIT;
+        for (std::size_t i = 0; i < blended.size(); ++i) {
+            glBindImageTexture(0, blended[i]->id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+            s.dispatch(unsigned(w + 7) / 8, unsigned(h + 7) / 8, 1, i + 1 == blended.size() ? kAfterSaturate : 0);
         }
         glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT |
-                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
         return {};
     };
     graph.addPass(std::move(pass));

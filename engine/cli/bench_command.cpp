@@ -126,6 +126,207 @@ Result<std::vector<GBufferLayoutKind>> parseLayouts(const std::string& text) {
     return out;
 }
 
+// What a run measures, from the command's options.
+struct BenchPlan {
+    std::vector<std::size_t> counts;  // light counts
+    bool own_lights = false;          // a scene given on the command line without --lights
+    std::vector<LightingStrategy> strategies;
+    std::vector<double> cutoffs;
+    std::vector<Config> configs;  // layout x cutoff x strategy
+    bool error = false;           // measure each row against the reference at error_w x error_h
+    int error_w = 0, error_h = 0;
+    int frames = 0, warmup = 0;
+    double budget_s = 0.0;
+    bool tty = false;  // progress on stderr
+};
+
+// The rows of one run, light count after light count, and what --budget-s's estimates learn
+// from the rows before.
+class BenchRun {
+public:
+    BenchRun(Renderer& renderer, const BenchPlan& plan, const RenderOptions& options)
+        : renderer_(renderer), plan_(plan), options_(options), start_(std::chrono::steady_clock::now()) {}
+
+    // Every configuration at `n` lights: `base` with its generators rescaled to n, or as it is
+    // when it keeps its own lights.
+    Result<void> measureLightCount(const Scene& base, std::size_t n) {
+        Scene scene = base;
+        if (!plan_.own_lights)
+            if (auto ok = rescaleGenerators(scene, n); !ok) return ok;
+        if (auto ok = renderer_.setScene(scene); !ok) return ok;
+        auto oracle_pairs = countOraclePairs(scene);
+        if (!oracle_pairs) return std::unexpected(oracle_pairs.error());
+        Scene small = scene;
+        small.image.width = plan_.error_w;
+        small.image.height = plan_.error_h;
+        reference_.reset();
+        raster_ids_.reset();
+        reference_note_.clear();
+        if (plan_.error)
+            if (auto ok = traceReference(small, n); !ok) return ok;
+        RenderOptions auto_options = options_;
+        auto_options.strategy = LightingStrategy::Auto;
+        auto auto_plan = Renderer::plan(scene, auto_options);
+        const std::string auto_choice = auto_plan ? strategyName(auto_plan->strategy) : "?";
+        for (const Config& config : plan_.configs) {
+            Row row{.strategy = strategyName(config.strategy),
+                    .layout = gbufferLayoutName(config.layout),
+                    .cutoff = config.cutoff,
+                    .label = config.label(),
+                    .lights = scene.lights.size(),
+                    .auto_choice = auto_choice};
+            row.oracle = (*oracle_pairs)[config.cutoff];
+            if (auto note = budgetSkipNote(row.label, n)) {
+                row.skipped = true;
+                row.note = *note;
+                rows_.push_back(row);
+                continue;
+            }
+            RenderOptions o = options_;
+            o.strategy = config.strategy;
+            o.gbuffer = config.layout;
+            o.cutoff = config.cutoff;
+            if (auto ok = timeFrames(scene, o, row); !ok) return ok;
+            last_[row.label] = {n, row.median_ms};
+            if (reference_) {
+                if (auto ok = measureError(small, o, row); !ok) return ok;
+            } else if (plan_.error) {
+                row.error_note = reference_note_;
+            }
+            rows_.push_back(row);
+            reportProgress(row);
+        }
+        return {};
+    }
+
+    const std::vector<Row>& rows() const { return rows_; }
+
+private:
+    // The oracle (pairs whose contribution reaches the cutoff) is the same for every strategy
+    // and layout: counted once per light count and cutoff, on the clustered lists.
+    Result<std::map<double, std::uint64_t>> countOraclePairs(const Scene& scene) {
+        std::map<double, std::uint64_t> out;
+        for (double cutoff : plan_.cutoffs) {
+            RenderOptions o = options_;
+            o.strategy = LightingStrategy::Clustered;
+            o.gbuffer = GBufferLayoutKind::Full;
+            o.cutoff = cutoff;
+            o.oracle = true;
+            auto frame = renderer_.renderFrame(frameInputOf(scene), o);
+            if (!frame) return std::unexpected(frame.error());
+            out[cutoff] = frame->oracle_pairs;
+        }
+        return out;
+    }
+
+    // The exact reference at the reduced size, traced once per light count unless the time
+    // the last one took, scaled by the light count, exceeds --budget-s.
+    Result<void> traceReference(const Scene& small, std::size_t n) {
+        const double estimate_s = last_reference_ ? last_reference_->second * double(n) /
+                                                        double(std::max<std::size_t>(last_reference_->first, 1))
+                                                  : 0.0;
+        if (plan_.budget_s > 0 && estimate_s > plan_.budget_s) {
+            char note[160];
+            std::snprintf(note, sizeof note, "no error: the reference would take about %.0f s > --budget-s %.0f",
+                          estimate_s, plan_.budget_s);
+            reference_note_ = note;
+            return {};
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        auto image = renderReference(small, {.cutoff = 0.0, .progress = false, .terms = false, .ids = true});
+        if (!image) return std::unexpected(image.error());
+        reference_ = std::move(*image);
+        last_reference_ = {n, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+        return {};
+    }
+
+    // Estimated from this configuration's previous row, scaled by the light count (the naive
+    // strategies are linear in it; the culled ones grow more slowly): why the row is skipped.
+    std::optional<std::string> budgetSkipNote(const std::string& label, std::size_t n) const {
+        const auto it = last_.find(label);
+        if (it == last_.end() || plan_.budget_s <= 0) return std::nullopt;
+        const double per_frame = it->second.second * double(n) / double(std::max<std::size_t>(it->second.first, 1));
+        const double estimate_s = per_frame * (plan_.frames + plan_.warmup) / 1000.0;
+        if (estimate_s <= plan_.budget_s) return std::nullopt;
+        char note[160];
+        std::snprintf(note, sizeof note, "skipped: estimated %.0f s > --budget-s %.0f", estimate_s, plan_.budget_s);
+        return note;
+    }
+
+    // --warmup untimed frames, then --frames timed ones: their median, min and max, each
+    // pass's median, and the counts of the last frame.
+    Result<void> timeFrames(const Scene& scene, const RenderOptions& o, Row& row) {
+        std::vector<double> frame_ms;
+        std::map<std::string, std::vector<double>> pass_ms;
+        for (int k = 0; k < plan_.warmup + plan_.frames; ++k) {
+            auto frame = renderer_.renderFrame(frameInputOf(scene), o);
+            if (!frame) return std::unexpected(frame.error());
+            if (k < plan_.warmup) continue;
+            frame_ms.push_back(frame->total_ms);
+            for (const PassTiming& t : frame->timings) pass_ms[t.pass].push_back(t.ms);
+            row.evaluated = frame->pixel_light_pairs;
+            row.gbuffer_bytes = frame->plan.gbuffer_bytes_per_pixel;
+            row.target_bytes = frame->target_bytes;
+        }
+        row.median_ms = median(frame_ms);
+        row.min_ms = *std::min_element(frame_ms.begin(), frame_ms.end());
+        row.max_ms = *std::max_element(frame_ms.begin(), frame_ms.end());
+        for (const auto& [pass, v] : pass_ms) row.pass_ms[pass] = median(v);
+        return {};
+    }
+
+    // The row's configuration at the reduced size against the exact reference.
+    Result<void> measureError(const Scene& small, const RenderOptions& o, Row& row) {
+        RenderOptions e = o;
+        e.write_ids = true;  // coverage differences are excluded, as in gbr diff
+        FrameInput input = frameInputOf(small);
+        auto frame = renderer_.renderFrame(input, e);
+        if (!frame) return std::unexpected(frame.error());
+        // Forward writes no ids; both rasterise the same triangles, so the G-buffer's ids
+        // stand for it (as in tests/gl/test_accuracy.cpp) and coverage differences at edges
+        // are excluded for every strategy alike.
+        if (frame->object_ids.empty()) {
+            if (!raster_ids_) {
+                RenderOptions ids = e;
+                ids.strategy = LightingStrategy::DeferredNaive;
+                auto ids_frame = renderer_.renderFrame(input, ids);
+                if (!ids_frame) return std::unexpected(ids_frame.error());
+                raster_ids_ = std::move(*ids_frame);
+            }
+            frame->object_ids = raster_ids_->object_ids;
+            frame->primitive_ids = raster_ids_->primitive_ids;
+        }
+        MetricsOptions m{.tonemap = {small.image.tonemap, small.image.exposure}, .label_a = row.label,
+                         .label_b = "reference"};
+        auto metrics = compareImages(frameChannels(*frame), *reference_, m);
+        if (!metrics) return std::unexpected(metrics.error());
+        row.error = *metrics;
+        return {};
+    }
+
+    void reportProgress(const Row& row) const {
+        if (!plan_.tty) return;
+        const std::size_t total_rows = plan_.counts.size() * plan_.configs.size();
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double left = elapsed / double(rows_.size()) * double(total_rows - rows_.size());
+        std::fprintf(stderr, "\rgbr bench: row %zu/%zu (%s, %zu lights), about %.0f s left   ", rows_.size(),
+                     total_rows, row.label.c_str(), row.lights, left);
+    }
+
+    Renderer& renderer_;
+    const BenchPlan& plan_;
+    const RenderOptions& options_;
+    const std::chrono::steady_clock::time_point start_;
+    std::vector<Row> rows_;
+    std::map<std::string, std::pair<std::size_t, double>> last_;    // label -> (lights, median ms)
+    std::optional<std::pair<std::size_t, double>> last_reference_;  // (lights, seconds)
+    // Per light count: the exact reference at the reduced size (or why there is none) and the
+    // ids forward rows borrow at that size.
+    std::optional<ChannelImage> reference_;
+    std::string reference_note_;
+    std::optional<FrameResult> raster_ids_;
+};
+
 class BenchCommand final : public Subcommand {
 public:
     void attach(CLI::App& app) override {
@@ -156,188 +357,78 @@ public:
     }
 
     Result<void> execute() override {
-        auto counts = parseCounts(lights_);
-        if (!counts) return std::unexpected(counts.error());
-        const bool own_lights = !scene_path_.empty() && command_->count("--lights") == 0;
-        auto strategies = parseStrategies(strategies_);
-        if (!strategies) return std::unexpected(strategies.error());
-        if (sweep_) error_ = true;
-        int error_w = 0, error_h = 0;
-        if (error_ && (std::sscanf(error_size_.c_str(), "%dx%d", &error_w, &error_h) != 2 || error_w < 1 ||
-                       error_h < 1 || error_w > kMaxImageSide || error_h > kMaxImageSide))
-            return badInput("--error-size: expected WxH with sides in 1.." + std::to_string(kMaxImageSide));
-        std::error_code ec;
-        std::filesystem::create_directories(out_dir_, ec);
-        if (ec) return runtimeError("--out " + out_dir_ + ": cannot create the folder: " + ec.message());
-        if (auto ok = checkOutputs({{"--out", out_dir_ + "/bench.json"}, {"--out", out_dir_ + "/bench.csv"}}); !ok)
-            return ok;
-
+        BenchPlan plan;
+        if (auto ok = parseAxes(plan); !ok) return ok;
+        if (auto ok = prepareOutputFolder(); !ok) return ok;
         auto base = loadBenchScene();
         if (!base) return std::unexpected(base.error());
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
-        // The sweep's axes; without --sweep the one layout and cutoff of the common options.
-        std::vector<GBufferLayoutKind> layouts{render_options->gbuffer};
-        std::vector<double> cutoffs{render_options->cutoff};
+        if (auto ok = addSweepConfigs(plan, *render_options); !ok) return ok;
+        auto context = openContext(options_);
+        if (!context) return std::unexpected(context.error());
+        // A scene given on the command line keeps its own lights unless --lights rescales them.
+        if (plan.own_lights) plan.counts = {base->lights.size()};
+        Renderer renderer;  // after the context: it creates GL objects
+        BenchRun run(renderer, plan, *render_options);
+        for (std::size_t n : plan.counts)
+            if (auto ok = run.measureLightCount(*base, n); !ok) return ok;
+        if (plan.tty) std::fputc('\n', stderr);
+        printTable(run.rows());
+        if (auto ok = writeOutputs(run.rows(), (*context)->backendName()); !ok) return ok;
+        plot();
+        return {};
+    }
+
+private:
+    // The light counts, strategies, frames and the error measurement's size, checked before
+    // any work.
+    Result<void> parseAxes(BenchPlan& plan) {
+        auto counts = parseCounts(lights_);
+        if (!counts) return std::unexpected(counts.error());
+        plan.counts = *counts;
+        plan.own_lights = !scene_path_.empty() && command_->count("--lights") == 0;
+        auto strategies = parseStrategies(strategies_);
+        if (!strategies) return std::unexpected(strategies.error());
+        plan.strategies = *strategies;
+        if (sweep_) error_ = true;
+        if (error_ && (std::sscanf(error_size_.c_str(), "%dx%d", &plan.error_w, &plan.error_h) != 2 ||
+                       plan.error_w < 1 || plan.error_h < 1 || plan.error_w > kMaxImageSide ||
+                       plan.error_h > kMaxImageSide))
+            return badInput("--error-size: expected WxH with sides in 1.." + std::to_string(kMaxImageSide));
+        plan.error = error_;
+        plan.frames = frames_;
+        plan.warmup = warmup_;
+        plan.budget_s = budget_s_;
+        plan.tty = !options_.quiet && ::isatty(2);
+        return {};
+    }
+
+    Result<void> prepareOutputFolder() const {
+        std::error_code ec;
+        std::filesystem::create_directories(out_dir_, ec);
+        if (ec) return runtimeError("--out " + out_dir_ + ": cannot create the folder: " + ec.message());
+        return checkOutputs({{"--out", out_dir_ + "/bench.json"}, {"--out", out_dir_ + "/bench.csv"}});
+    }
+
+    // The sweep's axes; without --sweep the one layout and cutoff of the common options.
+    Result<void> addSweepConfigs(BenchPlan& plan, const RenderOptions& options) const {
+        std::vector<GBufferLayoutKind> layouts{options.gbuffer};
+        plan.cutoffs = {options.cutoff};
         if (sweep_) {
             auto l = parseLayouts(layouts_);
             if (!l) return std::unexpected(l.error());
             auto c = parseCutoffs(cutoffs_);
             if (!c) return std::unexpected(c.error());
             layouts = *l;
-            cutoffs = *c;
+            plan.cutoffs = *c;
         }
-        std::vector<Config> configs;
         for (GBufferLayoutKind layout : layouts)
-            for (double cutoff : cutoffs)
-                for (LightingStrategy strategy : *strategies) configs.push_back({strategy, layout, cutoff});
-        auto context = openContext(options_);
-        if (!context) return std::unexpected(context.error());
-        Renderer renderer;
-        std::vector<Row> rows;
-        const bool tty = !options_.quiet && ::isatty(2);
-        const std::size_t total_rows = counts->size() * configs.size();
-        std::map<std::string, std::pair<std::size_t, double>> last;  // label -> (lights, ms)
-        std::optional<std::pair<std::size_t, double>> last_reference;  // (lights, seconds)
-        const auto start = std::chrono::steady_clock::now();
-        // A scene given on the command line keeps its own lights unless --lights rescales them.
-        if (own_lights) *counts = {base->lights.size()};
-        for (std::size_t n : *counts) {
-            Scene scene = *base;
-            if (!own_lights)
-                if (auto ok = rescaleGenerators(scene, n); !ok) return ok;
-            if (auto ok = renderer.setScene(scene); !ok) return ok;
-            // The oracle (pairs whose contribution reaches the cutoff) is the same for every
-            // strategy and layout: counted once per light count and cutoff, on the clustered lists.
-            std::map<double, std::uint64_t> oracle_pairs;
-            for (double cutoff : cutoffs) {
-                RenderOptions oracle_options = *render_options;
-                oracle_options.strategy = LightingStrategy::Clustered;
-                oracle_options.gbuffer = GBufferLayoutKind::Full;
-                oracle_options.cutoff = cutoff;
-                oracle_options.oracle = true;
-                oracle_options.png_output = false;
-                auto oracle_frame = renderer.renderFrame(frameInputOf(scene), oracle_options);
-                if (!oracle_frame) return std::unexpected(oracle_frame.error());
-                oracle_pairs[cutoff] = oracle_frame->oracle_pairs;
-            }
-            // The exact reference at the reduced size, traced once per light count.
-            std::optional<ChannelImage> reference;
-            std::optional<FrameResult> raster_ids;  // ids at the reduced size, for forward rows
-            std::string reference_note;
-            Scene small = scene;
-            small.image.width = error_w;
-            small.image.height = error_h;
-            if (error_) {
-                const double estimate_s = last_reference ? last_reference->second * double(n) /
-                                                               double(std::max<std::size_t>(last_reference->first, 1))
-                                                         : 0.0;
-                if (budget_s_ > 0 && estimate_s > budget_s_) {
-                    char note[160];
-                    std::snprintf(note, sizeof note, "no error: the reference would take about %.0f s > --budget-s %.0f",
-                                  estimate_s, budget_s_);
-                    reference_note = note;
-                } else {
-                    const auto t0 = std::chrono::steady_clock::now();
-                    auto image = renderReference(small, {.cutoff = 0.0, .progress = false, .terms = false, .ids = true});
-                    if (!image) return std::unexpected(image.error());
-                    reference = std::move(*image);
-                    last_reference = {n, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
-                }
-            }
-            RenderOptions auto_options = *render_options;
-            auto_options.strategy = LightingStrategy::Auto;
-            auto auto_plan = Renderer::plan(scene, auto_options);
-            const std::string auto_choice = auto_plan ? strategyName(auto_plan->strategy) : "?";
-            for (const Config& config : configs) {
-                Row row{.strategy = strategyName(config.strategy),
-                        .layout = gbufferLayoutName(config.layout),
-                        .cutoff = config.cutoff,
-                        .label = config.label(),
-                        .lights = scene.lights.size(),
-                        .auto_choice = auto_choice};
-                row.oracle = oracle_pairs[config.cutoff];
-                // Estimate from this strategy's previous row, scaled by the light count
-                // (the naive strategies are linear in it; the culled ones grow more slowly).
-                if (auto it = last.find(row.label); it != last.end() && budget_s_ > 0) {
-                    const double per_frame = it->second.second * double(n) / double(std::max<std::size_t>(it->second.first, 1));
-                    const double estimate_s = per_frame * (frames_ + warmup_) / 1000.0;
-                    if (estimate_s > budget_s_) {
-                        row.skipped = true;
-                        char note[160];
-                        std::snprintf(note, sizeof note, "skipped: estimated %.0f s > --budget-s %.0f", estimate_s, budget_s_);
-                        row.note = note;
-                        rows.push_back(row);
-                        continue;
-                    }
-                }
-                RenderOptions o = *render_options;
-                o.strategy = config.strategy;
-                o.gbuffer = config.layout;
-                o.cutoff = config.cutoff;
-                o.png_output = false;
-                std::vector<double> frame_ms;
-                std::map<std::string, std::vector<double>> pass_ms;
-                for (int k = 0; k < warmup_ + frames_; ++k) {
-                    auto frame = renderer.renderFrame(frameInputOf(scene), o);
-                    if (!frame) return std::unexpected(frame.error());
-                    if (k < warmup_) continue;
-                    frame_ms.push_back(frame->total_ms);
-                    for (const PassTiming& t : frame->timings) pass_ms[t.pass].push_back(t.ms);
-                    row.evaluated = frame->pixel_light_pairs;
-                    row.gbuffer_bytes = frame->plan.gbuffer_bytes_per_pixel;
-                    row.target_bytes = frame->target_bytes;
-                }
-                row.median_ms = median(frame_ms);
-                row.min_ms = *std::min_element(frame_ms.begin(), frame_ms.end());
-                row.max_ms = *std::max_element(frame_ms.begin(), frame_ms.end());
-                for (const auto& [pass, v] : pass_ms) row.pass_ms[pass] = median(v);
-                last[row.label] = {n, row.median_ms};
-                if (reference) {
-                    RenderOptions e = o;
-                    e.write_ids = true;  // coverage differences are excluded, as in gbr diff
-                    FrameInput input = frameInputOf(small);
-                    auto frame = renderer.renderFrame(input, e);
-                    if (!frame) return std::unexpected(frame.error());
-                    // Forward writes no ids; both rasterise the same triangles, so the G-buffer's
-                    // ids stand for it (as in tests/gl/test_accuracy.cpp) and coverage
-                    // differences at edges are excluded for every strategy alike.
-                    if (frame->object_ids.empty()) {
-                        if (!raster_ids) {
-                            RenderOptions ids = e;
-                            ids.strategy = LightingStrategy::DeferredNaive;
-                            auto ids_frame = renderer.renderFrame(input, ids);
-                            if (!ids_frame) return std::unexpected(ids_frame.error());
-                            raster_ids = std::move(*ids_frame);
-                        }
-                        frame->object_ids = raster_ids->object_ids;
-                        frame->primitive_ids = raster_ids->primitive_ids;
-                    }
-                    MetricsOptions m{.tonemap = {scene.image.tonemap, scene.image.exposure},
-                                     .label_a = row.label, .label_b = "reference"};
-                    auto metrics = compareImages(frameChannels(*frame), *reference, m);
-                    if (!metrics) return std::unexpected(metrics.error());
-                    row.error = *metrics;
-                } else if (error_) {
-                    row.error_note = reference_note;
-                }
-                rows.push_back(row);
-                if (tty) {
-                    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                    const double left = elapsed / double(rows.size()) * double(total_rows - rows.size());
-                    std::fprintf(stderr, "\rgbr bench: row %zu/%zu (%s, %zu lights), about %.0f s left   ",
-                                 rows.size(), total_rows, row.label.c_str(), row.lights, left);
-                }
-            }
-        }
-        if (tty) std::fputc('\n', stderr);
-        printTable(rows);
-        if (auto ok = writeOutputs(rows, (*context)->backendName()); !ok) return ok;
-        plot();
+            for (double cutoff : plan.cutoffs)
+                for (LightingStrategy strategy : plan.strategies) plan.configs.push_back({strategy, layout, cutoff});
         return {};
     }
 
-private:
     Result<Scene> loadBenchScene() {
         if (!scene_path_.empty()) return loadSceneForCommand(scene_path_, options_);
         const auto text = findResource("scenes/many-lights.json");

@@ -51,7 +51,6 @@ public:
         if (render_options->strategy == LightingStrategy::Forward)
             return badInput("--lighting forward: a dump reads the G-buffer, which forward does not have");
         render_options->dump = true;
-        render_options->png_output = false;
         auto rendered = renderForCommand(*scene, *render_options, options_, &progress);
         if (!rendered) return std::unexpected(rendered.error());
         const FrameResult* frame = &rendered->frame;

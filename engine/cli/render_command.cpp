@@ -43,7 +43,6 @@ public:
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
-        render_options->png_output = *kind == OutputKind::Png;
         auto rendered = renderForCommand(*scene, *render_options, options_, &progress);
         if (!rendered) return std::unexpected(rendered.error());
         const FrameResult* frame = &rendered->frame;

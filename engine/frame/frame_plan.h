@@ -41,7 +41,6 @@ struct RenderOptions {
     bool oracle = false;     // count the pairs that reach the cutoff (benchmark; CPU work)
     bool write_ids = false;  // object/primitive ids (dumps, coverage comparison)
     bool dump = false;       // keep every G-buffer layer and lighting term (gbr dump)
-    bool png_output = true;  // the caller tonemaps the radiance for a PNG (on the CPU)
     // For tests and measurements only: turns off every skip that cannot change the image
     // (the transparency pass with nothing to draw, every light type, specular, toon and
     // texture code compiled in, the ids attachment allocated, zero-intensity and out-of-view

@@ -9,9 +9,15 @@
 namespace gbr {
 
 const std::vector<std::string>& dumpLayerNames() {
-    static const std::vector<std::string> kNames = {
-        "RGBA", "albedo", "N", "P", "Z", "ambient", "diffuse", "specular", "emission",
-        "material", "object", "primitive", "lights"};
+    static const std::vector<std::string> kNames = [] {
+        std::vector<std::string> names = {"RGBA", "albedo", "N", "P", "Z"};
+        for (const DumpTerm& t : kDumpTerms)
+            if (t.colour) names.push_back(t.layer);
+        for (const char* id : {"material", "object", "primitive"}) names.push_back(id);
+        for (const DumpTerm& t : kDumpTerms)
+            if (!t.colour) names.push_back(t.layer);
+        return names;
+    }();
     return kNames;
 }
 
@@ -38,10 +44,13 @@ bool wanted(const std::vector<std::string>& layers, const char* name) {
 }  // namespace
 
 Result<void> validateDumpLayers(const std::vector<std::string>& layers) {
+    const std::vector<std::string>& names = dumpLayerNames();
     for (const std::string& l : layers)
-        if (std::find(dumpLayerNames().begin(), dumpLayerNames().end(), l) == dumpLayerNames().end())
-            return badInput("--layers: unknown layer '" + l + "' (known: RGBA, albedo, N, P, Z, ambient, "
-                            "diffuse, specular, emission, material, object, primitive, lights)");
+        if (std::find(names.begin(), names.end(), l) == names.end()) {
+            std::string known;
+            for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+            return badInput("--layers: unknown layer '" + l + "' (known: " + known + ")");
+        }
     return {};
 }
 
@@ -71,19 +80,14 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
         for (std::size_t i = 0; i < n; ++i) depth[4 * i] = d.world_position[4 * i + 3];
         addFromRgba(out, depth, surface, {"Z"}, std::numeric_limits<float>::infinity());
     }
-    const struct {
-        const char* layer;
-        const std::vector<float>* data;
-    } terms[] = {{"ambient", &d.ambient}, {"diffuse", &d.diffuse}, {"specular", &d.specular},
-                 {"emission", &d.emission}};
-    for (const auto& t : terms) {
-        if (!wanted(layers, t.layer)) continue;
+    for (const DumpTerm& t : kDumpTerms) {
+        if (!t.colour || !wanted(layers, t.layer)) continue;
         const std::string l = t.layer;
         const std::string names[3] = {l + ".R", l + ".G", l + ".B"};
         for (int c = 0; c < 3; ++c) {
             ImageChannel channel{names[c], std::vector<float>(n, 0.0f)};
             for (std::size_t i = 0; i < n; ++i)
-                if (surface[i]) channel.values[i] = (*t.data)[4 * i + c];
+                if (surface[i]) channel.values[i] = (d.*t.values)[4 * i + c];
             out.channels.push_back(std::move(channel));
         }
     }
@@ -94,7 +98,8 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
     }
     if (wanted(layers, "object")) out.channels.push_back({"object", frame.object_ids});
     if (wanted(layers, "primitive")) out.channels.push_back({"primitive", frame.primitive_ids});
-    if (wanted(layers, "lights")) addFromRgba(out, d.light_count, surface, {"lights"}, 0.0f);
+    for (const DumpTerm& t : kDumpTerms)
+        if (!t.colour && wanted(layers, t.layer)) addFromRgba(out, d.*t.values, surface, {t.layer}, 0.0f);
 
     // OpenEXR's standard attributes (ImfStandardAttributes.h) use RenderMan conventions:
     // worldToCamera maps into a camera space looking along +z, worldToNDC maps the visible

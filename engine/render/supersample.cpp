@@ -72,12 +72,14 @@ FrameResult resolveSupersampled(FrameResult large, int n) {
     if (!out.primitive_ids.empty()) out.primitive_ids = centre(out.primitive_ids, width, height, n, 1);
     if (out.dump) {
         DumpBuffers& d = *out.dump;
-        for (std::vector<float>* averaged : {&d.ambient, &d.diffuse, &d.specular, &d.emission})
-            if (!averaged->empty()) *averaged = boxFilter(*averaged, width, height, n);
-        for (std::vector<float>* sampled : {&d.world_position, &d.world_normal, &d.albedo, &d.light_count})
-            if (!sampled->empty())
-                *sampled = centre(*sampled, width, height, n,
-                                  int(sampled->size() / (std::size_t(width) * height * n * n)));
+        std::vector<std::vector<float>*> sampled = {&d.world_position, &d.world_normal, &d.albedo};
+        for (const DumpTerm& t : kDumpTerms) {
+            std::vector<float>& values = d.*t.values;
+            if (!t.colour) sampled.push_back(&values);
+            else if (!values.empty()) values = boxFilter(values, width, height, n);
+        }
+        for (std::vector<float>* s : sampled)
+            if (!s->empty()) *s = centre(*s, width, height, n, int(s->size() / (std::size_t(width) * height * n * n)));
     }
     out.covered_pixels = 0;
     for (std::size_t p = 3; p < out.radiance.pixels.size(); p += 4) out.covered_pixels += out.radiance.pixels[p] > 0.0f;

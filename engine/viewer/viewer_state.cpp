@@ -62,7 +62,6 @@ ViewerState::ViewerState(const Scene& scene, const RenderOptions& options, Displ
 RenderOptions ViewerState::renderOptions() const {
     RenderOptions o = options_;
     o.dump = displayViewNeedsGBuffer(view_);
-    o.png_output = false;
     return o;
 }
 

@@ -242,9 +242,7 @@ TEST(DisplayTargets, ResizedFramesMatchFreshOnesAtTheNewSize) {
     ASSERT_TRUE(sharedRenderer().setScene(first));
     for (auto [w, h] : {std::pair{96, 54}, std::pair{160, 90}, std::pair{64, 36}, std::pair{200, 100}}) {
         Scene scene = showcase(w, h);
-        RenderOptions readback;
-        readback.png_output = false;
-        auto linear = sharedRenderer().renderFrame(frameInputOf(scene), readback);
+        auto linear = sharedRenderer().renderFrame(frameInputOf(scene), RenderOptions{});
         ASSERT_TRUE(linear) << linear.error().message;
         const FrameResult shown = displayFrame(scene, DisplayView::Final);
         const DisplayDifference d = compareWithCpuEncoding(scene, *linear, shown);

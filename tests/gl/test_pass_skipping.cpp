@@ -171,8 +171,6 @@ TEST(PassSkipping, EachFeatureBringsBackExactlyItsPassOrPath) {
     EXPECT_EQ(changedPaths(plain, planOf(cartoon)), std::set<std::string>{"toon"});
 
     EXPECT_EQ(changedPaths(plain, planOf(base, {.write_ids = true})), std::set<std::string>{"ids"});
-    // A linear output changes no pass: the PNG's tonemap runs on the CPU after the readback.
-    EXPECT_TRUE(changedPasses(plain, planOf(base, {.png_output = false})).empty());
     // A dump brings back the decode pass and nothing else.
     EXPECT_EQ(changedPasses(plain, planOf(base, {.dump = true})), std::set<std::string>{"decode"});
 }
@@ -310,8 +308,7 @@ TEST(FrameGraph, SteadyFramesAllocateNothingAndResizeReallocates) {
     s.image.height = 54;
     Renderer& r = sharedRenderer();
     ASSERT_TRUE(r.setScene(s));
-    RenderOptions o;
-    o.png_output = false;
+    const RenderOptions o;
     auto first = r.renderFrame(frameInputOf(s), o);
     ASSERT_TRUE(first) << first.error().message;
     const std::size_t allocations = r.targets().allocationCount();

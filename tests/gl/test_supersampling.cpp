@@ -74,9 +74,8 @@ SampleAgreement compareSamples(const FrameResult& gl_large, const ChannelImage& 
 void checkScene(const std::string& file, int n) {
     SCOPED_TRACE(file + " with --samples " + std::to_string(n));
     const Scene scene = accuracyScene(file);
-    const RenderOptions deferred{.strategy = LightingStrategy::DeferredNaive, .cutoff = 0.0,
-                                 .write_ids = true, .png_output = false};
-    const RenderOptions forward{.strategy = LightingStrategy::Forward, .cutoff = 0.0, .png_output = false};
+    const RenderOptions deferred{.strategy = LightingStrategy::DeferredNaive, .cutoff = 0.0, .write_ids = true};
+    const RenderOptions forward{.strategy = LightingStrategy::Forward, .cutoff = 0.0};
     Renderer& renderer = sharedRenderer();
 
     // The resolved frames, through the code `gbr render --samples N` runs.

@@ -52,8 +52,7 @@ inline Renderer& sharedRenderer() {
     return *renderer;
 }
 
-inline FrameResult renderOrFail(const Scene& scene, RenderOptions options = {}) {
-    options.png_output = false;
+inline FrameResult renderOrFail(const Scene& scene, const RenderOptions& options = {}) {
     auto frame = sharedRenderer().render(scene, options);
     if (!frame) {
         ADD_FAILURE() << frame.error().message;
