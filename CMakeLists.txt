@@ -50,7 +50,11 @@ if(GBR_WERROR)
   target_compile_options(gbr_compile_flags INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
 if(GBR_SANITIZE)
-  target_compile_options(gbr_compile_flags INTERFACE -fsanitize=${GBR_SANITIZE} -fno-omit-frame-pointer)
+  # GCC 12 reports -Wmaybe-uninitialized inside libstdc++ (std::function in <regex>) once ASan
+  # instruments the code: false positives of the instrumentation, not of the code, so the
+  # sanitized build leaves that one warning to the Release build, which checks it with -Werror.
+  target_compile_options(gbr_compile_flags INTERFACE -fsanitize=${GBR_SANITIZE} -fno-omit-frame-pointer
+    $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
   target_link_options(gbr_compile_flags INTERFACE -fsanitize=${GBR_SANITIZE})
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -115,7 +119,7 @@ function(gbr_module name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
   if(NOT srcs AND NOT ARGN)
-    # A module still without sources (early in development) builds as an empty library.
+    # A module without sources builds as an empty library.
     set(srcs ${CMAKE_BINARY_DIR}/generated/empty.cpp)
     file(WRITE ${srcs} "")
   endif()
@@ -145,7 +149,7 @@ gbr_module(gbr_frame engine/frame)
 target_link_libraries(gbr_frame PUBLIC gbr_scene gbr_lighting)
 
 gbr_module(gbr_reference engine/reference)
-target_link_libraries(gbr_reference PUBLIC gbr_scene gbr_lighting gbr_image Threads::Threads)
+target_link_libraries(gbr_reference PUBLIC gbr_scene gbr_image Threads::Threads)
 
 gbr_module(gbr_gl engine/gl)
 target_link_libraries(gbr_gl PUBLIC gbr_util gbr_resources gbr_glad)
@@ -159,11 +163,11 @@ gbr_module(gbr_passes passes)
 target_link_libraries(gbr_passes PUBLIC gbr_gl gbr_frame gbr_image)
 
 gbr_module(gbr_render engine/render)
-target_link_libraries(gbr_render PUBLIC gbr_passes gbr_platform gbr_image)
+target_link_libraries(gbr_render PUBLIC gbr_passes gbr_image)
 
 # gbr view's loop and input: over the renderer and platform/window.h.
 gbr_module(gbr_viewer engine/viewer)
-target_link_libraries(gbr_viewer PUBLIC gbr_render)
+target_link_libraries(gbr_viewer PUBLIC gbr_render gbr_platform)
 
 gbr_module(gbr_cli engine/cli)
 target_link_libraries(gbr_cli PUBLIC gbr_render gbr_viewer gbr_reference CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)

@@ -179,7 +179,8 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
     PassDeclaration pass{
         .name = "light-culling",
         .reads = {kDepthAttachment, resource::kLights},
-        .writes = {resource::kLightCells, resource::kLightIndices},
+        .modifies = {{resource::kLightCells, resource::kCulledLightCells},
+                     {resource::kLightIndices, resource::kCulledLightIndices}},
         .enabled = true,
         .reason = "on the CPU: " + std::to_string(lights) + " point and spot light" + (lights == 1 ? "" : "s") +
                   " binned into " + std::to_string(cells) + " " + (clustered ? "clusters (" : "tiles (") +

@@ -3,6 +3,7 @@
 #include "passes/display_target.h"
 #include "passes/draw_fullscreen.h"
 #include "passes/frame_context.h"
+#include "passes/lighting_strategies.h"
 #include "passes/target_pool.h"
 
 #include <algorithm>
@@ -12,23 +13,25 @@ namespace gbr {
 namespace {
 
 struct ViewSource {
-    const char* resource;
+    std::string resource;
     int layer;  // of hdr.terms
 };
 
-ViewSource sourceOf(DisplayView view) {
+// The terms are read in the version the strategy leaves (the light volumes add into them).
+ViewSource sourceOf(DisplayView view, LightingStrategy strategy) {
+    const std::string terms = litTerms(strategy);
     switch (view) {
         case DisplayView::Albedo: return {resource::kDecodedAlbedo, 0};
         case DisplayView::Normals: return {resource::kDecodedNormal, 0};
         case DisplayView::Positions:
         case DisplayView::Depth: return {resource::kDecodedPosition, 0};
-        case DisplayView::Ambient: return {resource::kTerms, 0};
-        case DisplayView::Diffuse: return {resource::kTerms, 1};
-        case DisplayView::Specular: return {resource::kTerms, 2};
-        case DisplayView::LightCount: return {resource::kTerms, 4};
+        case DisplayView::Ambient: return {terms, 0};
+        case DisplayView::Diffuse: return {terms, 1};
+        case DisplayView::Specular: return {terms, 2};
+        case DisplayView::LightCount: return {terms, 4};
         case DisplayView::Final: break;
     }
-    return {resource::kRadiance, 0};
+    return {resource::kFinalRadiance, 0};
 }
 
 }  // namespace
@@ -37,7 +40,7 @@ void addDebugViewPass(PassGraph& graph, const FrameContext& frame) {
     const auto& display = frame.options.display;
     const DisplayView view = display ? display->view : DisplayView::Final;
     const bool deferred = strategyUsesGBuffer(frame.plan.strategy);
-    const ViewSource source = sourceOf(view);
+    const ViewSource source = sourceOf(view, frame.plan.strategy);
     std::string reason = std::string("view ") + displayViewName(view) + " from " + source.resource;
     if (!display) reason = "no window to present to";
     else if (view == DisplayView::Final) reason = "the final image is shown";

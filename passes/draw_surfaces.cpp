@@ -24,6 +24,7 @@ std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
     // places the vertex for the rasteriser, model-shading for the lighting (frame/view.h).
     const glm::dmat4 model_view = view.view * d.transform;
     program.set("u_model_view", glm::mat4(model_view));
+    program.set("u_draw_projection", glm::mat4(view.projection));
     program.set("u_model_shading", glm::mat4(view.worldToShading() * d.transform));
     program.set("u_normal_matrix", glm::mat4(glm::transpose(glm::inverse(model_view))));
     program.set("u_material", d.material);

@@ -1,5 +1,8 @@
 // Draws the scene's surfaces with a program built on shaders/geometry.vert: the loop the
-// geometry pass and the forward passes share (they differ in the fragment shader and target).
+// geometry pass and the forward passes share (they differ in the fragment shader and target),
+// from any view: the camera's, or a light's frustum, a cube face (frame/view.h's
+// cubeFaceView) or a cascade, whose view and projection the draw takes from `view`. With
+// shaders/depth_only.frag it draws depths alone (alpha-masked surfaces alpha-tested).
 #pragma once
 
 #include "gl/program.h"

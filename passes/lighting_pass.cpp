@@ -27,8 +27,8 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
     reads.push_back(resource::kLights);
     if (light_lists > 0) {
-        reads.push_back(resource::kLightCells);
-        reads.push_back(resource::kLightIndices);
+        reads.push_back(resource::kCulledLightCells);
+        reads.push_back(resource::kCulledLightIndices);
     }
     const bool terms = frame.options.dump;
     const std::size_t lights = frame.plan.lights.lights.size();

@@ -24,6 +24,9 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
 namespace resource {
 inline constexpr const char* kLightCells = "light.cells";
 inline constexpr const char* kLightIndices = "light.indices";
+// What light-culling writes into them this frame, which the lighting pass reads.
+inline constexpr const char* kCulledLightCells = "light.cells@light-culling";
+inline constexpr const char* kCulledLightIndices = "light.indices@light-culling";
 }  // namespace resource
 
 // The HDR targets every lighting strategy creates: the radiance, and the dump's terms (one

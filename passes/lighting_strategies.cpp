@@ -22,4 +22,14 @@ void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame) {
     throw std::logic_error("frame graph: the plan's strategy is unresolved");
 }
 
+std::string litRadiance(LightingStrategy strategy) {
+    return strategy == LightingStrategy::Volumes ? versionName(resource::kRadiance, kLightVolumesPass)
+                                                 : std::string(resource::kRadiance);
+}
+
+std::string litTerms(LightingStrategy strategy) {
+    return strategy == LightingStrategy::Volumes ? versionName(resource::kTerms, kLightVolumesPass)
+                                                 : std::string(resource::kTerms);
+}
+
 }  // namespace gbr

@@ -2,7 +2,10 @@
 // that a new strategy is one more case and one more pass file (SPEC 5's table).
 #pragma once
 
+#include "frame/frame_plan.h"
 #include "frame/pass_graph.h"
+
+#include <string>
 
 namespace gbr {
 
@@ -11,5 +14,10 @@ struct FrameContext;
 // deferred-naive: the lighting pass; forward: forward-opaque; tiled and clustered: light
 // culling, then the lighting pass over the lists.
 void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame);
+
+// The versions of the radiance and of the dump's terms that a strategy's passes leave: the
+// lighting pass's own, or the light volumes' sums over them (strategy volumes).
+std::string litRadiance(LightingStrategy strategy);
+std::string litTerms(LightingStrategy strategy);
 
 }  // namespace gbr

@@ -20,9 +20,8 @@ void addOutlinePass(PassGraph& graph, const FrameContext& frame) {
     const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
     PassDeclaration pass{
         .name = "outline",
-        .reads = {resource::kOutlineRequest, kDepthAttachment, layout.attachment("normal").resource(),
-                  resource::kRadiance},
-        .writes = {resource::kRadiance},
+        .reads = {resource::kOutlineRequest, kDepthAttachment, layout.attachment("normal").resource()},
+        .modifies = {{resource::kBlendedRadiance, resource::kFinalRadiance}},
         .enabled = true,
         .reason = "outline requested: depth and normal discontinuities of the G-buffer",
     };
@@ -33,7 +32,7 @@ void addOutlinePass(PassGraph& graph, const FrameContext& frame) {
         if (!program) return std::unexpected(program.error());
         // The radiance alone is attached: this pass samples the G-buffer depth, so attaching it
         // too would be a feedback loop.
-        auto fb = res.framebuffer({resource::kRadiance});
+        auto fb = res.framebuffer({resource::kFinalRadiance});
         if (!fb) return std::unexpected(fb.error());
         (*fb)->bind();
         applyPassState({.viewport_width = res.width(), .viewport_height = res.height()});

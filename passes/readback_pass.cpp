@@ -2,6 +2,7 @@
 
 #include "frame/gbuffer_layout.h"
 #include "passes/frame_context.h"
+#include "passes/lighting_strategies.h"
 #include "passes/target_pool.h"
 
 #include <cstring>
@@ -34,11 +35,12 @@ void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
     const bool deferred = strategyUsesGBuffer(frame.plan.strategy);
     const bool want_ids = (frame.options.write_ids || frame.options.dump) && deferred;
     const bool dump = frame.options.dump;
-    std::vector<std::string> reads = {resource::kRadiance};
+    const std::string terms = litTerms(frame.plan.strategy);
+    std::vector<std::string> reads = {resource::kFinalRadiance};
     if (want_ids) reads.push_back(ids);
     if (dump)
-        for (const char* r : {resource::kDecodedPosition, resource::kDecodedNormal, resource::kDecodedAlbedo,
-                              resource::kTerms})
+        for (const std::string& r : {std::string(resource::kDecodedPosition), std::string(resource::kDecodedNormal),
+                                     std::string(resource::kDecodedAlbedo), terms})
             reads.push_back(r);
     std::string reason = "linear radiance to the CPU";
     if (dump) reason += ", the decoded G-buffer and the lighting terms for the dump";
@@ -52,9 +54,9 @@ void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
         .enabled = true,
         .reason = reason,
         .side_effect = true,
-        .execute = [&frame, ids, want_ids, dump](PassResources& res) -> Result<void> {
+        .execute = [&frame, ids, want_ids, dump, terms](PassResources& res) -> Result<void> {
             FrameReadback& out = *frame.readback;
-            const gl::Texture2D& radiance = res.texture(resource::kRadiance);
+            const gl::Texture2D& radiance = res.texture(resource::kFinalRadiance);
             out.radiance.width = radiance.width();
             out.radiance.height = radiance.height();
             out.radiance.pixels = readRgba(radiance);
@@ -64,7 +66,7 @@ void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
                 d.world_normal = readRgba(res.texture(resource::kDecodedNormal));
                 d.albedo = readRgba(res.texture(resource::kDecodedAlbedo));
                 for (int i = 0; i < int(std::size(kDumpTerms)); ++i)
-                    d.*kDumpTerms[i].values = readRgba(res.texture(resource::kTerms, i));
+                    d.*kDumpTerms[i].values = readRgba(res.texture(terms, i));
                 out.dump = std::move(d);
             }
             if (want_ids) {

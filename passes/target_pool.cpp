@@ -198,10 +198,9 @@ void TargetPool::markStale(std::string_view name) {
     if (const auto it = entries_.find(name); it != entries_.end()) it->second.contents_valid = false;
 }
 
-void TargetPool::markWritten(const PassDeclaration& pass) {
-    for (const std::string& w : pass.writes)
-        if (const auto it = entries_.find(w); it != entries_.end() && isPersistent(it->second.desc))
-            it->second.contents_valid = true;
+void TargetPool::markWritten(std::string_view name) {
+    if (const auto it = entries_.find(name); it != entries_.end() && isPersistent(it->second.desc))
+        it->second.contents_valid = true;
 }
 
 std::size_t TargetPool::allocatedBytes() const {
@@ -210,56 +209,45 @@ std::size_t TargetPool::allocatedBytes() const {
     return total;
 }
 
-void PassResources::checkDeclared(std::string_view name) const {
+std::string PassResources::declared(std::string_view name) const {
     const auto& r = pass_.reads;
     const auto& w = pass_.writes;
     if (std::find(r.begin(), r.end(), name) == r.end() && std::find(w.begin(), w.end(), name) == w.end())
         throw std::logic_error("pass '" + pass_.name + "' uses '" + std::string(name) +
                                "' without declaring it");
+    return graph_ ? graph_->physicalName(name) : std::string(name);
 }
 
-bool PassResources::has(std::string_view name) const {
-    checkDeclared(name);
-    return pool_.has(name);
-}
+bool PassResources::has(std::string_view name) const { return pool_.has(declared(name)); }
 
 const gl::Texture& PassResources::texture(std::string_view name, int layer) const {
-    checkDeclared(name);
-    return pool_.texture(name, layer);
+    return pool_.texture(declared(name), layer);
 }
 
 const gl::Texture& PassResources::wholeTexture(std::string_view name) const {
-    checkDeclared(name);
-    return pool_.wholeTexture(name);
+    return pool_.wholeTexture(declared(name));
 }
 
-bool PassResources::contentsValid(std::string_view name) const {
-    checkDeclared(name);
-    return pool_.contentsValid(name);
-}
+bool PassResources::contentsValid(std::string_view name) const { return pool_.contentsValid(declared(name)); }
 
-int PassResources::layers(std::string_view name) const {
-    checkDeclared(name);
-    return pool_.layers(name);
-}
+int PassResources::layers(std::string_view name) const { return pool_.layers(declared(name)); }
 
-const gl::Buffer& PassResources::buffer(std::string_view name) const {
-    checkDeclared(name);
-    return pool_.buffer(name);
-}
+const gl::Buffer& PassResources::buffer(std::string_view name) const { return pool_.buffer(declared(name)); }
 
 Result<const gl::Framebuffer*> PassResources::framebuffer(const std::vector<std::string>& colors,
                                                           std::string_view depth) const {
-    for (const std::string& c : colors) checkDeclared(c);
-    if (!depth.empty()) checkDeclared(depth);
-    return pool_.framebuffer(colors, depth);
+    std::vector<AttachmentRef> refs;
+    for (const std::string& c : colors) refs.emplace_back(c);
+    return framebuffer(refs, AttachmentRef(std::string(depth)));
 }
 
 Result<const gl::Framebuffer*> PassResources::framebuffer(const std::vector<AttachmentRef>& colors,
                                                           const AttachmentRef& depth) const {
-    for (const AttachmentRef& c : colors) checkDeclared(c.name);
-    if (!depth.name.empty()) checkDeclared(depth.name);
-    return pool_.framebuffer(colors, depth);
+    std::vector<AttachmentRef> physical;
+    for (const AttachmentRef& c : colors) physical.emplace_back(declared(c.name), c.layer, c.level);
+    const AttachmentRef physical_depth(depth.name.empty() ? std::string() : declared(depth.name), depth.layer,
+                                       depth.level);
+    return pool_.framebuffer(physical, physical_depth);
 }
 
 }  // namespace gbr

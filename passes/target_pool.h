@@ -61,8 +61,8 @@ public:
     // what they show changed (a light moved). Both are false/no-ops for unknown names.
     bool contentsValid(std::string_view name) const;
     void markStale(std::string_view name);
-    // After `pass` ran: its persistent writes hold valid contents now.
-    void markWritten(const PassDeclaration& pass);
+    // After a pass that writes `name` ran: a persistent resource holds valid contents now.
+    void markWritten(std::string_view name);
 
     std::size_t allocatedBytes() const;     // what the pool holds now
     std::size_t allocationCount() const { return allocations_; }  // GL allocations ever made
@@ -89,10 +89,12 @@ private:
 };
 
 // What one pass's execute sees: the pool, restricted to the resources the pass declared (a
-// pass touching anything else is a programmer error and throws std::logic_error).
+// pass touching anything else is a programmer error and throws std::logic_error). A version
+// of a resource (ResourceModification) names the resource's texels; `graph` resolves it.
 class PassResources {
 public:
-    PassResources(TargetPool& pool, const PassDeclaration& pass) : pool_(pool), pass_(pass) {}
+    PassResources(TargetPool& pool, const PassDeclaration& pass, const PassGraph* graph = nullptr)
+        : pool_(pool), pass_(pass), graph_(graph) {}
 
     // Whether the resource is allocated this frame (a declared write may be culled).
     bool has(std::string_view name) const;
@@ -110,9 +112,11 @@ public:
     int height() const { return pool_.height(); }
 
 private:
-    void checkDeclared(std::string_view name) const;
+    // The pooled resource behind a declared name; throws when the pass did not declare it.
+    std::string declared(std::string_view name) const;
     TargetPool& pool_;
     const PassDeclaration& pass_;
+    const PassGraph* graph_;
 };
 
 }  // namespace gbr

@@ -21,14 +21,14 @@ void addTonemapPass(PassGraph& graph, const FrameContext& frame) {
     else if (display) reason = std::string("view ") + displayViewName(display->view) + " replaces the final image";
     PassDeclaration pass{
         .name = "tonemap",
-        .reads = {resource::kRadiance},
+        .reads = {resource::kFinalRadiance},
         .writes = {resource::kDisplayColor},
         .creates = {{resource::kDisplayColor, TextureDesc{PixelFormat::RGBA8}}},
         .enabled = final_view || instead_of_view,
         .reason = reason,
     };
     pass.execute = [&frame](PassResources& res) -> Result<void> {
-        auto program = beginDisplayPass(res, frame, "tonemap.frag", res.texture(resource::kRadiance));
+        auto program = beginDisplayPass(res, frame, "tonemap.frag", res.texture(resource::kFinalRadiance));
         if (!program) return std::unexpected(program.error());
         (*program)->set("u_exposure", float(frame.image.exposure));
         (*program)->set("u_tonemap", int(frame.image.tonemap));

@@ -2,6 +2,7 @@
 
 #include "passes/draw_surfaces.h"
 #include "passes/frame_context.h"
+#include "passes/lighting_strategies.h"
 #include "passes/pass_state.h"
 #include "passes/target_pool.h"
 
@@ -88,8 +89,8 @@ void addTransparencyPass(PassGraph& graph, const FrameContext& frame) {
     const std::size_t draws = frame.plan.transparent_draws;
     PassDeclaration pass{
         .name = "transparency",
-        .reads = {resource::kTransparentSurfaces, resource::kLights, kDepthAttachment, resource::kRadiance},
-        .writes = {resource::kRadiance},
+        .reads = {resource::kTransparentSurfaces, resource::kLights, kDepthAttachment},
+        .modifies = {{litRadiance(frame.plan.strategy), resource::kBlendedRadiance}},
         .enabled = true,
         .reason = draws > 0 ? std::to_string(draws) + " transparent draw" + (draws == 1 ? "" : "s") +
                                   ", sorted back to front, blended over"
@@ -120,7 +121,7 @@ void addTransparencyPass(PassGraph& graph, const FrameContext& frame) {
                                              std::span<const std::uint32_t>(indices));
         }
         // Only the radiance blends; dump terms stay those of the opaque surface.
-        auto fb = res.framebuffer({resource::kRadiance}, kDepthAttachment);
+        auto fb = res.framebuffer({resource::kBlendedRadiance}, kDepthAttachment);
         if (!fb) return std::unexpected(fb.error());
         (*fb)->bind();
         // Tested against the opaque depth, never written.

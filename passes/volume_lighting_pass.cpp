@@ -74,9 +74,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or copied
     reads.push_back(resource::kLights);
-    reads.push_back(resource::kRadiance);
     const bool terms = frame.options.dump;
-    if (terms) reads.push_back(resource::kTerms);
     auto draws = std::make_shared<const VolumeDraws>(volumeDraws(frame.plan.lights, frame.view.projection));
     auto vertices = std::make_shared<const std::vector<glm::vec4>>(proxyVertices());
     std::string reason = plural(draws->counts[0], "sphere", "spheres") + " (point lights, wide spots) and " +
@@ -87,9 +85,9 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
     reason += ": back faces depth-tested against the G-buffer depth (correct with the eye inside a volume or a "
               "volume across the near or far plane), each covered pixel shades that light once, added, sums saturated at the largest float";
     PassDeclaration pass{
-        .name = "light-volumes",
+        .name = kLightVolumesPass,
         .reads = reads,
-        .writes = {resource::kRadiance, resource::kVolumeDepth, resource::kVolumeVertices, resource::kVolumeInstances},
+        .writes = {resource::kVolumeDepth, resource::kVolumeVertices, resource::kVolumeInstances},
         .creates = {{resource::kVolumeDepth, TextureDesc{PixelFormat::Depth32F}},
                     {resource::kVolumeVertices, BufferDesc{sizeof(glm::vec4), vertices->size()}},
                     {resource::kVolumeInstances,
@@ -97,7 +95,9 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
         .enabled = true,
         .reason = "strategy volumes: " + reason,
     };
-    if (terms) pass.writes.push_back(resource::kTerms);
+    // Each light's volume adds into the lit image (and the dump's diffuse and specular terms).
+    pass.modifies.push_back({resource::kRadiance, versionName(resource::kRadiance, kLightVolumesPass)});
+    if (terms) pass.modifies.push_back({resource::kTerms, versionName(resource::kTerms, kLightVolumesPass)});
     pass.execute = [&frame, present, draws, vertices](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
         features.light_lists = 0;

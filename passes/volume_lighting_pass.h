@@ -16,6 +16,9 @@ struct FrameContext;
 
 void addVolumePasses(PassGraph& graph, const FrameContext& frame);
 
+// The pass that adds each light's volume into the lit image (its versions are named after it).
+inline constexpr const char* kLightVolumesPass = "light-volumes";
+
 namespace resource {
 inline constexpr const char* kVolumeDepth = "volume.depth";
 inline constexpr const char* kVolumeVertices = "volume.vertices";

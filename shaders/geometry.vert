@@ -15,6 +15,9 @@ uniform mat4 u_model_view;
 uniform mat4 u_model_shading;  // model -> shading space: model-view moved by -shading origin
 uniform mat4 u_normal_matrix;  // inverse transpose of model-view (upper 3x3 used)
 uniform float u_det_sign;      // sign of det(model): a mirrored instance flips its bitangent
+// View -> clip of the view being drawn: the camera's (the frame block's u_projection), or a
+// light's frustum, a cube face or a cascade (passes/draw_surfaces.h).
+uniform mat4 u_draw_projection;
 
 out vec3 v_position;  // shading space
 out vec3 v_normal;
@@ -32,5 +35,5 @@ void main() {
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;
     v_color = a_color;
-    gl_Position = u_projection * (u_model_view * vec4(a_position, 1.0));
+    gl_Position = u_draw_projection * (u_model_view * vec4(a_position, 1.0));
 }

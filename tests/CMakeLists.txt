@@ -43,10 +43,12 @@ foreach(file ${GBR_GL_TESTS})
   if(GBR_LAST_TEST IN_LIST GBR_BACKEND_SMOKE_TESTS)
     set(osmesa_label osmesa-smoke)
   endif()
+  # One value per property: gtest_discover_tests splits list values into property names.
+  # (LP_NUM_THREADS comes from the caller's environment: scripts/sanitize.sh sets it.)
   gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "egl." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=egl;LP_NUM_THREADS=2" LABELS "gl;egl")
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=egl" LABELS egl)
   gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "osmesa." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=osmesa;LP_NUM_THREADS=2" LABELS "gl;${osmesa_label}")
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=osmesa" LABELS ${osmesa_label})
 endforeach()
 
 # The stress suite: hostile scenes against the reference, GL tests like tier 2 (the OSMesa
@@ -56,9 +58,9 @@ foreach(file ${GBR_STRESS_TESTS})
   gbr_test_executable(${file} "gbr_cli")
   add_dependencies(${GBR_LAST_TEST} gbr)
   gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "egl.stress." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=egl;LP_NUM_THREADS=2" LABELS "gl;egl")
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=egl" LABELS egl)
   gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "osmesa.stress." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=osmesa;LP_NUM_THREADS=2" LABELS "gl;osmesa-full")
+    PROPERTIES ENVIRONMENT "GBR_TEST_BACKEND=osmesa" LABELS osmesa-full)
 endforeach()
 
 # Tier 3: the command line, driven as a user would (exit codes, atomic writes, outputs).

@@ -100,6 +100,13 @@ void PassGraph::addInput(std::string resource, bool available, std::string why_n
 }
 
 void PassGraph::addPass(PassDeclaration declaration) {
+    auto addOnce = [](std::vector<std::string>& names, const std::string& name) {
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    };
+    for (const ResourceModification& m : declaration.modifies) {
+        addOnce(declaration.reads, m.input);
+        addOnce(declaration.writes, m.output);
+    }
     passes_.push_back({std::move(declaration), {}, false});
 }
 
@@ -112,10 +119,12 @@ bool PassGraph::runs(std::string_view pass) const {
 }
 
 bool PassGraph::live(std::string_view resource) const {
-    return std::find(live_.begin(), live_.end(), resource) != live_.end();
+    return std::any_of(live_.begin(), live_.end(),
+                       [&](const std::string& l) { return l == resource || physicalName(l) == resource; });
 }
 
-const ResourceDesc* PassGraph::descriptor(std::string_view resource) const {
+const ResourceDesc* PassGraph::descriptor(std::string_view name) const {
+    const std::string resource = physicalName(name);
     const ResourceDesc* declared = nullptr;  // of a creator that does not run
     for (const GraphPass& p : passes_)
         for (const ResourceCreation& c : p.declaration.creates)
@@ -126,49 +135,128 @@ const ResourceDesc* PassGraph::descriptor(std::string_view resource) const {
     return declared;
 }
 
+std::string versionName(std::string_view resource, std::string_view pass) {
+    return std::string(resource) + "@" + std::string(pass);
+}
+
+std::string PassGraph::physicalName(std::string_view name) const {
+    const auto it = physical_.find(name);
+    return it != physical_.end() ? it->second : std::string(name);
+}
+
+namespace {
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+const ResourceModification* modificationWriting(const PassDeclaration& d, const std::string& output) {
+    for (const ResourceModification& m : d.modifies)
+        if (m.output == output) return &m;
+    return nullptr;
+}
+
+}  // namespace
+
 Result<void> PassGraph::compile() {
-    // The declaration itself: every name resolves, nothing is created twice.
-    // A resource may have alternative creators (the G-buffer's depth or forward's own), of
-    // which at most one may be enabled.
-    std::set<std::string> pass_names, declared, created, created_enabled;
-    for (const Input& in : inputs_) {
-        declared.insert(in.name);
-        created.insert(in.name);  // an input exists from the start; a pass may update it
-    }
-    for (const GraphPass& p : passes_) {
-        const PassDeclaration& d = p.declaration;
+    // The declaration itself: every name resolves, nothing is created twice, every write is
+    // the pass's own creation or a declared modification. A resource may have alternative
+    // creators (the G-buffer's depth or forward's own), of which at most one may be enabled.
+    std::set<std::string> pass_names, inputs, produced, modified_versions;
+    std::map<std::string, std::vector<std::size_t>> producers;  // name -> passes that create or output it
+    std::set<std::string> created_enabled;
+    for (const Input& in : inputs_) inputs.insert(in.name);
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        const PassDeclaration& d = passes_[i].declaration;
         if (!pass_names.insert(d.name).second) return declarationError(d.name, "declared twice");
         if (!d.execute) return declarationError(d.name, "has no execute function");
-        for (const std::string& r : d.reads)
-            if (!declared.contains(r))
-                return declarationError(d.name, "reads '" + r + "', which no input or earlier pass provides");
         for (const ResourceCreation& c : d.creates) {
             if (const auto* t = std::get_if<TextureDesc>(&c.desc))
                 if (const std::string problem = textureDescProblem(*t); !problem.empty())
                     return declarationError(d.name, "creates '" + c.name + "' with " + problem);
-            if (created.contains(c.name) ? d.enabled && created_enabled.contains(c.name) : declared.contains(c.name))
+            if (inputs.contains(c.name) || (d.enabled && created_enabled.contains(c.name)))
                 return declarationError(d.name, "creates '" + c.name + "' again");
             if (d.enabled) created_enabled.insert(c.name);
-            if (std::find(d.writes.begin(), d.writes.end(), c.name) == d.writes.end())
+            if (!contains(d.writes, c.name))
                 return declarationError(d.name, "creates '" + c.name + "' without listing it as written");
-            created.insert(c.name);
+            producers[c.name].push_back(i);
         }
-        for (const std::string& w : d.writes)
-            if (!created.contains(w))
-                return declarationError(d.name, "writes '" + w + "', which nothing creates before it");
-        declared.insert(d.writes.begin(), d.writes.end());
+        for (const ResourceModification& m : d.modifies) {
+            if (!modified_versions.insert(m.input).second)
+                return declarationError(d.name, "modifies '" + m.input +
+                                                    "', which another pass modifies too (modify its output instead)");
+            if (inputs.contains(m.output) || producers.contains(m.output))
+                return declarationError(d.name, "writes version '" + m.output + "', a name already in use");
+            producers[m.output].push_back(i);
+        }
+        for (const std::string& w : d.writes) {
+            const bool own = std::any_of(d.creates.begin(), d.creates.end(),
+                                         [&](const ResourceCreation& c) { return c.name == w; });
+            if (!own && !modificationWriting(d, w))
+                return declarationError(d.name, "writes '" + w +
+                                                    "', which it neither creates nor declares as a modification");
+        }
     }
+    for (const GraphPass& p : passes_)
+        for (const std::string& r : p.declaration.reads)
+            if (!inputs.contains(r) && !producers.contains(r))
+                return declarationError(p.declaration.name, "reads '" + r + "', which no input or pass provides");
     for (const std::string& o : outputs_)
-        if (!declared.contains(o)) return declarationError("(output)", "'" + o + "' is never written");
+        if (!inputs.contains(o) && !producers.contains(o))
+            return declarationError("(output)", "'" + o + "' is never written");
+    physical_.clear();
+    for (std::size_t guard = 0; guard <= passes_.size(); ++guard)  // versions of versions resolve in chains
+        for (const GraphPass& p : passes_)
+            for (const ResourceModification& m : p.declaration.modifies) physical_[m.output] = physicalName(m.input);
 
-    // Forwards: what exists at each point of the chain.
+    // The order: a pass after the producers of what it reads; a modifier of version v after
+    // every other reader of v. Kahn's algorithm, taking the earliest-added ready pass first,
+    // so passes the declarations leave unordered keep the order they were added in.
+    const std::size_t n = passes_.size();
+    std::vector<std::set<std::size_t>> after(n);  // after[i]: passes that must run before i
+    for (std::size_t i = 0; i < n; ++i) {
+        const PassDeclaration& d = passes_[i].declaration;
+        for (const std::string& r : d.reads)
+            if (const auto it = producers.find(r); it != producers.end())
+                for (std::size_t q : it->second)
+                    if (q != i) after[i].insert(q);
+        for (const ResourceModification& m : d.modifies)
+            for (std::size_t j = 0; j < n; ++j)
+                if (j != i && contains(passes_[j].declaration.reads, m.input)) after[i].insert(j);
+    }
+    std::vector<std::size_t> order;
+    std::vector<bool> placed(n, false);
+    while (order.size() < n) {
+        std::size_t next = n;
+        for (std::size_t i = 0; i < n && next == n; ++i)
+            if (!placed[i] && std::all_of(after[i].begin(), after[i].end(), [&](std::size_t q) { return placed[q]; }))
+                next = i;
+        if (next == n) {
+            std::vector<std::string> stuck;
+            for (std::size_t i = 0; i < n; ++i)
+                if (!placed[i]) stuck.push_back(passes_[i].declaration.name);
+            return declarationError(stuck.front(), "is in a cycle of declarations among " + joined(stuck));
+        }
+        placed[next] = true;
+        order.push_back(next);
+    }
+    std::vector<GraphPass> sorted;
+    sorted.reserve(n);
+    for (std::size_t i : order) sorted.push_back(std::move(passes_[i]));
+    passes_ = std::move(sorted);
+
+    // Forwards: what exists at each point of the chain. A modification that does not run
+    // leaves its input unchanged: its output exists when its input does.
     std::set<std::string> available;
     std::map<std::string, std::string> why_missing;
     for (const Input& in : inputs_) {
         if (in.available) available.insert(in.name);
         else why_missing[in.name] = in.why_not;
     }
-    auto explainAbsence = [&](const GraphPass& p) {
+    auto skip = [&](GraphPass& p) {
+        for (const ResourceModification& m : p.declaration.modifies)
+            if (available.contains(m.input)) available.insert(m.output);  // forwarded
+        // A skipped writer explains the absence of what it writes.
         for (const std::string& w : p.declaration.writes)
             if (!available.contains(w) && !why_missing.contains(w))
                 why_missing[w] = p.declaration.name + " is skipped (" + p.reason + ")";
@@ -177,7 +265,7 @@ Result<void> PassGraph::compile() {
         p.runs = false;
         p.reason = p.declaration.reason;
         if (!p.declaration.enabled) {
-            explainAbsence(p);  // a skipped writer explains the absence of what it writes
+            skip(p);
             continue;
         }
         const auto& reads = p.declaration.reads;
@@ -187,32 +275,36 @@ Result<void> PassGraph::compile() {
             const auto why = why_missing.find(*missing);
             // An absent scene input is the whole story ("no transparent material"); an absent
             // intermediate names the resource and why its writer did not run.
-            const bool is_input = std::any_of(inputs_.begin(), inputs_.end(),
-                                              [&](const Input& in) { return in.name == *missing; });
+            const bool is_input = inputs.contains(*missing);
             p.reason = is_input && why != why_missing.end()
                            ? why->second
                            : "needs " + *missing + ", but " +
                                  (why != why_missing.end() ? why->second : "nothing writes it");
-            explainAbsence(p);
+            skip(p);
             continue;
         }
         p.runs = true;
         available.insert(p.declaration.writes.begin(), p.declaration.writes.end());
     }
     // Backwards: a pass whose writes nobody downstream reads is culled, unless it has a side
-    // effect (the readback: its work is the frame's result).
+    // effect (the readback: its work is the frame's result). A needed version that a skipped
+    // modification forwards needs that modification's input.
     std::set<std::string> needed(outputs_.begin(), outputs_.end());
     for (auto it = passes_.rbegin(); it != passes_.rend(); ++it) {
-        if (!it->runs) continue;
         const auto& writes = it->declaration.writes;
-        const bool consumed = std::any_of(writes.begin(), writes.end(),
-                                          [&](const std::string& w) { return needed.contains(w); });
-        if (!consumed && !it->declaration.side_effect) {
-            it->runs = false;
-            it->reason = "nothing reads what it writes (" + joined(writes) + ")";
-            continue;
+        if (it->runs) {
+            const bool consumed = std::any_of(writes.begin(), writes.end(),
+                                              [&](const std::string& w) { return needed.contains(w); });
+            if (!consumed && !it->declaration.side_effect) {
+                it->runs = false;
+                it->reason = "nothing reads what it writes (" + joined(writes) + ")";
+            } else {
+                needed.insert(it->declaration.reads.begin(), it->declaration.reads.end());
+                continue;
+            }
         }
-        needed.insert(it->declaration.reads.begin(), it->declaration.reads.end());
+        for (const ResourceModification& m : it->declaration.modifies)
+            if (needed.contains(m.output)) needed.insert(m.input);
     }
     live_.clear();
     allocated_.clear();
@@ -221,7 +313,8 @@ Result<void> PassGraph::compile() {
         for (const std::string& w : p.declaration.writes)
             if (needed.contains(w) && !live(w)) live_.push_back(w);
         for (const ResourceCreation& c : p.declaration.creates)
-            if (needed.contains(c.name) || !c.only_if_read) allocated_.push_back(c.name);
+            if (needed.contains(c.name) || !c.only_if_read)
+                allocated_.push_back(c.name);
     }
     return {};
 }

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -29,6 +30,10 @@ inline constexpr const char* kOutlineRequest = "image.outline";          // inpu
 inline constexpr const char* kDepth = "depth";  // the G-buffer's, or forward's own
 inline constexpr const char* kRadiance = "hdr.radiance";
 inline constexpr const char* kTerms = "hdr.terms";  // ambient/diffuse/specular/emission/count
+// The radiance after the transparent surfaces are blended over it, and after the outline
+// is drawn into it: the versions (ResourceModification) that the frame's readers read.
+inline constexpr const char* kBlendedRadiance = "hdr.radiance@transparency";
+inline constexpr const char* kFinalRadiance = "hdr.radiance@outline";
 inline constexpr const char* kDecodedPosition = "decoded.position";  // world P, view depth
 inline constexpr const char* kDecodedNormal = "decoded.normal";      // world N, material
 inline constexpr const char* kDecodedAlbedo = "decoded.albedo";      // C_dif
@@ -104,11 +109,26 @@ struct ResourceCreation {
 class PassResources;  // GL side (passes/target_pool.h): the allocated resources
 using PassExecute = std::function<Result<void>(PassResources&)>;
 
+// A read-modify-write, made explicit: the pass reads version `input` of a resource and writes
+// the next version, `output`, into the same texels (blending the transparent surfaces over
+// the lit image, drawing the outline into it). `output` is a new name that later passes read;
+// the graph orders the pass after `input`'s writer and after every other reader of `input`
+// (their reads must see the texels before it changes them). When the pass does not run, its
+// output is its input, unchanged (forwarded), so readers downstream never depend on which
+// optional passes ran. Names: versionName(resource, pass).
+struct ResourceModification {
+    std::string input;
+    std::string output;
+};
+// "hdr.radiance" modified by "transparency": "hdr.radiance@transparency".
+std::string versionName(std::string_view resource, std::string_view pass);
+
 struct PassDeclaration {
     std::string name;
     std::vector<std::string> reads;
     std::vector<std::string> writes;            // every resource it writes, created or not
     std::vector<ResourceCreation> creates;      // what it allocates (a subset of writes)
+    std::vector<ResourceModification> modifies;  // read one version, write the next (added to reads, writes)
     bool enabled = true;
     std::string reason;                         // why it is enabled, or why not
     bool side_effect = false;                   // runs although no pass reads its writes
@@ -125,19 +145,24 @@ class PassGraph {
 public:
     // An input the scene provides, or does not (with the reason, e.g. "no transparent material").
     void addInput(std::string resource, bool available, std::string why_not = {});
-    // Adds a pass, in execution order.
+    // Adds a pass. Passes run in the order their declarations imply (a reader after the
+    // writer of what it reads, a modifier after the other readers of the version it
+    // modifies); among passes the declarations leave unordered, in the order added.
+    // The inputs and outputs of `modifies` are added to reads and writes.
     void addPass(PassDeclaration declaration);
     // A resource the frame hands out without a pass reading it (kept alive as if read).
     void addOutput(std::string resource);
 
-    // Decides which passes run: forwards, a pass runs only when enabled and every resource it
-    // reads is an available input or written by an earlier running pass; backwards from the
-    // outputs and the side-effect passes, a pass is culled when nothing downstream reads
-    // what it writes. Errors (programmer errors in the frame's declaration, caught by tests):
-    // two passes of one name, a pass without an execute function, a read of a resource that
-    // no input and no earlier pass declares, a write nothing creates, a resource created by
-    // two enabled passes (alternative creators, at most one enabled, are fine), a created
-    // resource not listed in writes.
+    // Orders the passes by their declarations, then decides which run: forwards, a pass runs
+    // only when enabled and every resource it reads is an available input or written by a
+    // running pass before it (a modification that does not run forwards its input);
+    // backwards from the outputs and the side-effect passes, a pass is culled when nothing
+    // downstream reads what it writes. Errors (programmer errors in the frame's declaration,
+    // caught by tests): two passes of one name, a pass without an execute function, a read
+    // of a resource that no input and no pass declares, a write the pass neither creates nor
+    // declares as a modification, one version modified by two passes, a cycle, a resource
+    // created by two enabled passes (alternative creators, at most one enabled, are fine), a
+    // created resource not listed in writes, an impossible texture descriptor.
     Result<void> compile();
 
     const std::vector<GraphPass>& passes() const { return passes_; }
@@ -151,6 +176,9 @@ public:
     const std::vector<std::string>& allocatedResources() const { return allocated_; }
     // The descriptor of a created resource (nullptr for inputs and unknown names).
     const ResourceDesc* descriptor(std::string_view resource) const;
+    // The resource whose texels a name holds: itself for inputs and created resources, the
+    // modified resource for a version ("hdr.radiance@outline" -> "hdr.radiance").
+    std::string physicalName(std::string_view name) const;
 
 private:
     struct Input {
@@ -163,6 +191,7 @@ private:
     std::vector<std::string> outputs_;
     std::vector<std::string> live_;
     std::vector<std::string> allocated_;
+    std::map<std::string, std::string, std::less<>> physical_;  // version -> resource
 };
 
 }  // namespace gbr

@@ -48,4 +48,20 @@ ViewSetup makeViewSetup(const Camera& camera, int width, int height) {
     return v;
 }
 
+ViewSetup cubeFaceView(const glm::dvec3& center, int face, int side, double near, double far) {
+    // Forward and up per face: with these, a direction's view-space x and y over its major
+    // axis are GL's (s_c, t_c) / |m_a| (GL 4.5 core, table 8.19), i.e. the cube texel's place.
+    static const glm::dvec3 kForward[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::dvec3 kUp[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    Camera camera;
+    camera.position = center;
+    camera.forward = kForward[face];
+    camera.up = kUp[face];
+    camera.projection = Projection::Perspective;
+    camera.fov_y_deg = 90.0;
+    camera.near = near;
+    camera.far = far;
+    return makeViewSetup(camera, side, side);
+}
+
 }  // namespace gbr

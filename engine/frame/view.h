@@ -31,4 +31,11 @@ inline constexpr double kOrthoDepth = 1e7;
 
 ViewSetup makeViewSetup(const Camera& camera, int width, int height);
 
+// The view of face `face` (0..5: +X -X +Y -Y +Z -Z, GL's cube-map order) of a cube map of
+// side `side` texels centred at `center`: a 90-degree square perspective between `near` and
+// `far` (may be infinite), oriented as GL samples cube maps (its table of major axes), so
+// that the texel a direction d reads is the texel the face's draw wrote for d. A point
+// light's shadow map draws the scene once per face with it.
+ViewSetup cubeFaceView(const glm::dvec3& center, int face, int side, double near, double far);
+
 }  // namespace gbr

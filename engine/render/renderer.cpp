@@ -138,12 +138,13 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         if (!pass.runs) continue;
         if (pass_observer_) pass_observer_(pass.declaration.name, index++, running);
         const auto start = Clock::now();
-        PassResources resources(pool_, pass.declaration);
+        PassResources resources(pool_, pass.declaration, &*graph);
         auto ok = pass.declaration.execute(resources);
         glFinish();
         result.timings.push_back({pass.declaration.name, msSince(start)});
         if (!ok) return std::unexpected(ok.error());
-        pool_.markWritten(pass.declaration);  // its persistent writes hold this frame's contents
+        for (const std::string& w : pass.declaration.writes)  // persistent writes hold this frame's contents
+            pool_.markWritten(graph->physicalName(w));
     }
     if (const char* error = gl::takeGlError(); *error)
         return runtimeError(std::string("OpenGL error during the frame: ") + error);

@@ -161,7 +161,7 @@ TEST(FrameGraphGl, PersistentTargetsSurviveResizesWithTheirTexels) {
         ASSERT_TRUE(fb);
         const float seven[4] = {7.0f, 0.0f, 0.0f, 0.0f};
         glClearNamedFramebufferfv((*fb)->id(), GL_COLOR, 0, seven);
-        pool.markWritten(both.passes()[0].declaration);
+        pool.markWritten("shadow");
     }
     EXPECT_TRUE(pool.contentsValid("shadow"));
     const GLuint shadow_id = pool.texture("shadow").id();

@@ -85,10 +85,12 @@ TEST(PassSkipping, OpaqueSceneRunsNoTransparencyAndAllocatesOnlyWhatIsRead) {
         const FramePlan plan = planOf(baseScene(), {.strategy = strategy});
         EXPECT_FALSE(plan.runs("transparency"));
         EXPECT_FALSE(plan.runs("outline"));
-        // Every resource the frame keeps is read by a pass that runs, or is the image.
+        // Every resource the frame keeps is read by a pass that runs, or is the image: read
+        // in any version (versionName: "hdr.radiance@outline" holds hdr.radiance's texels).
         std::set<std::string> read;
         for (const PlannedPass& p : plan.passes)
-            if (p.runs) read.insert(p.reads.begin(), p.reads.end());
+            if (p.runs)
+                for (const std::string& r : p.reads) read.insert(r.substr(0, r.find('@')));
         for (const std::string& r : plan.live_resources)
             EXPECT_TRUE(read.contains(r)) << r << " is allocated but nothing reads it";
         for (const TargetInfo& a : plan.attachments) EXPECT_NE(a.name, "ids") << "nothing reads ids";

@@ -27,16 +27,35 @@ void skipUnlessEgl() {
 }
 
 struct Stage {
-    const char* file;
-    const char* glslang_stage;
+    std::string file;  // under shaders/
+    std::string glslang_stage;
 };
-constexpr Stage kStages[] = {
-    {"geometry.vert", "vert"}, {"geometry.frag", "frag"}, {"fullscreen.vert", "vert"},
-    {"deferred_lighting.frag", "frag"}, {"forward.frag", "frag"},
-    {"transparent.frag", "frag"}, {"outline.frag", "frag"}, {"gbuffer_decode.frag", "frag"},
-    {"tonemap.frag", "frag"}, {"debug_view.frag", "frag"},
-    {"light_volume.vert", "vert"}, {"light_volume.frag", "frag"}, {"saturate_radiance.comp", "comp"},
-};
+
+// Every shader program stage gbr embeds (the top level of shaders/; common/ holds includes),
+// its glslang stage from its extension: a new shader file is validated without a list to
+// keep up to date.
+std::vector<Stage> shaderStages() {
+    std::vector<Stage> out;
+    for (const auto& [path, text] : embeddedResources()) {
+        const std::string p(path);
+        if (p.rfind("shaders/", 0) != 0 || p.find('/', 8) != std::string::npos) continue;
+        const std::string ext = p.substr(p.rfind('.') + 1);
+        if (ext == "vert" || ext == "frag" || ext == "comp") out.push_back({p.substr(8), ext});
+    }
+    return out;
+}
+
+TEST(ShaderVariants, EveryEmbeddedShaderStageIsValidated) {
+    const std::vector<Stage> stages = shaderStages();
+    auto has = [&](const char* file) {
+        return std::any_of(stages.begin(), stages.end(), [&](const Stage& s) { return s.file == file; });
+    };
+    EXPECT_GE(stages.size(), 14u);
+    EXPECT_TRUE(has("geometry.vert"));
+    EXPECT_TRUE(has("depth_only.frag"));
+    EXPECT_TRUE(has("saturate_radiance.comp"));
+    EXPECT_FALSE(has("common/shading.glsl")) << "includes are not stages";
+}
 
 TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {
     skipUnlessEgl();
@@ -51,13 +70,14 @@ TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {
     std::vector<std::string> files;
     std::map<std::string, std::string> described;
     int index = 0;
+    const std::vector<Stage> stages = shaderStages();
     for (const ShaderFeatures& features : representativeShaderFeatures()) {
-        for (const Stage& stage : kStages) {
+        for (const Stage& stage : stages) {
             auto source = gl::assembleShader(stage.file, features.preludeDefines());
             ASSERT_TRUE(source) << source.error().message;
             const std::string name = "v" + std::to_string(index++) + "." + stage.glslang_stage;
             std::ofstream(dir / name) << *source;
-            described[name] = std::string(stage.file) + " [" + features.describe() + "]";
+            described[name] = stage.file + " [" + features.describe() + "]";
             files.push_back((dir / name).string());
         }
     }
@@ -78,7 +98,7 @@ TEST(ShaderVariants, RepresentativeVariantsCompileWithGlslangValidator) {
         if (output.find(name + "\nERROR") != std::string::npos || output.find("ERROR: " + (dir / name).string()) != std::string::npos)
             failing += "  " + what + "\n";
     EXPECT_EQ(status, 0) << failing << output.substr(0, 4000);
-    EXPECT_EQ(index, int(representativeShaderFeatures().size() * std::size(kStages)));
+    EXPECT_EQ(index, int(representativeShaderFeatures().size() * stages.size()));
     std::filesystem::remove_all(dir);
 }
 

@@ -33,13 +33,11 @@ TEST(PassGraph, CullsWhatNobodyReadsAndExplainsMissingInputs) {
     g.addInput("absent", false, "no such thing in the scene");
     g.addPass(pass("a", {"in"}, {"x", "unused"}, true, "makes x"));
     g.addPass(pass("dead", {"in"}, {"y"}, true, "makes y, which nobody reads"));
-    g.addPass(pass("wants-absent", {"absent", "x"}, {"out"}, true, "needs the absent input"));
-    PassDeclaration b = pass("b", {"x"}, {}, true, "writes out");
-    b.writes = {"out"};  // created by wants-absent, which does not run
-    g.addPass(b);
+    g.addPass(pass("wants-absent", {"absent", "x"}, {"w"}, true, "needs the absent input"));
+    g.addPass(pass("b", {"x"}, {"out"}, true, "writes out"));
     g.addPass(pass("disabled", {"x"}, {"z"}, false, "turned off"));
     PassDeclaration needs_z = pass("needs-z", {"z"}, {}, true, "needs z");
-    needs_z.writes = {"out"};
+    needs_z.modifies = {{"out", "out@z"}};
     g.addPass(needs_z);
     g.addOutput("out");
     ASSERT_TRUE(g.compile());
@@ -101,12 +99,29 @@ TEST(PassGraph, BrokenDeclarationsAreErrors) {
         {"read before anything writes it",
          [](PassGraph& g) { g.addPass(pass("reader", {"never-written"}, {"x"})); },
          "reads 'never-written'"},
-        {"read of a resource written only later",
+        {"a write of another's resource without a declared modification",
          [](PassGraph& g) {
-             g.addPass(pass("early", {"late"}, {"x"}));
-             g.addPass(pass("writer", {"in"}, {"late"}));
+             PassDeclaration p = pass("sneaky", {"in"}, {});
+             p.writes = {"in"};
+             g.addPass(p);
          },
-         "reads 'late'"},
+         "writes 'in', which it neither creates nor declares as a modification"},
+        {"one version modified by two passes",
+         [](PassGraph& g) {
+             PassDeclaration a = pass("blend", {}, {});
+             a.modifies = {{"in", "in@blend"}};
+             PassDeclaration b = pass("outline", {}, {});
+             b.modifies = {{"in", "in@outline"}};
+             g.addPass(a);
+             g.addPass(b);
+         },
+         "modifies 'in', which another pass modifies too"},
+        {"a cycle",
+         [](PassGraph& g) {
+             g.addPass(pass("a", {"b-out"}, {"a-out"}));
+             g.addPass(pass("b", {"a-out"}, {"b-out"}));
+         },
+         "cycle"},
         {"no execute function",
          [](PassGraph& g) {
              PassDeclaration p = pass("lazy", {"in"}, {"x"});
@@ -143,6 +158,73 @@ TEST(PassGraph, BrokenDeclarationsAreErrors) {
         ASSERT_FALSE(result) << c.what;
         EXPECT_NE(result.error().message.find(c.message), std::string::npos) << c.what << ": " << result.error().message;
     }
+}
+
+// A pass that blends into the lit image declares that it reads one version and writes the
+// next; the order follows from those declarations, whatever order the passes were added in.
+PassDeclaration modifier(std::string name, std::string input, std::string output, bool enabled = true) {
+    PassDeclaration p = pass(std::move(name), {}, {}, enabled);
+    p.modifies = {{std::move(input), std::move(output)}};
+    return p;
+}
+
+TEST(PassGraph, TheOrderFollowsFromDeclarationsNotFromInsertion) {
+    PassGraph g;
+    g.addInput("in", true);
+    PassDeclaration readback = pass("readback", {"lit@outline"}, {});
+    readback.side_effect = true;
+    g.addPass(readback);
+    g.addPass(modifier("outline", "lit@transparency", "lit@outline"));
+    g.addPass(modifier("transparency", "lit", "lit@transparency"));
+    // Reads the lit image before transparency changes its texels (write after read).
+    PassDeclaration probe = pass("probe", {"lit"}, {});
+    probe.side_effect = true;
+    g.addPass(probe);
+    g.addPass(pass("lighting", {"in"}, {"lit"}));
+    ASSERT_TRUE(g.compile());
+    std::vector<std::string> order;
+    for (const GraphPass& p : g.passes()) order.push_back(p.declaration.name);
+    EXPECT_EQ(order, (std::vector<std::string>{"lighting", "probe", "transparency", "outline", "readback"}));
+    for (const GraphPass& p : g.passes()) EXPECT_TRUE(p.runs) << p.declaration.name;
+    EXPECT_EQ(g.physicalName("lit@outline"), "lit") << "every version is the lit image's texels";
+    EXPECT_EQ(g.physicalName("lit"), "lit");
+    EXPECT_TRUE(g.live("lit"));
+    EXPECT_EQ(g.allocatedResources(), (std::vector<std::string>{"lit"})) << "versions allocate nothing";
+    ASSERT_NE(g.descriptor("lit@transparency"), nullptr);
+    EXPECT_EQ(versionName(resource::kRadiance, "transparency"), resource::kBlendedRadiance);
+    EXPECT_EQ(versionName(resource::kRadiance, "outline"), resource::kFinalRadiance);
+}
+
+// A modification that does not run leaves its input as it was: the version it would have
+// written is its input, so readers downstream run whichever optional passes ran.
+TEST(PassGraph, ASkippedModificationForwardsItsInput) {
+    PassGraph g;
+    g.addInput("in", true);
+    g.addPass(pass("lighting", {"in"}, {"lit"}));
+    g.addPass(modifier("transparency", "lit", "lit@transparency", false));
+    g.addPass(modifier("outline", "lit@transparency", "lit@outline"));
+    PassDeclaration readback = pass("readback", {"lit@outline"}, {});
+    readback.side_effect = true;
+    g.addPass(readback);
+    ASSERT_TRUE(g.compile());
+    EXPECT_TRUE(g.runs("lighting"));
+    EXPECT_FALSE(g.runs("transparency"));
+    EXPECT_TRUE(g.runs("outline")) << "reads the forwarded lit image";
+    EXPECT_TRUE(g.runs("readback"));
+    // Nothing reads the final version: the outline is culled, the lighting still runs for
+    // a reader of the forwarded version.
+    PassGraph h;
+    h.addInput("in", true);
+    h.addPass(pass("lighting", {"in"}, {"lit"}));
+    h.addPass(modifier("transparency", "lit", "lit@transparency", false));
+    h.addPass(modifier("outline", "lit@transparency", "lit@outline"));
+    PassDeclaration early = pass("early-readback", {"lit@transparency"}, {});
+    early.side_effect = true;
+    h.addPass(early);
+    ASSERT_TRUE(h.compile());
+    EXPECT_TRUE(h.runs("lighting"));
+    EXPECT_FALSE(h.runs("outline"));
+    EXPECT_TRUE(h.runs("early-readback"));
 }
 
 TEST(PassGraph, AlternativeCreatorsOfOneResourceAreFineWhenOneIsEnabled) {
