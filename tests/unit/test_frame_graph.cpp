@@ -347,11 +347,9 @@ TEST(GBufferLayout, LocationsAndUnitsAreDistinctAndBecomeDefines) {
 TEST(ShaderVariants, RepresentativeSetCoversEveryFlagAloneAndWithEverythingElse) {
     const auto set = representativeShaderFeatures();
     // Every flag is on somewhere with all others off, and off somewhere with all others on.
+    // The flags come from the one table that makes them, so a new flag is covered unasked.
     ShaderFeatures all;
-    for (bool* f : {&all.directional, &all.point, &all.spot, &all.specular, &all.toon, &all.textures,
-                    &all.normal_maps, &all.emissive_textures, &all.metallic_roughness_textures,
-                    &all.write_ids, &all.write_terms, &all.long_light_loops})
-        *f = true;
+    for (const ShaderFeatureFlag& flag : kShaderFeatureFlags) all.*(flag.member) = true;
     const auto flags = all.defines();
     for (const std::string& flag : flags) {
         bool alone = false, all_but = false;
