@@ -291,26 +291,23 @@ TEST(PassGraph, ImpossibleTextureDescriptorsAreDeclarationErrors) {
         {{.kind = TextureKind::Texture2DArray, .layers = 0}, "fewer than one layer"},
         {{.levels = 0}, "fewer than one mip level"},
     };
-    for (const Case& c : cases) {
+    auto compileMaking = [](const TextureDesc& desc) {  // one pass creating "map" from desc
         PassGraph g;
         g.addInput("in", true);
         PassDeclaration d = pass("maker", {"in"}, {"map"}, true);
-        d.creates = {{"map", c.desc}};
+        d.creates = {{"map", desc}};
         g.addPass(std::move(d));
         g.addOutput("map");
-        const auto result = g.compile();
+        return g.compile();
+    };
+    for (const Case& c : cases) {
+        const auto result = compileMaking(c.desc);
         ASSERT_FALSE(result) << c.message;
         EXPECT_NE(result.error().message.find("'map'"), std::string::npos) << result.error().message;
         EXPECT_NE(result.error().message.find(c.message), std::string::npos) << result.error().message;
     }
     // The same graph with a possible descriptor compiles (the cases fail for their descriptor).
-    PassGraph g;
-    g.addInput("in", true);
-    PassDeclaration d = pass("maker", {"in"}, {"map"}, true);
-    d.creates = {{"map", TextureDesc{.width = 4, .height = 4, .kind = TextureKind::CubeMap, .levels = 3}}};
-    g.addPass(std::move(d));
-    g.addOutput("map");
-    EXPECT_TRUE(g.compile());
+    EXPECT_TRUE(compileMaking(TextureDesc{.width = 4, .height = 4, .kind = TextureKind::CubeMap, .levels = 3}));
 }
 
 TEST(GBufferLayout, FullLayoutIsTheAccuracyBaseline) {
