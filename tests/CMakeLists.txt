@@ -14,6 +14,12 @@ function(gbr_test_executable file libs)
   target_compile_definitions(${name} PRIVATE
     GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
     GBR_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}" GBR_BINARY="$<TARGET_FILE:gbr>")
+  if(GBR_SANITIZE)
+    # The sanitized CI build optimises gbr's libraries (-O1), where the tests spend their
+    # time, but not the test files themselves: they compile 40 % faster at -O0 and run the
+    # same checks (docs/hardening.md).
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   set(GBR_LAST_TEST ${name} PARENT_SCOPE)
 endfunction()
 
@@ -70,7 +76,10 @@ foreach(script ${GBR_CLI_TESTS})
   string(REGEX REPLACE "^test_" "" name ${name})
   add_test(NAME cli.${name}
     COMMAND bash ${script} $<TARGET_FILE:gbr> ${CMAKE_SOURCE_DIR} ${GBR_GLTF_SAMPLES})
-  set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2")
+  # COST: the CLI scripts are the suite's longest tests (10-35 s, many gbr processes each);
+  # CTest starts the costliest first, so they overlap the many short GL tests instead of
+  # running alone at the end.
+  set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2" COST 100)
 endforeach()
 
 # Tier 4: the viewer. Its input handling needs no window; the command itself runs under a
@@ -81,4 +90,4 @@ gbr_test_executable(${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_view_command.cpp "gb
 add_dependencies(${GBR_LAST_TEST} gbr)
 add_test(NAME viewer.command
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_under_xvfb.sh $<TARGET_FILE:${GBR_LAST_TEST}>)
-set_tests_properties(viewer.command PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2")
+set_tests_properties(viewer.command PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2" COST 100)
