@@ -5,9 +5,10 @@ include(GoogleTest)
 set(GBR_GLTF_SAMPLES "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
 find_program(GLSLANG_VALIDATOR glslangValidator)
 
-# A test executable over `sources` (each GL test file is one; the unit tests share one).
-function(gbr_test_executable_of name sources libs)
-  add_executable(${name} ${sources})
+# One executable per test file, so a file's tests build and fail on their own.
+function(gbr_test_executable file libs)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -19,23 +20,17 @@ function(gbr_test_executable_of name sources libs)
     # same checks (docs/hardening.md).
     target_compile_options(${name} PRIVATE -O0)
   endif()
-endfunction()
-
-# One executable per GL test file, named after it (the OSMesa smoke set below is per file).
-function(gbr_test_executable file libs)
-  get_filename_component(name ${file} NAME_WE)
-  gbr_test_executable_of(${name} ${file} "${libs}")
   set(GBR_LAST_TEST ${name} PARENT_SCOPE)
 endfunction()
 
-# Tier 1: plain-data tests (scene, image, metrics, reference), no GL context needed: one
-# executable (unit_tests), which saves 33 links of every library (a minute of a sanitized
-# build); CTest still runs and reports each test on its own. The fuzz findings replay
-# through the fuzz targets' own entry points and property checks (fuzz/fuzz_inputs.cpp).
+# Tier 1: plain-data tests (scene, image, metrics, reference), no GL context needed.
 file(GLOB GBR_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-gbr_test_executable_of(unit_tests "${GBR_UNIT_TESTS};${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.cpp"
-  "gbr_reference;gbr_frame;gbr_scene;gbr_image")
-gtest_discover_tests(unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+foreach(file ${GBR_UNIT_TESTS})
+  gbr_test_executable(${file} "gbr_reference;gbr_frame;gbr_scene;gbr_image")
+  gtest_discover_tests(${GBR_LAST_TEST} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+endforeach()
+# The fuzz findings replay through the fuzz targets' own entry points and property checks.
+target_sources(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.cpp)
 
 # Tier 2: GL tests, run once per headless backend (GBR_TEST_BACKEND selects it). Both
 # backends drive the same Mesa llvmpipe through different context front ends, so only the
