@@ -4,6 +4,7 @@
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
 #include "passes/target_pool.h"
+#include "util/shading_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,7 +69,7 @@ bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
     const glm::dvec3 abc(g.attenuation_one_minus_cos_inner);
     const double peak = std::max({double(g.intensity_exponent.r), double(g.intensity_exponent.g),
                                   double(g.intensity_exponent.b)});
-    if (peak / std::max(abc.x + abc.y * d + abc.z * d * d, 1e-8) < eps) return false;
+    if (peak / std::max(abc.x + abc.y * d + abc.z * d * d, kMinAttenuation) < eps) return false;
     if (g.position_range.w > 0.0f && d >= g.position_range.w) return false;
     if (!spot || d == 0.0) return true;
     return 1.0 - glm::dot(from / d, glm::dvec3(g.direction_one_minus_cos_cutoff)) <= g.direction_one_minus_cos_cutoff.w;
@@ -78,9 +79,9 @@ bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
 // them) binned into the tiles of `grid`, or into `clusters` whose slices span the visible
 // geometry's depth, not the camera's (possibly infinite) far. Records the grid in `out`.
 Result<LightBins> binLights(const FrameContext& frame, const TileGrid& grid, const TileDepths& depths,
-                            ClusterGrid* clusters, LightCullingBuffers& out) {
+                            ClusterGrid* clusters, LightCullingResult& out) {
     const LightList& lights = frame.plan.lights;
-    const std::size_t first = lights.directional_end;
+    const std::size_t first = lights.unboundedEnd();
     const std::span<const LightBounds> bounds(lights.bounds.data() + first, lights.bounds.size() - first);
     out.tiles_x = grid.tilesX();
     out.tiles_y = grid.tilesY();
@@ -119,7 +120,8 @@ LightCullingStats listStats(const LightBins& bins) {
 
 // The cell table (offset, count per cell) and the indices, which refer to the full light list
 // (the bins index the span after the `first` directional lights), into the buffer textures.
-Result<void> uploadLists(const LightBins& bins, std::size_t first, LightCullingBuffers& out) {
+Result<void> uploadLists(const LightBins& bins, std::size_t first, gl::BufferTexture& cells,
+                         gl::BufferTexture& indices_table) {
     std::vector<std::uint32_t> indices(bins.indices);
     for (std::uint32_t& i : indices) i += std::uint32_t(first);
     std::vector<std::uint32_t> table(2 * bins.cellCount());
@@ -134,8 +136,8 @@ Result<void> uploadLists(const LightBins& bins, std::size_t first, LightCullingB
                                                             " entries in " + std::to_string(bins.cellCount()) +
                                                             " cells exceed the GL limit of " +
                                                             std::to_string(texel_limit) + " texels per buffer texture"});
-    out.cells.upload("light.cells", GL_RG32UI, table.data(), table.size() * 4);
-    out.indices.upload("light.indices", GL_R32UI, indices.data(), indices.size() * 4);
+    cells.upload("light.cells", GL_RG32UI, table.data(), table.size() * 4);
+    indices_table.upload("light.indices", GL_R32UI, indices.data(), indices.size() * 4);
     return {};
 }
 
@@ -146,7 +148,7 @@ Result<void> uploadLists(const LightBins& bins, std::size_t first, LightCullingB
 std::uint64_t countOraclePairs(const FrameContext& frame, const TileGrid& grid, const TileDepths& depths,
                                const ClusterGrid* clusters, const LightBins& bins) {
     const LightList& lights = frame.plan.lights;
-    const std::size_t first = lights.directional_end;
+    const std::size_t first = lights.unboundedEnd();
     const glm::dmat4 inverse = glm::inverse(frame.view.projection);
     const int w = grid.width, h = grid.height;
     std::uint64_t pairs = 0;
@@ -165,17 +167,17 @@ std::uint64_t countOraclePairs(const FrameContext& frame, const TileGrid& grid, 
             pairs += first;
             for (std::uint32_t i : bins.list(cell)) {
                 const std::size_t index = first + i;
-                pairs += reaches(lights.lights[index], index >= lights.point_end, shaded, frame.options.cutoff);
+                pairs += reaches(lights.lights[index], index >= lights.begin(LightType::Spot), shaded, frame.options.cutoff);
             }
         }
     return pairs;
 }
 
-void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered) {
+void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered, LightCullingResult& culling) {
     const int tile = frame.options.tile_size;
     const TileGrid grid{frame.view.width, frame.view.height, tile};
     const std::size_t cells = grid.tileCount() * std::size_t(clustered ? frame.options.cluster_slices : 1);
-    const std::size_t lights = frame.plan.lights.lights.size() - frame.plan.lights.directional_end;
+    const std::size_t lights = frame.plan.lights.lights.size() - frame.plan.lights.unboundedEnd();
     PassDeclaration pass{
         .name = "light-culling",
         .reads = {kDepthAttachment, resource::kLights},
@@ -188,14 +190,16 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
                   (clustered ? " x " + std::to_string(frame.options.cluster_slices) + " depth slices)" : ")") +
                   " from the depth buffer's bounds",
     };
-    pass.execute = [&frame, grid, clustered](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, grid, clustered, &out = culling](PassResources& res) -> Result<void> {
         const TileDepths depths = tileDepthBounds(res.texture(kDepthAttachment), grid, frame.view.projection);
-        LightCullingBuffers& out = *frame.culling;
         ClusterGrid clusters{grid, frame.options.cluster_slices, 1.0, 2.0};
         auto bins = binLights(frame, grid, depths, clustered ? &clusters : nullptr, out);
         if (!bins) return std::unexpected(bins.error());
         out.stats = listStats(*bins);
-        if (auto ok = uploadLists(*bins, frame.plan.lights.directional_end, out); !ok) return ok;
+        if (auto ok = uploadLists(*bins, frame.plan.lights.unboundedEnd(), res.writableTable(resource::kCulledLightCells),
+                                  res.writableTable(resource::kCulledLightIndices));
+            !ok)
+            return ok;
         if (frame.options.oracle) {
             out.stats.oracle_pairs = countOraclePairs(frame, grid, depths, clustered ? &clusters : nullptr, *bins);
             out.stats.oracle_counted = true;
@@ -207,14 +211,14 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered)
 
 }  // namespace
 
-void addTiledPasses(PassGraph& graph, const FrameContext& frame) {
-    addCullingPass(graph, frame, false);
-    addDeferredLightingPass(graph, frame, 1);
+void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
+    addCullingPass(graph, frame, false, culling);
+    addDeferredLightingPass(graph, frame, 1, true, &culling);
 }
 
-void addClusteredPasses(PassGraph& graph, const FrameContext& frame) {
-    addCullingPass(graph, frame, true);
-    addDeferredLightingPass(graph, frame, 2);
+void addClusteredPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
+    addCullingPass(graph, frame, true, culling);
+    addDeferredLightingPass(graph, frame, 2, true, &culling);
 }
 
 }  // namespace gbr

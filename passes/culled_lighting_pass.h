@@ -28,18 +28,24 @@ struct LightCullingStats {
     bool oracle_counted = false;
 };
 
-// The lists of the last frame live here, across frames (both grow as needed), as buffer
-// textures: cells as RG32UI (offset, count), indices as R32UI.
-struct LightCullingBuffers {
+// The lists themselves live across frames in the renderer (both grow as needed) as buffer
+// textures, cells as RG32UI (offset, count) and indices as R32UI, imported into the graph as
+// light.cells and light.indices (passes/frame_tables.h), which light-culling modifies.
+struct LightListTables {
     gl::BufferTexture cells;
     gl::BufferTexture indices;
+};
+
+// What light-culling publishes besides the lists: the grid they were built on, for the
+// lighting shader's cell lookup (the lighting pass after it reads this), and their statistics.
+struct LightCullingResult {
     LightCullingStats stats;
-    // The grid the lists were built on, for the lighting shader's cell lookup.
     int tiles_x = 0, tiles_y = 0, slices = 1;
     double slice_scale = 0.0, slice_bias = 0.0;
 };
 
-void addTiledPasses(PassGraph& graph, const FrameContext& frame);
-void addClusteredPasses(PassGraph& graph, const FrameContext& frame);
+// `culling` is written by the light-culling pass when it runs and read by the lighting pass.
+void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling);
+void addClusteredPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling);
 
 }  // namespace gbr

@@ -16,6 +16,7 @@ void addDecodePass(PassGraph& graph, const FrameContext& frame) {
     std::vector<std::string> reads;
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());
+    reads.push_back(resource::kMaterials);  // the emission
     const TextureDesc rgba32f{PixelFormat::RGBA32F};
     PassDeclaration pass{
         .name = "decode",

@@ -9,17 +9,17 @@
 
 namespace gbr {
 
-void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame) {
+void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame, std::uint64_t& shaded_fragments) {
     PassDeclaration pass{
         .name = "forward-opaque",
-        .reads = {resource::kOpaqueSurfaces, resource::kLights},
+        .reads = {resource::kOpaqueSurfaces, resource::kLights, resource::kLightReach, resource::kMaterials},
         .writes = {resource::kRadiance, kDepthAttachment},
         .creates = hdrTargetCreations(false),
         .enabled = true,
         .reason = "strategy forward: every opaque fragment loops over all lights",
     };
     pass.creates.push_back({kDepthAttachment, TextureDesc{PixelFormat::Depth32F}});
-    pass.execute = [&frame](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, &shaded_fragments](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
         features.write_ids = false;
         features.write_terms = false;
@@ -47,7 +47,7 @@ void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame) {
         GLuint64 samples = 0;
         glGetQueryObjectui64v(query, GL_QUERY_RESULT, &samples);
         glDeleteQueries(1, &query);
-        frame.readback->forward_fragments = samples;
+        shaded_fragments = samples;
         return {};
     };
     graph.addPass(std::move(pass));

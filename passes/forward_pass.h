@@ -4,10 +4,14 @@
 
 #include "frame/pass_graph.h"
 
+#include <cstdint>
+
 namespace gbr {
 
 struct FrameContext;
 
-void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame);
+// The fragments that ran the lighting shader (an occlusion query, overdraw included) go to
+// `shaded_fragments` (and nothing else).
+void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame, std::uint64_t& shaded_fragments);
 
 }  // namespace gbr

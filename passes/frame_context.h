@@ -1,6 +1,10 @@
-// What the passes of one frame may need, alive from building the frame graph to the end of
-// its execution. Each pass's add function captures it; while only planning (gbr info,
-// --explain) the GL members are null and no execute runs.
+// What the passes of one frame may read, alive from building the frame graph to the end of
+// its execution: the frame's plan and inputs, and the GL services (the scene's meshes and
+// textures, the program cache, the attribute-less vertex array). Everything here is read-only
+// but the program cache, which compiles on first use. A pass writes only what it declared:
+// its resources (PassResources) and the one CPU-side output its add function is handed
+// (FrameOutputs below). While only planning (gbr info, --explain) the GL members are null and
+// no execute runs.
 #pragma once
 
 #include "frame/frame_plan.h"
@@ -24,8 +28,14 @@ struct FrameContext {
     const SceneResources* resources = nullptr;
     ProgramCache* programs = nullptr;
     const gl::VertexArray* fullscreen = nullptr;  // attribute-less, for fullscreen triangles
-    FrameReadback* readback = nullptr;            // where the readback pass puts the images
-    LightCullingBuffers* culling = nullptr;       // tiled and clustered: the lists, across frames
+};
+
+// What the passes hand back to the CPU. The graph builder gives each pass the member it
+// writes and nothing else.
+struct FrameOutputs {
+    FrameReadback& readback;           // the readback pass (the present pass: display only)
+    LightCullingResult& culling;       // light-culling; the lighting pass after it reads it
+    std::uint64_t& forward_fragments;  // forward-opaque's occlusion query
 };
 
 }  // namespace gbr

@@ -15,12 +15,16 @@
 
 namespace gbr {
 
-Result<PassGraph> buildFrameGraph(const FrameContext& frame) {
+Result<PassGraph> buildFrameGraph(const FrameContext& frame, const FrameOutputs& outputs) {
     using namespace resource;
     PassGraph graph;
     graph.addInput(kOpaqueSurfaces, true);
     graph.addInput(kLights, true);
-    // The renderer's growable light-list buffers (tiled, clustered), written by light-culling.
+    graph.addInput(kLightReach, true);
+    graph.addInput(kMaterials, true);
+    // Imported tables (passes/frame_tables.h): the light list's records and reach spheres,
+    // the material table, and the renderer's growable light-list buffers (tiled, clustered),
+    // which light-culling modifies.
     graph.addInput(kLightCells, true);
     graph.addInput(kLightIndices, true);
     graph.addInput(kTransparentSurfaces, frame.plan.transparent_draws > 0 || frame.options.disable_skips,
@@ -28,16 +32,16 @@ Result<PassGraph> buildFrameGraph(const FrameContext& frame) {
     graph.addInput(kOutlineRequest, frame.image.outline.has_value(), "no outline requested");
 
     addGeometryPass(graph, frame);
-    addLightingStrategyPasses(graph, frame);
+    addLightingStrategyPasses(graph, frame, outputs);
     addTransparencyPass(graph, frame);
     addOutlinePass(graph, frame);
     addDecodePass(graph, frame);
     if (frame.options.display) {  // to a window: tonemap or a debug view, presented
         addTonemapPass(graph, frame);
         addDebugViewPass(graph, frame);
-        addPresentPass(graph, frame);
+        addPresentPass(graph, frame, outputs.readback.display);
     } else {
-        addReadbackPass(graph, frame);
+        addReadbackPass(graph, frame, outputs.readback);
     }
     // disable_skips writes the ids although nothing reads them (to show they change nothing).
     if (frame.options.disable_skips && frame.plan.features.write_ids &&

@@ -11,9 +11,12 @@
 namespace gbr {
 
 struct FrameContext;
+struct FrameOutputs;
 
-// Declares and compiles the frame's graph. An error here is a programmer error in a pass's
-// declaration (an unknown resource, a pass without an execute function).
-Result<PassGraph> buildFrameGraph(const FrameContext& frame);
+// Declares and compiles the frame's graph; the passes write their CPU-side results into
+// `outputs` (each pass its own member), which must outlive the graph. An error here is a
+// programmer error in a pass's declaration (an unknown resource, a pass without an execute
+// function).
+Result<PassGraph> buildFrameGraph(const FrameContext& frame, const FrameOutputs& outputs);
 
 }  // namespace gbr

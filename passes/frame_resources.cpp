@@ -11,7 +11,7 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
     FrameUniforms u{};
     u.projection = glm::mat4(view.projection);
     u.inverse_projection = glm::mat4(glm::inverse(view.projection));
-    u.light_ranges = glm::uvec4(lights.directional_end, lights.point_end, lights.spot_end, 0u);
+    for (std::size_t k = 0; k < kLightKindCount; ++k) u.light_ranges[int(k)] = lights.ends[k];
     u.ambient = glm::vec4(glm::vec3(ambient), 0.0f);
     u.viewport = glm::vec4(float(view.width), float(view.height), 1.0f / float(view.width),
                            1.0f / float(view.height));
@@ -35,10 +35,10 @@ std::uint64_t FrameResources::evaluatedPairs() const {
     return (std::uint64_t(words[1]) << 32) | words[0];
 }
 
-void FrameResources::bind(const SceneResources& scene) const {
-    lights_.bind(binding::kUnitLightTable);
-    reach_.bind(binding::kUnitLightReachTable);
-    scene.materials.bind(binding::kUnitMaterialTable);
+void FrameResources::bind(const SceneResources& scene, TargetPool& pool) const {
+    pool.importTable(resource::kLights, lights_);
+    pool.importTable(resource::kLightReach, reach_);
+    pool.importTable(resource::kMaterials, scene.materials);
     uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
     counters_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kCounters);
 }

@@ -1,7 +1,10 @@
-// Per-frame GPU data: the culled light list and its reach spheres (buffer textures) and the frame uniforms (projection,
-// light ranges, ambient, viewport, cutoff), bound at the binding points of
-// shaders/common/bindings.glsl. The buffers live across frames and are rewritten in place;
-// the light buffer grows (never shrinks) when a frame has more lights than it holds.
+// Per-frame GPU data: the culled light list and its reach spheres (buffer textures, imported
+// into the frame graph as "lights" and "lights.reach" and bound for the passes that declare
+// them, passes/frame_tables.h), and the frame-wide constants every shader may read: the frame
+// uniforms (projection, light ranges, ambient, viewport, cutoff) and the pair counters, bound
+// once per frame at the binding points of shaders/common/bindings.glsl. The buffers live
+// across frames and are rewritten in place; the light buffer grows (never shrinks) when a
+// frame has more lights than it holds.
 #pragma once
 
 #include "frame/view.h"
@@ -9,6 +12,7 @@
 #include "gl/buffer_texture.h"
 #include "lighting/light_list.h"
 #include "passes/scene_resources.h"
+#include "passes/target_pool.h"
 
 namespace gbr {
 
@@ -16,7 +20,8 @@ class FrameResources {
 public:
     void update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
                 const glm::dvec3& background, double cutoff);
-    void bind(const SceneResources& scene) const;
+    // Binds the uniforms and the counters (frame-wide) and imports the tables into `pool`.
+    void bind(const SceneResources& scene, TargetPool& pool) const;
     // The pixel-light pairs the lighting shaders counted this frame (zeroed by update()).
     std::uint64_t evaluatedPairs() const;
 

@@ -14,7 +14,7 @@ void addGeometryPass(PassGraph& graph, const FrameContext& frame) {
     const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
     PassDeclaration pass{
         .name = "geometry",
-        .reads = {resource::kOpaqueSurfaces},
+        .reads = {resource::kOpaqueSurfaces, resource::kMaterials},
         .enabled = deferred,
         .reason = deferred ? "opaque and alpha-masked surfaces into the " + std::string(gbufferLayoutName(layout.kind)) +
                                  " G-buffer"

@@ -7,6 +7,8 @@
 #include "passes/pass_state.h"
 #include "passes/target_pool.h"
 
+#include <stdexcept>
+
 namespace gbr {
 
 std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
@@ -19,20 +21,22 @@ std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
     return out;
 }
 
-void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists, bool local_lights) {
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists, bool local_lights,
+                             const LightCullingResult* culling) {
+    if (light_lists > 0 && !culling) throw std::logic_error("lighting pass: light lists without their culling pass");
     const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
     const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
     std::vector<std::string> reads;
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
-    reads.push_back(resource::kLights);
+    reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
     if (light_lists > 0) {
         reads.push_back(resource::kCulledLightCells);
         reads.push_back(resource::kCulledLightIndices);
     }
     const bool terms = frame.options.dump;
     const std::size_t lights = frame.plan.lights.lights.size();
-    const std::size_t directional = frame.plan.lights.directional_end;
+    const std::size_t directional = frame.plan.lights.unboundedEnd();
     const std::string what =
         !local_lights ? "ambient, emission and " + std::to_string(directional) + " directional light" +
                             (directional == 1 ? "" : "s") + " at every pixel (point and spot lights by their volumes)"
@@ -49,14 +53,16 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
                   ", background pixels not lit",
     };
     if (terms) pass.writes.push_back(resource::kTerms);
-    pass.execute = [&frame, present, terms, light_lists, local_lights](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, present, terms, light_lists, local_lights, culling](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
-        if (!local_lights) features.point = features.spot = false;
+        if (!local_lights)  // the light volumes evaluate every positioned kind
+            for (const LightKind& kind : kLightKinds)
+                if (kind.positioned) features.*lightKindFlag(kind.type) = false;
         features.light_lists = light_lists;
         features.tile_size = light_lists > 0 ? unsigned(frame.options.tile_size) : 0u;
         // A pixel of a culled strategy loops over its cell's list (and the directional lights).
         if (light_lists > 0)
-            features.long_light_loops = frame.culling->stats.max_list + frame.plan.lights.directional_end >
+            features.long_light_loops = culling->stats.max_list + frame.plan.lights.unboundedEnd() >
                                             kPlainLightLoopLimit || frame.options.disable_skips;
         features.textures = false;  // textures were sampled by the geometry pass
         features.write_ids = false;
@@ -83,9 +89,7 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
             if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
         const gl::Program& p = **program;
         if (light_lists > 0) {
-            const LightCullingBuffers& lists = *frame.culling;
-            lists.cells.bind(binding::kUnitLightCells);
-            lists.indices.bind(binding::kUnitLightIndices);
+            const LightCullingResult& lists = *culling;  // the lists are bound as declared tables
             p.set("u_tile_count", glm::uvec2(unsigned(lists.tiles_x), unsigned(lists.tiles_y)));
             if (light_lists == 2) {
                 p.set("u_slices", lists.slices);

@@ -18,8 +18,10 @@ struct FrameContext;
 // pass also reads light.cells and light.indices from the light-culling pass).
 // `local_lights` false: ambient, emission and directional lights only, point and spot lights
 // compiled out (strategy volumes, whose light-volume pass adds them after).
+// `culling` (light lists only): what the light-culling pass before it published.
+struct LightCullingResult;
 void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists = 0,
-                             bool local_lights = true);
+                             bool local_lights = true, const LightCullingResult* culling = nullptr);
 
 namespace resource {
 inline constexpr const char* kLightCells = "light.cells";

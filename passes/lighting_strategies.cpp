@@ -10,13 +10,13 @@
 
 namespace gbr {
 
-void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame) {
+void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame, const FrameOutputs& outputs) {
     switch (frame.plan.strategy) {
         case LightingStrategy::DeferredNaive: addDeferredLightingPass(graph, frame); return;
-        case LightingStrategy::Forward: addForwardOpaquePass(graph, frame); return;
+        case LightingStrategy::Forward: addForwardOpaquePass(graph, frame, outputs.forward_fragments); return;
         case LightingStrategy::Volumes: addVolumePasses(graph, frame); return;
-        case LightingStrategy::Tiled: addTiledPasses(graph, frame); return;
-        case LightingStrategy::Clustered: addClusteredPasses(graph, frame); return;
+        case LightingStrategy::Tiled: addTiledPasses(graph, frame, outputs.culling); return;
+        case LightingStrategy::Clustered: addClusteredPasses(graph, frame, outputs.culling); return;
         case LightingStrategy::Auto: break;
     }
     throw std::logic_error("frame graph: the plan's strategy is unresolved");

@@ -10,10 +10,11 @@
 namespace gbr {
 
 struct FrameContext;
+struct FrameOutputs;
 
 // deferred-naive: the lighting pass; forward: forward-opaque; tiled and clustered: light
-// culling, then the lighting pass over the lists.
-void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame);
+// culling, then the lighting pass over the lists. Each pass gets its own member of `outputs`.
+void addLightingStrategyPasses(PassGraph& graph, const FrameContext& frame, const FrameOutputs& outputs);
 
 // The versions of the radiance and of the dump's terms that a strategy's passes leave: the
 // lighting pass's own, or the light volumes' sums over them (strategy volumes).

@@ -23,7 +23,7 @@ ImageRGBA8 readDisplayPixels(int width, int height) {
 
 }  // namespace
 
-void addPresentPass(PassGraph& graph, const FrameContext& frame) {
+void addPresentPass(PassGraph& graph, const FrameContext& frame, ImageRGBA8& display) {
     const bool to_window = frame.options.display && frame.options.display->to_window;
     const bool capture = frame.options.display && frame.options.display->capture;
     PassDeclaration pass{
@@ -35,7 +35,7 @@ void addPresentPass(PassGraph& graph, const FrameContext& frame) {
                   (capture ? ", read back for a screenshot" : ""),
         .side_effect = true,
     };
-    pass.execute = [&frame, to_window, capture](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, &display, to_window, capture](PassResources& res) -> Result<void> {
         auto fb = res.framebuffer({resource::kDisplayColor});
         if (!fb) return std::unexpected(fb.error());
         const GLuint source = (*fb)->id();
@@ -57,7 +57,7 @@ void addPresentPass(PassGraph& graph, const FrameContext& frame) {
                 glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
                 glNamedFramebufferReadBuffer(source, GL_COLOR_ATTACHMENT0);
             }
-            frame.readback->display = readDisplayPixels(w, h);
+            display = readDisplayPixels(w, h);
         }
         return {};
     };

@@ -6,12 +6,14 @@
 #pragma once
 
 #include "frame/pass_graph.h"
+#include "image/image.h"
 #include "passes/display_target.h"
 
 namespace gbr {
 
 struct FrameContext;
 
-void addPresentPass(PassGraph& graph, const FrameContext& frame);
+// With RenderOptions::capture, the presented pixels go to `display` (and nothing else).
+void addPresentPass(PassGraph& graph, const FrameContext& frame, ImageRGBA8& display);
 
 }  // namespace gbr

@@ -30,7 +30,7 @@ std::vector<float> readRgba(const gl::Texture2D& texture) { return readTopDown<f
 
 }  // namespace
 
-void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
+void addReadbackPass(PassGraph& graph, const FrameContext& frame, FrameReadback& readback) {
     const std::string ids = gbufferLayout(frame.plan.layout).attachment("ids").resource();
     const bool deferred = strategyUsesGBuffer(frame.plan.strategy);
     const bool want_ids = (frame.options.write_ids || frame.options.dump) && deferred;
@@ -54,8 +54,7 @@ void addReadbackPass(PassGraph& graph, const FrameContext& frame) {
         .enabled = true,
         .reason = reason,
         .side_effect = true,
-        .execute = [&frame, ids, want_ids, dump, terms](PassResources& res) -> Result<void> {
-            FrameReadback& out = *frame.readback;
+        .execute = [&out = readback, ids, want_ids, dump, terms](PassResources& res) -> Result<void> {
             const gl::Texture2D& radiance = res.texture(resource::kFinalRadiance);
             out.radiance.width = radiance.width();
             out.radiance.height = radiance.height();

@@ -55,11 +55,9 @@ struct FrameReadback {
     std::vector<float> object_ids;
     std::vector<float> primitive_ids;
     std::optional<DumpBuffers> dump;  // with RenderOptions::dump
-    // Strategy forward: fragments that ran the lighting shader (an occlusion query over the
-    // forward-opaque pass), overdraw included.
-    std::uint64_t forward_fragments = 0;
 };
 
-void addReadbackPass(PassGraph& graph, const FrameContext& frame);
+// The pass writes the images into `out` (and nothing else).
+void addReadbackPass(PassGraph& graph, const FrameContext& frame, FrameReadback& out);
 
 }  // namespace gbr

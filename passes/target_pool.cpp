@@ -157,12 +157,6 @@ const gl::Buffer& TargetPool::buffer(std::string_view name) const {
     return e.buffer;
 }
 
-Result<const gl::Framebuffer*> TargetPool::framebuffer(const std::vector<std::string>& colors,
-                                                       std::string_view depth) {
-    std::vector<AttachmentRef> refs(colors.begin(), colors.end());
-    return framebuffer(refs, AttachmentRef(std::string(depth)));
-}
-
 Result<const gl::Framebuffer*> TargetPool::framebuffer(const std::vector<AttachmentRef>& colors,
                                                        const AttachmentRef& depth) {
     auto keyOf = [](const AttachmentRef& a) {
@@ -203,6 +197,27 @@ void TargetPool::markWritten(std::string_view name) {
         it->second.contents_valid = true;
 }
 
+void TargetPool::importTable(std::string name, const gl::BufferTexture& table) {
+    imports_[std::move(name)] = Import{&table, nullptr};
+}
+
+void TargetPool::importTable(std::string name, gl::BufferTexture& table) {
+    imports_[std::move(name)] = Import{&table, &table};
+}
+
+const gl::BufferTexture& TargetPool::table(std::string_view name) const {
+    const auto it = imports_.find(name);
+    if (it == imports_.end()) throw std::logic_error("no imported table '" + std::string(name) + "'");
+    return *it->second.table;
+}
+
+gl::BufferTexture& TargetPool::writableTable(std::string_view name) const {
+    const auto it = imports_.find(name);
+    if (it == imports_.end() || !it->second.writable)
+        throw std::logic_error("no writable imported table '" + std::string(name) + "'");
+    return *it->second.writable;
+}
+
 std::size_t TargetPool::allocatedBytes() const {
     std::size_t total = 0;
     for (const auto& [name, e] : entries_) total += e.bytes;
@@ -218,7 +233,37 @@ std::string PassResources::declared(std::string_view name) const {
     return graph_ ? graph_->physicalName(name) : std::string(name);
 }
 
+bool PassResources::writes(std::string_view name) const {
+    const auto& w = pass_.writes;
+    return std::find(w.begin(), w.end(), name) != w.end();
+}
+
 bool PassResources::has(std::string_view name) const { return pool_.has(declared(name)); }
+
+bool PassResources::declaresPhysical(std::string_view physical) const {
+    const auto matches = [&](const std::string& name) {
+        return (graph_ ? graph_->physicalName(name) : name) == physical;
+    };
+    return std::any_of(pass_.reads.begin(), pass_.reads.end(), matches) ||
+           std::any_of(pass_.writes.begin(), pass_.writes.end(), matches);
+}
+
+const gl::BufferTexture& PassResources::table(std::string_view name) const { return pool_.table(declared(name)); }
+
+const gl::BufferTexture& PassResources::tableNamed(std::string_view physical) const {
+    if (!declaresPhysical(physical))
+        throw std::logic_error("pass '" + pass_.name + "' uses '" + std::string(physical) +
+                               "' without declaring it");
+    return pool_.table(physical);
+}
+
+gl::BufferTexture& PassResources::writableTable(std::string_view name) const {
+    const std::string physical = declared(name);
+    if (!writes(name))
+        throw std::logic_error("pass '" + pass_.name + "' writes '" + std::string(name) +
+                               "' without declaring the write");
+    return pool_.writableTable(physical);
+}
 
 const gl::Texture& PassResources::texture(std::string_view name, int layer) const {
     return pool_.texture(declared(name), layer);

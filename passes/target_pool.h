@@ -9,6 +9,7 @@
 
 #include "frame/pass_graph.h"
 #include "gl/buffer.h"
+#include "gl/buffer_texture.h"
 #include "gl/framebuffer.h"
 #include "gl/texture.h"
 #include "util/error.h"
@@ -54,7 +55,17 @@ public:
     // multi-image resource where its layer is -1) and whose depth is `depth` (empty name:
     // none); all draw buffers enabled.
     Result<const gl::Framebuffer*> framebuffer(const std::vector<AttachmentRef>& colors, const AttachmentRef& depth);
-    Result<const gl::Framebuffer*> framebuffer(const std::vector<std::string>& colors, std::string_view depth);
+
+    // Imported resources: GL objects that live outside the pool and across frames (the
+    // frame's light table and reach spheres, the scene's material table, the growable light
+    // lists), named like the graph's inputs so that passes reach them through PassResources
+    // and the declared-access check covers them as it covers the G-buffer. A const import can
+    // only be read; a mutable one may be rewritten by a pass that declares writing it (a
+    // modification). The renderer imports them before each frame; the pool does not own them.
+    void importTable(std::string name, const gl::BufferTexture& table);
+    void importTable(std::string name, gl::BufferTexture& table);
+    const gl::BufferTexture& table(std::string_view name) const;
+    gl::BufferTexture& writableTable(std::string_view name) const;
 
     // Persistent resources: whether the texels were written by an earlier frame (a pass that
     // declared the write ran) and not marked stale since; the owner marks them stale when
@@ -83,6 +94,11 @@ private:
 
     std::map<std::string, Entry, std::less<>> entries_;
     std::map<std::string, gl::Framebuffer> framebuffers_;
+    struct Import {
+        const gl::BufferTexture* table = nullptr;
+        gl::BufferTexture* writable = nullptr;  // null for a const import
+    };
+    std::map<std::string, Import, std::less<>> imports_;
     int width_ = 0;
     int height_ = 0;
     std::size_t allocations_ = 0;
@@ -98,10 +114,18 @@ public:
 
     // Whether the resource is allocated this frame (a declared write may be culled).
     bool has(std::string_view name) const;
+    // Whether the pass declared a read or write of `physical` or of a version of it.
+    bool declaresPhysical(std::string_view physical) const;
     const gl::Texture& texture(std::string_view name, int layer = 0) const;
     const gl::Texture& wholeTexture(std::string_view name) const;
     int layers(std::string_view name) const;
     const gl::Buffer& buffer(std::string_view name) const;
+    // An imported table the pass declared reading (or writing); writableTable needs a
+    // declared write. Binding it for the pass's shaders: table(name).bind(unit).
+    const gl::BufferTexture& table(std::string_view name) const;
+    gl::BufferTexture& writableTable(std::string_view name) const;
+    // The imported table `physical` itself, when the pass declared it or a version of it.
+    const gl::BufferTexture& tableNamed(std::string_view physical) const;
     Result<const gl::Framebuffer*> framebuffer(const std::vector<std::string>& colors,
                                                std::string_view depth = {}) const;
     Result<const gl::Framebuffer*> framebuffer(const std::vector<AttachmentRef>& colors,
@@ -114,6 +138,7 @@ public:
 private:
     // The pooled resource behind a declared name; throws when the pass did not declare it.
     std::string declared(std::string_view name) const;
+    bool writes(std::string_view name) const;
     TargetPool& pool_;
     const PassDeclaration& pass_;
     const PassGraph* graph_;

@@ -89,7 +89,8 @@ void addTransparencyPass(PassGraph& graph, const FrameContext& frame) {
     const std::size_t draws = frame.plan.transparent_draws;
     PassDeclaration pass{
         .name = "transparency",
-        .reads = {resource::kTransparentSurfaces, resource::kLights, kDepthAttachment},
+        .reads = {resource::kTransparentSurfaces, resource::kLights, resource::kLightReach, resource::kMaterials,
+                  kDepthAttachment},
         .modifies = {{litRadiance(frame.plan.strategy), resource::kBlendedRadiance}},
         .enabled = true,
         .reason = draws > 0 ? std::to_string(draws) + " transparent draw" + (draws == 1 ? "" : "s") +

@@ -39,7 +39,7 @@ struct VolumeDraws {
 VolumeDraws volumeDraws(const LightList& lights, const glm::dmat4& projection) {
     std::array<std::vector<GpuVolume>, 3> by_shape;
     VolumeDraws out;
-    for (std::size_t i = lights.directional_end; i < lights.bounds.size(); ++i) {
+    for (std::size_t i = lights.unboundedEnd(); i < lights.bounds.size(); ++i) {
         const LightVolume v = lightVolume(lights.bounds[i], std::uint32_t(i), projection);
         const GpuVolume g{glm::mat4(v.model), glm::uvec4(v.light, 0u, 0u, 0u)};
         switch (v.shape) {
@@ -73,7 +73,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
     std::vector<std::string> reads;
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or copied
-    reads.push_back(resource::kLights);
+    reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
     const bool terms = frame.options.dump;
     auto draws = std::make_shared<const VolumeDraws>(volumeDraws(frame.plan.lights, frame.view.projection));
     auto vertices = std::make_shared<const std::vector<glm::vec4>>(proxyVertices());

@@ -2,13 +2,15 @@
 # Renders every scene gbr ships or tests with (scenes/, scenes/accuracy/, tests/data/, the
 # shared glTF samples) with two gbr binaries, both strategies, and compares the linear EXR
 # images: a restructuring must leave every image unchanged (relative RMSE <= 1e-6; the report
-# also counts the bit-identical ones). Dumps are compared channel by channel too.
+# also counts the bit-identical ones). Every scene under both reference strategies
+# (deferred-naive, forward); the scenes of scenes/ and tests/data/ also under the three culled
+# ones (volumes, tiled, clustered), whose light loops and tables differ.
 #   scripts/compare-builds.sh OLD_GBR NEW_GBR [SIZE]
 # Exit 1 when any image differs by more than the tolerance.
 set -euo pipefail
 old="$1"; new="$2"; size="${3:-320x180}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
-samples="$root/../shared/gltf-samples"
+samples="$(cd "$root/.." && pwd)/shared/gltf-samples"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 export LP_NUM_THREADS="${LP_NUM_THREADS:-2}"
 
@@ -37,7 +39,9 @@ except Exception: print(-1, -1)' "$json")
 
 for scene in "${scenes[@]}"; do
   name="$(basename "$scene")"
-  for strategy in deferred-naive forward; do
+  strategies=(deferred-naive forward)
+  [[ "$scene" == "$root"/* ]] && strategies+=(volumes tiled clustered)
+  for strategy in "${strategies[@]}"; do
     # A scene the old binary cannot load (an input a test generates, a newer format) is skipped.
     if ! "$old" render "$scene" --size "$size" --lighting "$strategy" --quiet -o "$work/old.exr" 2>"$work/old.err"; then
       echo "  skip  $name $strategy: the old binary cannot render it: $(head -c 200 "$work/old.err")"; continue

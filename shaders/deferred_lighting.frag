@@ -40,13 +40,13 @@ void main() {
     // compiles point and spot lights out: its light volumes evaluate them).
     uint evaluated = 0u;
 #ifdef GBR_HAS_DIRECTIONAL
-    evaluated += u_light_ranges.x;
+    evaluated += lightsEnd(GBR_LIGHT_DIRECTIONAL) - lightsBegin(GBR_LIGHT_DIRECTIONAL);
 #endif
 #ifdef GBR_HAS_POINT
-    evaluated += u_light_ranges.y - u_light_ranges.x;
+    evaluated += lightsEnd(GBR_LIGHT_POINT) - lightsBegin(GBR_LIGHT_POINT);
 #endif
 #ifdef GBR_HAS_SPOT
-    evaluated += u_light_ranges.z - u_light_ranges.y;
+    evaluated += lightsEnd(GBR_LIGHT_SPOT) - lightsBegin(GBR_LIGHT_SPOT);
 #endif
 #endif
     uint before = atomicAdd(u_pairs_lo, evaluated);

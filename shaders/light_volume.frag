@@ -1,6 +1,6 @@
 // Strategy volumes: one light at one pixel, for each back face of its proxy in front of
 // which the pixel's surface lies (the depth test). Shades with the same per-light function as
-// every other strategy (common/shading.glsl's addPointOrSpot) and adds, by blending, the
+// every other strategy (common/shading.glsl's addLocalLight) and adds, by blending, the
 // light's diffuse and specular into the radiance and the dump's terms, and 1 into the
 // light-count channel. Ambient, emission and directional lights come from the fullscreen
 // lighting pass before it (deferred_lighting.frag with point and spot lights compiled out).
@@ -40,7 +40,7 @@ void main() {
     terms.diffuse = vec3(0.0);
     terms.specular = vec3(0.0);
     terms.emission = vec3(0.0);
-    addPointOrSpot(lightAt(v_light), v_light >= u_light_ranges.y, s, m, terms);
+    addLocalLight(lightAt(v_light), v_light >= lightsBegin(GBR_LIGHT_SPOT) ? GBR_LIGHT_SPOT : GBR_LIGHT_POINT, s, m, terms);
     uint before = atomicAdd(u_pairs_lo, 1u);
     if (before == 0xffffffffu) atomicAdd(u_pairs_hi, 1u);
     // Alpha 0: blending leaves the lighting pass's coverage alpha as it is.

@@ -32,7 +32,10 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
     json shader_paths = json::array();
     for (const ShaderPathDecision& d : plan.shader_paths)
         shader_paths.push_back({{"name", d.name}, {"compiled", d.compiled}, {"reason", d.reason}});
-    const auto& n = plan.lights.per_type;
+    json lights = {{"total", plan.lights.total}, {"after_culling", plan.lights.lights.size()}};
+    for (const LightKind& kind : kLightKinds) lights[kind.name] = plan.lights.count(kind.type);
+    lights["dropped_zero_intensity"] = plan.lights.dropped_zero;
+    lights["dropped_outside_view"] = plan.lights.dropped_outside;
     json stats = {
         {"backend", gl.backend},
         {"gl_version", gl.version},
@@ -51,11 +54,7 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
         {"live_resources", plan.live_resources},
         {"targets", targets},
         {"gbuffer", {{"bytes_per_pixel", plan.gbuffer_bytes_per_pixel}, {"attachments", attachments}}},
-        {"lights", {{"total", plan.lights.total},
-                    {"after_culling", plan.lights.lights.size()},
-                    {"directional", n[0]}, {"point", n[1]}, {"spot", n[2]},
-                    {"dropped_zero_intensity", plan.lights.dropped_zero},
-                    {"dropped_outside_view", plan.lights.dropped_outside}}},
+        {"lights", lights},
         {"cutoff", {{"eps", plan.cutoff.eps},
                     {"limited_lights", plan.cutoff.limited_lights},
                     {"reflectance", plan.cutoff.reflectance},

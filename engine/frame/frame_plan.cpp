@@ -50,13 +50,11 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
                                             : disable_skips ? "forced on (RenderOptions::disable_skips)"
                                                             : std::move(why_off)});
     };
-    const char* type_names[] = {"directional", "point", "spot"};
-    bool* type_flags[] = {&f.directional, &f.point, &f.spot};
-    for (std::size_t t = 0; t < 3; ++t) {
-        const std::size_t n = lights.per_type[t];
-        decide(*type_flags[t], type_names[t], n > 0,
-               std::to_string(n) + " " + type_names[t] + " light" + (n == 1 ? "" : "s") + " kept",
-               std::string("no ") + type_names[t] + " light kept");
+    for (const LightKind& kind : kLightKinds) {
+        const std::size_t n = lights.count(kind.type);
+        decide(f.*lightKindFlag(kind.type), kind.name, n > 0,
+               std::to_string(n) + " " + kind.name + " light" + (n == 1 ? "" : "s") + " kept",
+               std::string("no ") + kind.name + " light kept");
     }
     const std::size_t looped = lights.lights.size();
     decide(f.long_light_loops, "long-light-loops", looped > kPlainLightLoopLimit,
@@ -239,9 +237,10 @@ std::string FramePlan::explain() const {
     out << "shader variant: " << features.describe() << "\n";
     for (const ShaderPathDecision& d : shader_paths)
         out << "  " << (d.compiled ? "in " : "out") << "  " << d.name << ": " << d.reason << "\n";
-    const auto& n = lights.per_type;
-    out << "lights: " << lights.total << " total, " << lights.lights.size() << " kept ("
-        << n[0] << " directional, " << n[1] << " point, " << n[2] << " spot), "
+    out << "lights: " << lights.total << " total, " << lights.lights.size() << " kept (";
+    for (const LightKind& kind : kLightKinds)
+        out << (kind.type == kLightKinds.front().type ? "" : ", ") << lights.count(kind.type) << " " << kind.name;
+    out << "), "
         << lights.dropped_zero << " dropped for zero intensity, " << lights.dropped_outside
         << " dropped outside the view\n";
     if (cutoff.eps > 0.0)

@@ -204,11 +204,6 @@ Result<void> PassGraph::compile() {
     for (const std::string& o : outputs_)
         if (!inputs.contains(o) && !producers.contains(o))
             return declarationError("(output)", "'" + o + "' is never written");
-    physical_.clear();
-    for (std::size_t guard = 0; guard <= passes_.size(); ++guard)  // versions of versions resolve in chains
-        for (const GraphPass& p : passes_)
-            for (const ResourceModification& m : p.declaration.modifies) physical_[m.output] = physicalName(m.input);
-
     // The order: a pass after the producers of what it reads; a modifier of version v after
     // every other reader of v. Kahn's algorithm, taking the earliest-added ready pass first,
     // so passes the declarations leave unordered keep the order they were added in.
@@ -244,6 +239,11 @@ Result<void> PassGraph::compile() {
     sorted.reserve(n);
     for (std::size_t i : order) sorted.push_back(std::move(passes_[i]));
     passes_ = std::move(sorted);
+    // Each version names its resource's texels: in this order a version's writer comes before
+    // its modifier, so one walk resolves versions of versions.
+    physical_.clear();
+    for (const GraphPass& p : passes_)
+        for (const ResourceModification& m : p.declaration.modifies) physical_[m.output] = physicalName(m.input);
 
     // Forwards: what exists at each point of the chain. A modification that does not run
     // leaves its input unchanged: its output exists when its input does.

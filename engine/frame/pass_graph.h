@@ -25,7 +25,11 @@ namespace gbr {
 namespace resource {
 inline constexpr const char* kOpaqueSurfaces = "scene.opaque";           // input
 inline constexpr const char* kTransparentSurfaces = "scene.transparent"; // input
-inline constexpr const char* kLights = "lights";                         // input (light table)
+// Imported tables (TargetPool::importTable): GL buffers that live across frames, read by the
+// passes that declare them and bound for those passes alone (passes/frame_tables.h).
+inline constexpr const char* kLights = "lights";                 // the light list's GPU records
+inline constexpr const char* kLightReach = "lights.reach";       // their reach spheres
+inline constexpr const char* kMaterials = "scene.materials";     // the material table
 inline constexpr const char* kOutlineRequest = "image.outline";          // input
 inline constexpr const char* kDepth = "depth";  // the G-buffer's, or forward's own
 inline constexpr const char* kRadiance = "hdr.radiance";

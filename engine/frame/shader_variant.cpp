@@ -1,5 +1,8 @@
 #include "frame/shader_variant.h"
 
+#include <stdexcept>
+#include <string_view>
+
 namespace gbr {
 
 namespace {
@@ -24,6 +27,13 @@ std::vector<std::string> ShaderFeatures::preludeDefines() const {
     if (tile_size > 0) out.push_back("GBR_TILE_SIZE " + std::to_string(tile_size));
     if (light_lists > 0) out.push_back("GBR_LIGHT_LISTS " + std::to_string(light_lists));
     return out;
+}
+
+bool ShaderFeatures::*lightKindFlag(LightType type) {
+    const std::string_view name = lightKind(type).name;
+    for (const ShaderFeatureFlag& flag : kShaderFeatureFlags)
+        if (name == flag.name) return flag.member;
+    throw std::logic_error("light kind '" + std::string(name) + "' has no shader feature flag");
 }
 
 std::string ShaderFeatures::describe() const {

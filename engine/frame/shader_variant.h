@@ -5,6 +5,7 @@
 #pragma once
 
 #include "frame/gbuffer_layout.h"
+#include "util/light_kinds.h"
 
 #include <cstddef>
 #include <string>
@@ -62,6 +63,10 @@ inline constexpr ShaderFeatureFlag kShaderFeatureFlags[] = {
     GBR_SHADER_FEATURE_FLAGS(GBR_SHADER_FEATURE_ROW)
 #undef GBR_SHADER_FEATURE_ROW
 };
+
+// The flag that compiles in the lights of a kind: the flag named as the kind (kLightKinds'
+// name); a kind without one is a programmer error (std::logic_error, caught by tests).
+bool ShaderFeatures::*lightKindFlag(LightType type);
 
 // The most lights one pixel's loops may cover in the plain form: N / 32 + 2 N iterations,
 // below llvmpipe's 65535 with room for the directional loop.

@@ -5,7 +5,7 @@
 namespace gbr {
 
 StrategyChoice chooseStrategy(const LightList& lights, int width, int height) {
-    const std::size_t local = lights.lights.size() - lights.directional_end;  // point and spot
+    const std::size_t local = lights.lights.size() - lights.unboundedEnd();  // point and spot
     const double pixels = double(width) * double(height);
     const double naive_ms = kNaiveNsPerPixelLight * pixels * double(local) * 1e-6;
     const double culled_ms = kCulledNsPerPixel * pixels * 1e-6;

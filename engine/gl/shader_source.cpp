@@ -1,5 +1,6 @@
 #include "gl/shader_source.h"
 
+#include "util/light_kinds.h"
 #include "util/resources.h"
 #include "util/shading_constants.h"
 
@@ -15,6 +16,7 @@ namespace {
 // from the one C++ source of what they hold. Looked up before the embedded files.
 std::optional<std::string> generatedShaderSource(std::string_view path) {
     if (path == "generated/shading_constants.glsl") return shadingConstantsGlsl();
+    if (path == "generated/light_kinds.glsl") return lightKindsGlsl();
     return std::nullopt;
 }
 

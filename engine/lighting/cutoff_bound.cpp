@@ -16,7 +16,7 @@ CutoffBound cutoffBound(const Scene& scene, double eps) {
     CutoffBound bound{.eps = eps};
     if (!(eps > 0.0)) return bound;
     for (const Light& light : scene.lights) {
-        if (light.type == LightType::Directional) continue;
+        if (!lightKind(light.type).positioned) continue;
         if (!(largest(light.intensity) > 0.0)) continue;
         // The cutoff limits a light whose reach under EPS is shorter than without it.
         if (lightReach(light, eps) < lightReach(light, 0.0)) ++bound.limited_lights;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "util/light_kinds.h"
 #include "util/shading_constants.h"
 
 #include <glm/glm.hpp>
@@ -18,8 +19,12 @@ struct GpuLight {
     glm::vec4 direction_one_minus_cos_cutoff;   // direction of travel (view axes); w: 1 - cos(cutoff)
     glm::vec4 intensity_exponent;     // rgb; w: spot exponent
     glm::vec4 attenuation_one_minus_cos_inner;  // (a, b, c); w: 1 - cos(inner) or kUseExponent (util/shading_constants.h)
+    // Per-light extras, so that a new per-light field needs no new stride: x the light's
+    // shadow map (kNoShadowMap: none; [shadows]); y, z, w free (a future kind's shape).
+    glm::vec4 extras;
 };
-static_assert(sizeof(GpuLight) == 64);
+static_assert(sizeof(GpuLight) == kGpuLightTexels * sizeof(glm::vec4));
+inline constexpr float kNoShadowMap = -1.0f;
 
 struct GpuMaterial {
     glm::vec4 specular_color_k_ambient;
@@ -35,7 +40,7 @@ static_assert(sizeof(GpuMaterial) == 80);
 struct FrameUniforms {
     glm::mat4 projection;
     glm::mat4 inverse_projection;
-    glm::uvec4 light_ranges;  // ends of the directional, point and spot sub-lists
+    glm::uvec4 light_ranges;  // the end of each kind's run (LightList::ends); unused entries 0
     glm::vec4 ambient;
     glm::vec4 viewport;       // width, height, 1/width, 1/height
     glm::vec4 background;

@@ -34,7 +34,7 @@ void animateLights(const std::vector<Light>& spawn, const LightOrbits& orbits, d
     out.resize(spawn.size());
     for (std::size_t i = 0; i < spawn.size(); ++i) {
         out[i] = spawn[i];
-        if (spawn[i].type == LightType::Directional) continue;
+        if (!lightKind(spawn[i].type).positioned) continue;
         out[i].position = orbitPosition(orbitOf(orbits, i, spawn[i].position), time_s);
     }
 }

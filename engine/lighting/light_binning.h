@@ -9,7 +9,7 @@
 //   left, tile (tx, ty) covers pixels [tx * size, (tx + 1) * size) x [ty * size, ...),
 //   clipped to the image; tile index = ty * tiles_x + tx.
 // - Cluster index = (slice * tiles_y + ty) * tiles_x + tx; slice = ClusterGrid::sliceOf(depth).
-// - Directional lights are never in a list: every pixel adds lights [0, directional_end) of
+// - Directional lights are never in a list: every pixel adds lights [0, LightList::unboundedEnd()) of
 //   the light list first, then the indices of its list (which are into the same light list).
 // - Lists hold light indices in ascending order, so a culled strategy sums the lights it
 //   keeps in the same order as deferred-naive sums all of them.

@@ -46,7 +46,7 @@ BoundingSphere sectorSphere(const glm::dvec3& apex, const glm::dvec3& axis, doub
 }  // namespace
 
 double lightReach(const Light& light, double eps) {
-    if (light.type == LightType::Directional) return kInfinity;
+    if (!lightKind(light.type).positioned) return kInfinity;
     double reach = kInfinity;
     if (eps > 0.0) reach = std::max(0.0, largestDistanceWithin(light.attenuation, peakIntensity(light) / eps));
     if (light.range) reach = std::min(reach, *light.range);
@@ -57,7 +57,7 @@ LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye) {
     LightBounds bounds;
     bounds.type = light.type;
     bounds.position = light.position;
-    if (light.type == LightType::Directional) {
+    if (!lightKind(light.type).positioned) {
         bounds.reach = kInfinity;
         bounds.sphere = {light.position, kInfinity};
         return bounds;
@@ -89,7 +89,7 @@ LightBounds lightBounds(const Light& light, double eps, const glm::dvec3& eye) {
     const double slack = kFloatPad * scale + kCoincidentPad * (1.0 + from_eye + core);
     bounds.reach = core * (1.0 + kFloatPad) + slack;
     bounds.sphere = {light.position, bounds.reach};
-    if (light.type != LightType::Spot) return bounds;
+    if (!lightKind(light.type).coned) return bounds;
     // An unbounded reach (EPS 0 without a range) would put the padded apex infinitely far
     // back (0 x inf = NaN in the axis' zero components) and lose the light everywhere: such a
     // spot is bounded by its infinite sphere alone, which every cell meets.
@@ -141,7 +141,7 @@ LightBounds translatedBounds(LightBounds bounds, const glm::dvec3& offset) {
 
 bool boundsContain(const LightBounds& bounds, const glm::dvec3& p) {
     if (bounds.reaches_nothing) return false;
-    if (bounds.type == LightType::Directional) return true;
+    if (!lightKind(bounds.type).positioned) return true;
     if (!(glm::length(p - bounds.position) <= bounds.reach)) return false;
     if (!(glm::length(p - bounds.sphere.centre) <= bounds.sphere.radius)) return false;
     if (!bounds.has_cone) return true;

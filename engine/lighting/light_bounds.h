@@ -1,12 +1,13 @@
 // Where a light can reach, as shapes a culler tests: the cutoff radius of SPEC 4.4 (capped by
 // `range`), solved in double and padded so that CPU culling and the shader's float cutoff test
 // never disagree. The contract: wherever a point lies outside a light's bounds, the shader's
-// own test (shaders/common/shading.glsl, addPointOrSpot and spotCone) gives that light exactly
+// own test (shaders/common/shading.glsl, addLocalLight and spotCone) gives that light exactly
 // zero, and its exact contribution is below EPS. docs/light-culling.md derives the padding.
 // Plain data: no GL.
 #pragma once
 
 #include "scene/scene.h"
+#include "util/shading_constants.h"
 
 #include <glm/glm.hpp>
 
@@ -24,7 +25,7 @@ inline constexpr double kFloatPad = 64.0 * 0x1.0p-24;
 // SPEC 4.1 lets a light within 1e-6 (1 + |p - e|) of the shaded point count as lying on it
 // (l = -n, D = D(0)), whatever side of the cone it is on: the bounds grow by that much too, so
 // a shader that implements the rule stays inside them.
-inline constexpr double kCoincidentPad = 1e-6;
+inline constexpr double kCoincidentPad = kOnThePoint;
 
 // A sphere; radius +infinity means everywhere, and radius < 0 means nowhere.
 struct BoundingSphere {
@@ -60,7 +61,7 @@ struct LightBounds {
     bool has_cone = false;
     BoundingCone cone;
     // Directional lights are unbounded and never binned.
-    bool bounded() const { return type != LightType::Directional && !reaches_nothing; }
+    bool bounded() const { return lightKind(type).positioned && !reaches_nothing; }
 };
 
 // `light` must already be in the space the shader lights in (shading space, frame/view.h):

@@ -37,9 +37,9 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
                          const glm::dvec3& shading_origin) {
     LightList list;
     list.total = lights.size();
-    std::array<std::vector<GpuLight>, 3> by_type;
-    std::array<std::vector<LightBounds>, 3> bounds_by_type;
-    std::array<std::vector<glm::vec4>, 3> reach_by_type;
+    std::array<std::vector<GpuLight>, kLightKindCount> by_type;
+    std::array<std::vector<LightBounds>, kLightKindCount> bounds_by_type;
+    std::array<std::vector<glm::vec4>, kLightKindCount> reach_by_type;
     const glm::dmat3 rotation(view);
     for (const Light& light : lights) {
         if (isZero(light.intensity) && !keep_zero_intensity) {
@@ -57,7 +57,7 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
         // so that keep_zero_intensity still keeps zero lights inside the view.
         const BoundingSphere sphere =
             bounds.reaches_nothing ? BoundingSphere{bounds.position, 0.0} : bounds.sphere;
-        if (light.type != LightType::Directional &&
+        if (lightKind(light.type).positioned &&
             !frustum.intersectsSphere(sphere.centre, sphere.radius)) {
             ++list.dropped_outside;
             continue;
@@ -75,19 +75,17 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
         g.attenuation_one_minus_cos_inner = glm::vec4(
             saturatedVec3(light.attenuation),
             float(light.inner_deg ? oneMinusCosDegrees(*light.inner_deg) : kUseExponent));
-        by_type[std::size_t(light.type)].push_back(g);
-        bounds_by_type[std::size_t(light.type)].push_back(bounds);
-        reach_by_type[std::size_t(light.type)].push_back(shaderReachSphere(shading_bounds));
+        g.extras = glm::vec4(kNoShadowMap, 0.0f, 0.0f, 0.0f);
+        by_type[kindIndex(light.type)].push_back(g);
+        bounds_by_type[kindIndex(light.type)].push_back(bounds);
+        reach_by_type[kindIndex(light.type)].push_back(shaderReachSphere(shading_bounds));
     }
-    for (std::size_t t = 0; t < 3; ++t) {
-        list.per_type[t] = by_type[t].size();
+    for (std::size_t t = 0; t < kLightKindCount; ++t) {
         list.lights.insert(list.lights.end(), by_type[t].begin(), by_type[t].end());
         list.bounds.insert(list.bounds.end(), bounds_by_type[t].begin(), bounds_by_type[t].end());
         list.reach_spheres.insert(list.reach_spheres.end(), reach_by_type[t].begin(), reach_by_type[t].end());
+        list.ends[t] = std::uint32_t(list.lights.size());
     }
-    list.directional_end = std::uint32_t(by_type[0].size());
-    list.point_end = list.directional_end + std::uint32_t(by_type[1].size());
-    list.spot_end = list.point_end + std::uint32_t(by_type[2].size());
     return list;
 }
 

@@ -26,7 +26,7 @@ struct ViewFrustum {
 ViewFrustum frustumFromProjection(const glm::dmat4& projection);
 
 struct LightList {
-    std::vector<GpuLight> lights;  // directional, then point, then spot; in shading space
+    std::vector<GpuLight> lights;  // one run per kind (directional, point, spot); in shading space
     // Where each of `lights` can reach, in view space (eye at the origin), padded
     // (lighting/light_bounds.h) for the shader's float arithmetic in shading space: what
     // tiled, clustered and volume culling test. Same order as `lights`.
@@ -35,13 +35,18 @@ struct LightList {
     // u_light_reach): each light's padded reach sphere in shading space as
     // lighting/light_bounds.h shaderReachSphere packs it. Same order as `lights`.
     std::vector<glm::vec4> reach_spheres;
-    std::uint32_t directional_end = 0;
-    std::uint32_t point_end = 0;
-    std::uint32_t spot_end = 0;
+    // One run per light kind, in kLightKinds' order (util/light_kinds.h): the lights of kind
+    // k are [begin(k), end(k)); the shaders' u_light_ranges holds the ends.
+    std::array<std::uint32_t, kLightKindCount> ends{};
+    std::uint32_t begin(LightType type) const { return kindIndex(type) == 0 ? 0u : ends[kindIndex(type) - 1]; }
+    std::uint32_t end(LightType type) const { return ends[kindIndex(type)]; }
+    std::size_t count(LightType type) const { return end(type) - begin(type); }
+    // The directional lights come first and are in no culled list: lights [0, this) of
+    // every pixel (LightKind::positioned is false for them alone).
+    std::uint32_t unboundedEnd() const { return end(LightType::Directional); }
     std::size_t total = 0;
     std::size_t dropped_zero = 0;     // zero intensity
     std::size_t dropped_outside = 0;  // bounds miss the frustum
-    std::array<std::size_t, 3> per_type{};  // kept lights by LightType
 };
 
 // `view` maps world to view space, `frustum` is in view space, `shading_origin` is the

@@ -1,13 +1,14 @@
 #include "reference/camera_rays.h"
 
-#include <cmath>
 #include "reference/message.h"
 #include "util/pi.h"
+#include "util/shading_constants.h"
+
+#include <cmath>
 
 namespace gbr::reference {
 
 namespace {
-constexpr double kMinSquaredLength = 1e-30;
 }  // namespace
 
 Result<CameraRays> CameraRays::make(const Camera& camera, int width, int height) {

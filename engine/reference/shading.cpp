@@ -29,15 +29,18 @@ ShadingScene prepareShadingScene(const Scene& scene, double cutoff) {
     out.ambient = scene.ambient;
     out.cutoff = cutoff;
     out.eye = scene.camera.position;
-    for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot}) {
+    for (const LightKind& kind : kLightKinds) {
         for (const Light& light : scene.lights)
-            if (light.type == type) out.lights.push_back(prepareLight(light));
-        const auto end = unsigned(out.lights.size());
-        if (type == LightType::Directional) out.light_ranges.x = end;
-        if (type == LightType::Point) out.light_ranges.y = end;
-        if (type == LightType::Spot) out.light_ranges.z = end;
+            if (light.type == kind.type) out.lights.push_back(prepareLight(light));
+        out.light_ends[kindIndex(kind.type)] = unsigned(out.lights.size());
     }
     return out;
+}
+
+LightType ShadingScene::kindAt(unsigned index) const {
+    std::size_t k = 0;
+    while (k + 1 < kLightKindCount && index >= light_ends[k]) ++k;
+    return kLightKinds[k].type;
 }
 
 ShadingMaterial surfaceMaterial(const Surface& s) {
@@ -129,8 +132,8 @@ void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double sca
         saturatedProduct(intensity, (scale * m.k_specular) * m.specular_color * spec);
 }
 
-void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const ShadingMaterial& m,
-                    const ShadingScene& scene, LightingTerms& terms) {
+void addLocalLight(const ShadingLight& light, LightType kind, const Surface& s, const ShadingMaterial& m,
+                   const ShadingScene& scene, LightingTerms& terms) {
     const glm::dvec3 from_light = s.position - light.position;
     double d = glm::length(from_light);
     if (lightOnThePoint(d, s.position, scene.eye)) d = 0.0;
@@ -140,18 +143,19 @@ void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, cons
     if (falloff * std::max(intensity.r, std::max(intensity.g, intensity.b)) < scene.cutoff) return;
     const glm::dvec3 l = travelDirection(from_light, d, s.normal);
     double scale = falloff * rangeWindow(light.range, d);
-    if (spot) scale *= spotCone(light, l);
+    if (kind == LightType::Spot) scale *= spotCone(light, l);
     addDirectLight(l, intensity, scale, s, m, terms);
 }
 
 void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
               LightingTerms& terms) {
     const ShadingLight& light = scene.lights[index];
-    if (index < scene.light_ranges.x) {
+    const LightType kind = scene.kindAt(index);
+    if (kind == LightType::Directional) {
         addDirectLight(light.direction, light.intensity, 1.0, s, m, terms);
         return;
     }
-    addPointOrSpot(light, index >= scene.light_ranges.y, s, m, scene, terms);
+    addLocalLight(light, kind, s, m, scene, terms);
 }
 
 LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient) {
@@ -166,12 +170,12 @@ LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::
 LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene) {
     const ShadingMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m, scene.ambient);
-    for (unsigned i = 0; i < scene.light_ranges.x; ++i)
+    for (unsigned i = scene.begin(LightType::Directional); i < scene.end(LightType::Directional); ++i)
         addDirectLight(scene.lights[i].direction, scene.lights[i].intensity, 1.0, s, m, terms);
-    for (unsigned i = scene.light_ranges.x; i < scene.light_ranges.y; ++i)
-        addPointOrSpot(scene.lights[i], false, s, m, scene, terms);
-    for (unsigned i = scene.light_ranges.y; i < scene.light_ranges.z; ++i)
-        addPointOrSpot(scene.lights[i], true, s, m, scene, terms);
+    for (unsigned i = scene.begin(LightType::Point); i < scene.end(LightType::Point); ++i)
+        addLocalLight(scene.lights[i], LightType::Point, s, m, scene, terms);
+    for (unsigned i = scene.begin(LightType::Spot); i < scene.end(LightType::Spot); ++i)
+        addLocalLight(scene.lights[i], LightType::Spot, s, m, scene, terms);
     return terms;
 }
 

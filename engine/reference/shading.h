@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <vector>
 
 namespace gbr::reference {
@@ -31,11 +32,14 @@ struct ShadingLight {
     double one_minus_cos_inner = kUseExponent;  // spot: smooth cone, or kUseExponent
 };
 
-// The lights in the order the GL light buffer holds them: directional, then point, then spot
-// (light_ranges are the ends of each run, as u_light_ranges), so sums round alike.
+// The lights in the order the GL light buffer holds them: one run per kind, in kLightKinds'
+// order (light_ends are the ends of the runs, as u_light_ranges), so sums round alike.
 struct ShadingScene {
     std::vector<ShadingLight> lights;
-    glm::uvec3 light_ranges{0u};
+    std::array<unsigned, kLightKindCount> light_ends{};
+    unsigned begin(LightType kind) const { return kindIndex(kind) == 0 ? 0u : light_ends[kindIndex(kind) - 1]; }
+    unsigned end(LightType kind) const { return light_ends[kindIndex(kind)]; }
+    LightType kindAt(unsigned index) const;  // the kind whose run holds light `index`
     glm::dvec3 ambient{0.0};
     double cutoff = 0.0;  // EPS of 4.4; 0 = exact
     glm::dvec3 eye{0.0};  // the camera position, e of 4.1's on-the-point rule
@@ -104,9 +108,10 @@ glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dv
 // window and the cone).
 void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
                     const Surface& s, const ShadingMaterial& m, LightingTerms& terms);
-void addPointOrSpot(const ShadingLight& light, bool spot, const Surface& s, const ShadingMaterial& m,
-                    const ShadingScene& scene, LightingTerms& terms);
-// Light `index` of scene.lights, its type given by where it lies in scene.light_ranges.
+// A light of a positioned kind (point, spot: LightKind::positioned) at its position.
+void addLocalLight(const ShadingLight& light, LightType kind, const Surface& s, const ShadingMaterial& m,
+                   const ShadingScene& scene, LightingTerms& terms);
+// Light `index` of scene.lights, its kind given by the run it lies in (ShadingScene::kindAt).
 void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
               LightingTerms& terms);
 // Ambient and emission: the terms that need no light.

@@ -5,6 +5,7 @@
 #include "gl/debug_output.h"
 #include "passes/frame_context.h"
 #include "passes/frame_graph.h"
+#include "passes/frame_tables.h"
 
 #include <algorithm>
 #include <chrono>
@@ -52,8 +53,8 @@ Result<void> checkLayoutFits(const Scene& scene, const RenderOptions& options) {
                     std::to_string(scene.materials.size()) + " materials: use --gbuffer full");
 }
 
-Result<PassGraph> compileInto(FramePlan& plan, const FrameContext& context) {
-    auto graph = buildFrameGraph(context);
+Result<PassGraph> compileInto(FramePlan& plan, const FrameContext& context, const FrameOutputs& outputs) {
+    auto graph = buildFrameGraph(context, outputs);
     if (!graph) return std::unexpected(graph.error());
     recordGraph(plan, *graph, context.view.width, context.view.height);
     if (context.image.outline && !graph->runs("outline"))
@@ -82,7 +83,10 @@ Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& option
     const FrameInput input = frameInputOf(scene);
     PlannedFrame f = decide(scene, meshBounds(scene), input, options);
     const FrameContext context{scene, f.view, input.image, f.plan, options};
-    auto graph = compileInto(f.plan, context);
+    // Planning runs no pass: the outputs only have to outlive the graph.
+    FrameResult unused;
+    LightCullingResult unused_culling;
+    auto graph = compileInto(f.plan, context, {unused, unused_culling, unused.forward_fragments});
     if (!graph) return std::unexpected(graph.error());
     return std::move(f.plan);
 }
@@ -119,15 +123,16 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
 
     FrameResult result;
-    const FrameContext context{scene, f.view, input.image, f.plan, options,
-                               &*resources_, &programs_, &fullscreen_, &result, &culling_};
-    auto graph = compileInto(f.plan, context);
+    const FrameContext context{scene, f.view, input.image, f.plan, options, &*resources_, &programs_, &fullscreen_};
+    auto graph = compileInto(f.plan, context, {result, culling_, result.forward_fragments});
     if (!graph) return std::unexpected(graph.error());
     if (auto ok = pool_.allocate(*graph, input.image.width, input.image.height); !ok)
         return std::unexpected(ok.error());
     result.target_bytes = pool_.allocatedBytes();
     frame_buffers_.update(f.plan.lights, f.view, scene.ambient, input.image.background, options.cutoff);
-    frame_buffers_.bind(*resources_);
+    frame_buffers_.bind(*resources_, pool_);
+    pool_.importTable(resource::kLightCells, light_lists_.cells);
+    pool_.importTable(resource::kLightIndices, light_lists_.indices);
 
     // Every pass the graph kept, in order, each timed with a wall clock around glFinish: GL
     // timer queries are meaningless on software rasterisers (PLATFORM.md).
@@ -139,6 +144,7 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         if (pass_observer_) pass_observer_(pass.declaration.name, index++, running);
         const auto start = Clock::now();
         PassResources resources(pool_, pass.declaration, &*graph);
+        bindDeclaredTables(resources);
         auto ok = pass.declaration.execute(resources);
         glFinish();
         result.timings.push_back({pass.declaration.name, msSince(start)});

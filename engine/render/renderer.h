@@ -32,6 +32,9 @@ struct PassTiming {
 };
 
 struct FrameResult : FrameReadback {
+    // Strategy forward: fragments that ran the lighting shader (an occlusion query over the
+    // forward-opaque pass), overdraw included.
+    std::uint64_t forward_fragments = 0;
     FramePlan plan;
     std::vector<PassTiming> timings;  // wall ms around glFinish, per pass run
     double total_ms = 0.0;            // the frame: planning, per-frame uploads, every pass
@@ -89,7 +92,8 @@ private:
     gl::VertexArray fullscreen_;
     TargetPool pool_;
     FrameResources frame_buffers_;
-    LightCullingBuffers culling_;
+    LightListTables light_lists_;    // imported into each frame as light.cells, light.indices
+    LightCullingResult culling_;     // what the last frame's light-culling published
     const Scene* scene_ = nullptr;
     std::optional<SceneResources> resources_;
     std::vector<Box> mesh_bounds_;  // of scene_, for each frame's shading origin

@@ -40,20 +40,18 @@ Result<void> importLight(Context& ctx, const tinygltf::Value& ext, const glm::dm
 
     light.position = glm::dvec3(world[3]);
     const glm::dvec3 dir = -glm::dvec3(world[2]);
-    const bool directional = g.type == "directional", spot = g.type == "spot";
-    if (!directional && !spot && g.type != "point")
+    const LightKind* kind = lightKindNamed(g.type);
+    if (!kind)
         return std::unexpected(
-            ctx.error(element + ".type", "'" + g.type + "' is not directional, point or spot"));
-    if (directional || spot) {
+            ctx.error(element + ".type", "'" + g.type + "' is not " + lightKindNameList()));
+    light.type = kind->type;
+    if (kind->aimed) {
         if (!(glm::length(dir) > 1e-12) || !std::isfinite(glm::length(dir)))
             return std::unexpected(
                 ctx.error(node, "degenerate transform: no direction for " + element));
         light.direction = glm::normalize(dir);
     }
-    if (directional) {
-        light.type = LightType::Directional;
-    } else {
-        light.type = spot ? LightType::Spot : LightType::Point;
+    if (kind->attenuated) {
         light.attenuation = glm::dvec3(0.0, 0.0, 1.0);  // glTF: inverse square, no offset
         // tinygltf reads an absent range as 0.
         if (g.range != 0.0) {
@@ -63,7 +61,7 @@ Result<void> importLight(Context& ctx, const tinygltf::Value& ext, const glm::dm
             light.range = g.range;
         }
     }
-    if (spot) {
+    if (kind->coned) {
         const double outer = g.spot.outerConeAngle, inner = g.spot.innerConeAngle;
         if (!std::isfinite(outer) || outer <= 0.0 || outer > 0.5 * kPi + 1e-9)
             return std::unexpected(ctx.error(element + ".spot.outerConeAngle",

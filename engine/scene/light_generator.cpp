@@ -44,7 +44,7 @@ bool pointsStraightDown(const glm::dvec3& direction) {
 double reachedArea(const Light& light, double height, double range) {
     const double disc = range * range - height * height;  // squared radius of the sphere's cut
     if (disc <= 0.0) return 0.0;
-    if (light.type != LightType::Spot) return kPi * disc;
+    if (!lightKind(light.type).coned) return kPi * disc;
     const double cutoff = glm::radians(light.cutoff_deg);
     if (pointsStraightDown(light.direction)) {
         // The cone cuts the plane below in a disc of radius height * tan(cutoff).
@@ -114,7 +114,7 @@ double expectedLightsPerPoint(const LightGenerator& generator, double range) {
 // of the highest light is height / cos(that edge's angle from straight down) away.
 std::optional<double> saturatingRange(const LightGenerator& generator, double floor_y) {
     const Light& light = generator.prototype;
-    if (light.type != LightType::Spot) return std::nullopt;
+    if (!lightKind(light.type).coned) return std::nullopt;
     const double from_down = std::acos(std::clamp(-light.direction.y, -1.0, 1.0));
     const double edge = from_down + glm::radians(light.cutoff_deg);
     const double height = generator.box_max.y - floor_y;

@@ -1,10 +1,11 @@
 #include "scene/metallic_roughness.h"
 
+#include "util/shading_constants.h"
+
 #include <algorithm>
 
 namespace gbr {
 namespace {
-constexpr double kDielectricF0 = 0.04;  // glTF's fixed reflectance of non-metals
 constexpr double kAmbient = 0.1;        // the scene-file default, so both kinds of scene agree
 }  // namespace
 
@@ -21,8 +22,8 @@ PhongTerms phongFromMetallicRoughness(const glm::dvec3& base_color, double metal
     // Blinn-Phong exponent matching a Beckmann/GGX lobe of alpha = r^2, divided by 4 because
     // gbr's lobe is Phong (reflect(l, n) . v): the angle to the mirror direction is about
     // twice the half-vector angle.
-    const double alpha = std::max(r * r, 1e-3);
-    t.shininess = std::clamp((2.0 / (alpha * alpha) - 2.0) / 4.0, 1.0, 1024.0);
+    const double alpha = std::max(r * r, kMinRoughnessAlpha);
+    t.shininess = std::clamp((2.0 / (alpha * alpha) - 2.0) / 4.0, 1.0, kMaxRoughnessShininess);
     // A Phong lobe k_s (r.v)^n reflects k_s * 2 / (n + 2) of the incident light (with k = 1
     // meaning a white Lambertian surface), so it carries the energy e when k_s = e (n + 2) / 2.
     // Smooth surfaces would need k_s > 1: cap it, leaving dielectrics at least 2/3 of the

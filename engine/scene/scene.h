@@ -7,6 +7,7 @@
 
 #include "image/max_image_side.h"
 #include "image/tonemap_kind.h"
+#include "util/light_kinds.h"
 
 #include <glm/glm.hpp>
 
@@ -134,14 +135,12 @@ struct Material {
     bool transparent() const { return alpha_mode == AlphaMode::Blend || opacity < 1.0; }
 };
 
-enum class LightType { Directional, Point, Spot };
-
 struct Light {
     LightType type = LightType::Point;
     glm::dvec3 position{0.0};     // point, spot
     glm::dvec3 direction{0.0, -1.0, 0.0};  // directional, spot: direction of travel (normalised)
     glm::dvec3 intensity{1.0};
-    glm::dvec3 attenuation{1.0, 0.0, 1.0};  // (a, b, c); spot default is (1, 0, 0)
+    glm::dvec3 attenuation{1.0, 0.0, 1.0};  // (a, b, c); a kind's default: LightKind::default_attenuation
     std::optional<double> range;  // SPEC 4.1 window; absent = none
     double cutoff_deg = 30.0;     // spot
     double exponent = 1.0;        // spot, used when inner_deg is absent

@@ -9,32 +9,23 @@
 namespace gbr::scene_json {
 namespace {
 
-const char* typeName(LightType type) {
-    switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Point: return "point";
-    case LightType::Spot: return "spot";
-    }
-    return "?";
-}
+const char* typeName(LightType type) { return lightKind(type).name; }
 
 Result<LightType> readLightType(const Node& node) {
     GBR_TRY_ASSIGN(const std::string name, readString(node));
-    if (name == "directional") return LightType::Directional;
-    if (name == "point") return LightType::Point;
-    if (name == "spot") return LightType::Spot;
-    return node.error("unknown light type '" + name + "' (expected directional, point or spot)");
+    if (const LightKind* kind = lightKindNamed(name)) return kind->type;
+    return node.error("unknown light type '" + name + "' (expected " + lightKindNameList() + ")");
 }
 
-// The keys describing how a light of `type` shines, shared by lights and generators.
+// The keys describing how a light of `type` shines, shared by lights and generators: what its
+// row of kLightKinds says it has.
 std::vector<std::string_view> shapeKeys(LightType type) {
-    switch (type) {
-    case LightType::Directional: return {"direction"};
-    case LightType::Point: return {"attenuation", "range"};
-    case LightType::Spot:
-        return {"direction", "attenuation", "range", "cutoff_deg", "exponent", "inner_deg"};
-    }
-    return {};
+    const LightKind& kind = lightKind(type);
+    std::vector<std::string_view> keys;
+    if (kind.aimed) keys.push_back("direction");
+    if (kind.attenuated) keys.insert(keys.end(), {"attenuation", "range"});
+    if (kind.coned) keys.insert(keys.end(), {"cutoff_deg", "exponent", "inner_deg"});
+    return keys;
 }
 
 constexpr std::string_view kAllShapeKeys[] = {"position", "direction", "attenuation", "range",
@@ -43,7 +34,7 @@ constexpr std::string_view kAllShapeKeys[] = {"position", "direction", "attenuat
 // A light key that exists but not for this type gets a clearer message than "unknown key".
 Result<void> rejectKeysOfOtherTypes(const Node& node, LightType type, bool is_generator) {
     auto own = shapeKeys(type);
-    if (!is_generator && type != LightType::Directional) own.push_back("position");
+    if (!is_generator && lightKind(type).positioned) own.push_back("position");
     for (std::string_view key : kAllShapeKeys) {
         if (!node.find(key) || std::find(own.begin(), own.end(), key) != own.end()) continue;
         const std::string problem =
@@ -72,8 +63,9 @@ Result<void> readShape(const Node& node, Light& light, bool is_generator) {
         if (value && is_generator && value->json().is_object()) return std::nullopt;
         return value;
     };
-    if (light.type == LightType::Spot) light.attenuation = {1.0, 0.0, 0.0};
-    if (light.type != LightType::Point) {
+    const LightKind& kind = lightKind(light.type);
+    light.attenuation = {kind.default_attenuation[0], kind.default_attenuation[1], kind.default_attenuation[2]};
+    if (kind.aimed) {
         if (auto direction = node.find("direction")) {
             GBR_TRY_ASSIGN(light.direction, readDirection(*direction));
         } else if (direction_required) {
@@ -82,7 +74,7 @@ Result<void> readShape(const Node& node, Light& light, bool is_generator) {
                                " light needs a direction)");
         }
     }
-    if (light.type == LightType::Directional) return {};
+    if (!kind.attenuated) return {};
 
     if (auto attenuation = plain("attenuation")) {
         GBR_TRY_ASSIGN(light.attenuation, readAttenuation(*attenuation));
@@ -90,7 +82,7 @@ Result<void> readShape(const Node& node, Light& light, bool is_generator) {
     if (auto range = plain("range"); range && !range->json().is_null()) {
         GBR_TRY_ASSIGN(light.range, readNumber(*range, above(0.0)));
     }
-    if (light.type != LightType::Spot) return {};
+    if (!kind.coned) return {};
 
     if (auto cutoff = node.find("cutoff_deg")) {
         GBR_TRY_ASSIGN(light.cutoff_deg, readNumber(*cutoff, Interval{0.0, 90.0, true, false}));
@@ -121,11 +113,11 @@ Result<void> readSingleLight(const Node& node, Scene& scene) {
     GBR_TRY_ASSIGN(light.type, readLightType(type_node));
     GBR_TRY(rejectKeysOfOtherTypes(node, light.type, /*is_generator=*/false));
     std::vector<std::string_view> keys = {"type", "intensity"};
-    if (light.type != LightType::Directional) keys.push_back("position");
+    if (lightKind(light.type).positioned) keys.push_back("position");
     for (std::string_view key : shapeKeys(light.type)) keys.push_back(key);
     GBR_TRY(checkObject(node, keys));
 
-    if (light.type != LightType::Directional) {
+    if (lightKind(light.type).positioned) {
         GBR_TRY_ASSIGN(const Node position, node.require("position"));
         GBR_TRY_ASSIGN(light.position, readVec3(position));
     }

@@ -41,6 +41,13 @@ inline constexpr double kMinSmoothConeWidth = 1e-3;
 // 0 .. 2 kOctahedralScale, so that 0 is exact (steps of 1 / 32767).
 inline constexpr double kOctahedralScale = 32767.0;
 
+// glTF metallic-roughness to Phong (scene/metallic_roughness.h, shaders/common/metallic_roughness.glsl,
+// docs/gltf.md): glTF's fixed reflectance of non-metals, the floor of the lobe's alpha = r^2,
+// and the largest Phong exponent the rule gives.
+inline constexpr double kDielectricF0 = 0.04;
+inline constexpr double kMinRoughnessAlpha = 1e-3;
+inline constexpr double kMaxRoughnessShininess = 1024.0;
+
 // One constant as the GLSL sees it.
 struct SharedShadingConstant {
     const char* glsl_name;
@@ -58,6 +65,9 @@ inline constexpr SharedShadingConstant kSharedShadingConstants[] = {
     {"GBR_MIN_COS_INCIDENCE", kMinCosIncidence},
     {"GBR_MIN_SMOOTH_CONE_WIDTH", kMinSmoothConeWidth},
     {"GBR_OCT_SCALE", kOctahedralScale},
+    {"GBR_DIELECTRIC_F0", kDielectricF0},
+    {"GBR_MIN_ROUGHNESS_ALPHA", kMinRoughnessAlpha},
+    {"GBR_MAX_ROUGHNESS_SHININESS", kMaxRoughnessShininess},
 };
 
 // The GLSL text of "generated/shading_constants.glsl": a comment naming this header, then

@@ -32,7 +32,7 @@ uint lightCell(ivec2 pixel, float depth) {
 uvec2 listedBits(uvec2 list, uint k, vec3 p) {
     if (k >= list.y) return uvec2(0u);
     uint index = listedLight(list.x + k);
-    return uvec2(insideReach(index, p), uint(index >= u_light_ranges.y));
+    return uvec2(insideReach(index, p), uint(index >= lightsBegin(GBR_LIGHT_SPOT)));
 }
 
 // listedBits of entries k .. k + 3 as bits 0 .. 3, written out (no loop) so that the
@@ -42,13 +42,13 @@ uvec2 listedBits4(uvec2 list, uint k, vec3 p) {
            listedBits(list, k + 3u, p) << 3;
 }
 
-// Evaluates list entries base + j for the set bits j of `bits`, lowest first, as point or
-// spot lights (`spot` is a constant at each call, so the point lights' loop has no cone).
-void addListedLights(uint base, uint bits, bool spot, Surface s, GpuMaterial m, inout LightingTerms terms) {
+// Evaluates list entries base + j for the set bits j of `bits`, lowest first, as lights of
+// `kind` (a constant at each call, so the point lights' loop has no cone).
+void addListedLights(uint base, uint bits, uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
     while (bits != 0u) {
-        addPointOrSpot(lightAt(listedLight(base + takeLowestBit(bits))), spot, s, m, terms);
+        addLocalLight(lightAt(listedLight(base + takeLowestBit(bits))), kind, s, m, terms);
 #ifdef GBR_LONG_LIGHT_LOOPS
-        if (bits != 0u) addPointOrSpot(lightAt(listedLight(base + takeLowestBit(bits))), spot, s, m, terms);
+        if (bits != 0u) addLocalLight(lightAt(listedLight(base + takeLowestBit(bits))), kind, s, m, terms);
 #endif
     }
 }
@@ -60,10 +60,10 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
     LightingTerms terms = unlitTerms(s, m);
     evaluated = 0u;
 #ifdef GBR_HAS_DIRECTIONAL
-    for (uint i = 0u; i < u_light_ranges.x; ++i)
+    for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
         addDirectLight(lightAt(i).direction_one_minus_cos_cutoff.xyz,
                        lightAt(i).intensity_exponent.rgb, 1.0, s, m, terms);
-    evaluated += u_light_ranges.x;
+    evaluated += lightsEnd(GBR_LIGHT_DIRECTIONAL) - lightsBegin(GBR_LIGHT_DIRECTIONAL);
 #endif
 #if defined(GBR_HAS_POINT) || defined(GBR_HAS_SPOT)
     // As addReachingLights, over the list's entries: 32 reach tests into a mask, then the
@@ -79,10 +79,10 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
         for (uint j = 0u; j < count; ++j) bits |= listedBits(list, first + j, s.position) << j;
 #endif
 #ifdef GBR_HAS_POINT
-        addListedLights(list.x + first, bits.x & ~bits.y, false, s, m, terms);
+        addListedLights(list.x + first, bits.x & ~bits.y, GBR_LIGHT_POINT, s, m, terms);
 #endif
 #ifdef GBR_HAS_SPOT
-        addListedLights(list.x + first, bits.x & bits.y, true, s, m, terms);
+        addListedLights(list.x + first, bits.x & bits.y, GBR_LIGHT_SPOT, s, m, terms);
 #endif
     }
     evaluated += list.y;

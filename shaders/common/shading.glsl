@@ -194,8 +194,10 @@ void addDirectLight(vec3 l, vec3 intensity, float scale, Surface s, GpuMaterial 
 #endif
 }
 
-void addPointOrSpot(GpuLight light, bool spot, Surface s, GpuMaterial m,
-                    inout LightingTerms terms) {
+// A light of a positioned kind (GBR_LIGHT_POINT, GBR_LIGHT_SPOT; a constant at every call
+// but the light volumes', so each call compiles only its kind's factors).
+void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
+                   inout LightingTerms terms) {
     vec3 from_light = s.position - light.position_range.xyz;
     float d = length(from_light);
     if (lightOnThePoint(d, s.position)) d = 0.0;
@@ -205,12 +207,12 @@ void addPointOrSpot(GpuLight light, bool spot, Surface s, GpuMaterial m,
     if (falloff * max(intensity.r, max(intensity.g, intensity.b)) < u_params.x) return;
     vec3 l = travelDirection(from_light, d, s.normal);
     float scale = falloff * rangeWindow(light.position_range.w, d);
-    if (spot) scale *= spotCone(light, l);
+    if (kind == GBR_LIGHT_SPOT) scale *= spotCone(light, l);
     addDirectLight(l, intensity, scale, s, m, terms);
 }
 
 // 1 when p lies inside light `index`'s reach sphere, else 0: outside it the light adds exactly
-// zero (the sphere holds every point where addPointOrSpot's own cutoff, range and cone tests
+// zero (the sphere holds every point where addLocalLight's own cutoff, range and cone tests
 // can pass), so skipping it there changes no bit of the image.
 uint insideReach(uint index, vec3 p) {
     vec4 sphere = lightReachAt(index);
@@ -232,7 +234,7 @@ uint takeLowestBit(inout uint reaching) {
     return j;
 }
 
-// Point or spot lights [begin, end) that reach s, in ascending order. llvmpipe runs both
+// The lights of a positioned kind that reach s, in ascending order. llvmpipe runs both
 // sides of every branch on masked SIMD lanes, so an early return saves no work; only a loop
 // ends once all its lanes are done. So the lights are tested 32 at a time into a bit mask, a
 // few operations each, and the full evaluation loops over the set bits: as often as the most
@@ -242,20 +244,20 @@ uint takeLowestBit(inout uint reaching) {
 // to N / 32 + 2 N for N lights, safe to 32000 (ShaderFeatures::long_light_loops); beyond,
 // GBR_LONG_LIGHT_LOOPS tests 4 lights and evaluates 2 an iteration, N / 32 + N / 4 + N / 2,
 // safe to 84000 lights all reaching one pixel, at about 25% more time per pixel.
-void addReachingLights(uint begin, uint end, bool spot, Surface s, GpuMaterial m,
-                       inout LightingTerms terms) {
-    for (uint first = begin; first < end; first += 32u) {
+void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    uint end = lightsEnd(kind);
+    for (uint first = lightsBegin(kind); first < end; first += 32u) {
         uint reaching = 0u;
 #ifdef GBR_LONG_LIGHT_LOOPS
         for (uint j = 0u; j < 32u; j += 4u) reaching |= reachBits4(first + j, end, s.position) << j;
         while (reaching != 0u) {
-            addPointOrSpot(lightAt(first + takeLowestBit(reaching)), spot, s, m, terms);
-            if (reaching != 0u) addPointOrSpot(lightAt(first + takeLowestBit(reaching)), spot, s, m, terms);
+            addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
+            if (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
         }
 #else
         uint count = min(32u, end - first);
         for (uint j = 0u; j < count; ++j) reaching |= insideReach(first + j, s.position) << j;
-        while (reaching != 0u) addPointOrSpot(lightAt(first + takeLowestBit(reaching)), spot, s, m, terms);
+        while (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
 #endif
     }
 }
@@ -265,13 +267,13 @@ void addReachingLights(uint begin, uint end, bool spot, Surface s, GpuMaterial m
 void addLight(uint index, Surface s, GpuMaterial m, inout LightingTerms terms) {
     GpuLight light = lightAt(index);
 #ifdef GBR_HAS_DIRECTIONAL
-    if (index < u_light_ranges.x) {
+    if (index < lightsEnd(GBR_LIGHT_DIRECTIONAL)) {
         addDirectLight(light.direction_one_minus_cos_cutoff.xyz, light.intensity_exponent.rgb,
                        1.0, s, m, terms);
         return;
     }
 #endif
-    addPointOrSpot(light, index >= u_light_ranges.y, s, m, terms);
+    addLocalLight(light, index >= lightsBegin(GBR_LIGHT_SPOT) ? GBR_LIGHT_SPOT : GBR_LIGHT_POINT, s, m, terms);
 }
 
 // Ambient and emission: the terms that need no light. The ambient is saturated first, as
@@ -291,15 +293,15 @@ LightingTerms shadeAllLights(Surface s) {
     GpuMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
-    for (uint i = 0u; i < u_light_ranges.x; ++i)
+    for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
         addDirectLight(lightAt(i).direction_one_minus_cos_cutoff.xyz,
                        lightAt(i).intensity_exponent.rgb, 1.0, s, m, terms);
 #endif
 #ifdef GBR_HAS_POINT
-    addReachingLights(u_light_ranges.x, u_light_ranges.y, false, s, m, terms);
+    addReachingLights(GBR_LIGHT_POINT, s, m, terms);
 #endif
 #ifdef GBR_HAS_SPOT
-    addReachingLights(u_light_ranges.y, u_light_ranges.z, true, s, m, terms);
+    addReachingLights(GBR_LIGHT_SPOT, s, m, terms);
 #endif
     return terms;
 }

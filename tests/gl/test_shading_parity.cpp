@@ -69,7 +69,7 @@ constexpr float kCutoff = 1e-3f;
     X(LIGHT_ON_THE_POINT)       \
     X(TRAVEL_DIRECTION)         \
     X(ADD_DIRECT_LIGHT)         \
-    X(ADD_POINT_OR_SPOT)        \
+    X(ADD_LOCAL_LIGHT)          \
     X(FINITE_RADIANCE)          \
     X(WITH_METALLIC_ROUGHNESS)  \
     X(OCT_DECODE)               \
@@ -109,6 +109,7 @@ GpuLight lightFrom(vec4 position_range, vec4 direction_cutoff, vec4 intensity_ex
     light.direction_one_minus_cos_cutoff = direction_cutoff;
     light.intensity_exponent = intensity_exponent;
     light.attenuation_one_minus_cos_inner = attenuation_inner;
+    light.extras = vec4(-1.0, 0.0, 0.0, 0.0);
     return light;
 }
 
@@ -177,10 +178,10 @@ void main() {
                        materialFrom(a[5], a[6], a[7].x), terms);
         r0.xyz = terms.diffuse;
         r1.xyz = terms.specular;
-    } else if (u_function == PARITY_ADD_POINT_OR_SPOT) {
+    } else if (u_function == PARITY_ADD_LOCAL_LIGHT) {
         LightingTerms terms = noTerms();
         // Material: k_d 0.6, k_s a[7].w, shininess a[6].w, white C_spec, Phong.
-        addPointOrSpot(lightFrom(a[0], a[1], a[2], a[3]), a[4].w == 1.0,
+        addLocalLight(lightFrom(a[0], a[1], a[2], a[3]), a[4].w == 1.0 ? GBR_LIGHT_SPOT : GBR_LIGHT_POINT,
                        surfaceFrom(a[4].xyz, a[5].xyz, a[6].xyz, a[7].xyz),
                        materialFrom(vec4(1.0, 1.0, 1.0, 0.1), vec4(0.6, a[7].w, a[6].w, 0.0), 4.0), terms);
         r0.xyz = terms.diffuse;
@@ -737,12 +738,12 @@ TEST(ShadingParity, AddDirectLightMatchesWithItsGatesAndToonBands) {
     expectParity(Fn::ADD_DIRECT_LIGHT, "addDirectLight", t);
 }
 
-// addPointOrSpot, the whole per-light evaluation with the frame's eye and cutoff EPS: the
+// addLocalLight, the whole per-light evaluation with the frame's eye and cutoff EPS: the
 // functions above composed, plus the float difference p - L, whose rounding (u of |p| + |L|)
 // moves l by 8 u (|p| + |L|) / d and d by as much relative. Relative 64 u plus that, times
 // (2 + the highlight's exponent), for both terms. The gates (4.4's cutoff, the range, the
 // cone, the incidence, the on-the-point rule) agree exactly away from their thresholds.
-TEST(ShadingParity, AddPointOrSpotMatchesEndToEndForOneLight) {
+TEST(ShadingParity, AddLocalLightMatchesEndToEndForOneLight) {
     ParityTable t;
     struct Spot {
         double cutoff_deg, inner_deg, exponent;  // inner < 0: the exponent
@@ -804,7 +805,7 @@ TEST(ShadingParity, AddPointOrSpotMatchesEndToEndForOneLight) {
         scene.eye = glm::dvec3(kEye);
         scene.cutoff = kCutoff;
         reference::LightingTerms terms;
-        reference::addPointOrSpot(light, spot, s, m, scene, terms);
+        reference::addLocalLight(light, spot ? LightType::Spot : LightType::Point, s, m, scene, terms);
         // Where each gate stands, to tell a case on a threshold.
         const glm::dvec3 from_light = s.position - light.position;
         double d = glm::length(from_light);
@@ -839,7 +840,7 @@ TEST(ShadingParity, AddPointOrSpotMatchesEndToEndForOneLight) {
         i[2] *= 1.01f;
         return i;
     };
-    expectParity(Fn::ADD_POINT_OR_SPOT, "addPointOrSpot", t);
+    expectParity(Fn::ADD_LOCAL_LIGHT, "addLocalLight", t);
 }
 
 // finiteRadiance: exact. NaN becomes 0, +Inf and values past FLT_MAX become FLT_MAX.

@@ -1,7 +1,7 @@
 // Strategy volumes against deferred-naive with the same cutoff (SPEC 5: all strategies give
 // the same image up to float rounding). A light volume may leave out a pixel only where the
 // light contributes less than the cutoff, which deferred-naive's shader also treats as zero,
-// and both run the same per-light function (addPointOrSpot) on the same G-buffer, so the images
+// and both run the same per-light function (addLocalLight) on the same G-buffer, so the images
 // agree to float rounding of a different summation order (each light added by blending).
 // Bound: 1e-5 of the peak linear radiance, as for tiled and clustered. Scenes: many mixed lights, the
 // camera inside point and spot volumes, volumes across the near and the far plane, lights

@@ -118,10 +118,10 @@ Efficiency measure(const LightList& list, const LightBins& bins, const Pixels& p
         const glm::dvec3& p = px.view_points[k];
         const auto cell = bins.list(cell_of(int(k % kWidth), int(k / kWidth), -p.z));
         e.evaluated += double(cell.size());
-        for (std::uint32_t i : cell) e.oracle += oracle(list.lights[i], i >= list.point_end, p);
+        for (std::uint32_t i : cell) e.oracle += oracle(list.lights[i], i >= list.begin(LightType::Spot), p);
         if (k % 101 != 0) continue;
-        for (std::uint32_t i = list.directional_end; i < list.spot_end; ++i) {
-            if (oracle(list.lights[i], i >= list.point_end, p)) {
+        for (std::uint32_t i = list.unboundedEnd(); i < list.end(LightType::Spot); ++i) {
+            if (oracle(list.lights[i], i >= list.begin(LightType::Spot), p)) {
                 EXPECT_TRUE(std::binary_search(cell.begin(), cell.end(), i))
                     << "light " << i << " reaches pixel " << k << " but is not in its list";
             }

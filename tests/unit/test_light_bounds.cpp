@@ -107,7 +107,7 @@ TEST(LightBounds, SpotSphereHoldsItsCone) {
     }
 }
 
-// GLSL's addPointOrSpot and spotCone in float, with `coincident_rule` selecting SPEC 4.1's
+// GLSL's addLocalLight and spotCone in float, with `coincident_rule` selecting SPEC 4.1's
 // rule for a light on the shaded point (l = -n, D = D(0) within 1e-6 (1 + |p - eye|)) instead
 // of a d^2 > 1e-30 test. `normal` is what l = -n uses. Positions are in the space the shader
 // lights in, whose origin need not be the eye (shading space, frame/shading_origin.h).

@@ -11,9 +11,7 @@ namespace {
 LightList localLights(std::size_t directional, std::size_t local) {
     LightList list;
     list.lights.resize(directional + local);
-    list.directional_end = std::uint32_t(directional);
-    list.point_end = std::uint32_t(directional + local);
-    list.spot_end = list.point_end;
+    list.ends = {std::uint32_t(directional), std::uint32_t(directional + local), std::uint32_t(directional + local)};
     return list;
 }
 
