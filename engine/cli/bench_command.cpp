@@ -11,6 +11,7 @@
 #include "reference/reference_renderer.h"
 #include "render/frame_image.h"
 #include "render/renderer.h"
+#include "scene/camera_choice.h"
 #include "scene/light_generator.h"
 #include "scene/scene_loader.h"
 #include "util/atomic_file.h"
@@ -352,7 +353,7 @@ public:
             ->capture_default_str();
         command_->add_option("--cutoffs", cutoffs_, "cutoff EPS values of --sweep, comma-separated")
             ->capture_default_str();
-        addCommonOptions(*command_, options_, true, false);
+        addCommonOptions(*command_, options_, {.lighting = false, .samples = false, .explain = false, .stats = false});
         options_.size = "1280x720";
     }
 
@@ -445,6 +446,7 @@ private:
             scene->image.width = w;
             scene->image.height = h;
         }
+        if (auto chosen = chooseCamera(*scene, options_.camera, true); !chosen) return std::unexpected(chosen.error());
         return scene;
     }
 

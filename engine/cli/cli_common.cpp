@@ -10,12 +10,14 @@
 #include <filesystem>
 #include <cstdio>
 #include <regex>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
 namespace gbr::cli {
 
-void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool writes_output) {
+void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) {
     command.add_option("--size", o.size, "image size WxH, overriding the scene's (1..16384 each)");
     command.add_option("--cutoff", o.cutoff,
                        "light cutoff EPS (SPEC 4.4): a light counts as zero where max(intensity)/D(d) < EPS; 0 = exact")
@@ -28,31 +30,47 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, bool rendering, bool 
     command.add_option("--camera", o.camera,
                        "camera: a glTF camera's NAME or INDEX, or auto (the framing camera); "
                        "default: the file's first camera, else auto");
-    if (writes_output)
+    if (set.samples)
         command.add_option("--samples", o.samples,
                            "anti-aliasing: N x N samples per pixel on a regular grid, averaged "
                            "(1.." + std::to_string(kMaxSamples) + ")")
             ->capture_default_str();
-    if (!rendering) return;
-    command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
-        ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
-        ->capture_default_str();
-    command.add_option("--lighting", o.lighting,
-                       "lighting strategy: auto, forward, deferred-naive, volumes, tiled, clustered")
-        ->check(CLI::IsMember({"auto", "forward", "deferred-naive", "volumes", "tiled", "clustered"}))
-        ->capture_default_str();
-    command.add_option("--tile-size", o.tile_size,
-                       "tiled and clustered: pixels per tile side (smaller tiles: tighter lists, more cells to bin)")
-        ->check(CLI::IsMember({4, 8, 16, 32}))
-        ->capture_default_str();
-    command.add_option("--gbuffer", o.gbuffer,
-                       "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
-                       "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
-        ->check(CLI::IsMember({"full", "compact"}))
-        ->capture_default_str();
-    if (!writes_output) return;
-    command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
-    command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
+    if (set.gl) {
+        command.add_option("--backend", o.backend, "GL context: auto (EGL device, EGL surfaceless, OSMesa), egl, osmesa")
+            ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+            ->capture_default_str();
+        std::vector<std::string> strategies{"auto", "forward", "deferred-naive", "volumes", "tiled", "clustered"};
+        if (!set.forward) strategies.erase(strategies.begin() + 1);
+        std::string listed;
+        for (const std::string& s : strategies) listed += (listed.empty() ? "" : ", ") + s;
+        if (set.lighting) {
+            CLI::Option* lighting = command.add_option(
+                "--lighting", o.lighting,
+                "lighting strategy: " + listed + (set.forward ? "" : " (not forward: it has no G-buffer to read)"));
+            // Refused with the reason, before the plain "not one of" (the help lists no forward).
+            if (!set.forward)
+                lighting->check(CLI::Validator(
+                    [](std::string& value) {
+                        return value == "forward" ? std::string("'forward' has no G-buffer, which this command reads; "
+                                                                "use deferred-naive, volumes, tiled or clustered")
+                                                  : std::string();
+                    },
+                    "", "no-forward"));
+            lighting->check(CLI::IsMember(strategies))->capture_default_str();
+        }
+        command.add_option("--tile-size", o.tile_size,
+                           "tiled and clustered: pixels per tile side (smaller tiles: tighter lists, more cells to bin)")
+            ->check(CLI::IsMember({4, 8, 16, 32}))
+            ->capture_default_str();
+        command.add_option("--gbuffer", o.gbuffer,
+                           "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
+                           "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
+            ->check(CLI::IsMember({"full", "compact"}))
+            ->capture_default_str();
+    }
+    if (set.explain)
+        command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
+    if (set.stats) command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
 }
 
 // On a terminal a message may arrive while a progress line is shown (util/progress.h): it

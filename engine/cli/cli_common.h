@@ -37,11 +37,20 @@ struct CommonOptions {
     int samples = 1;     // --samples N: N x N per pixel
 };
 
-// Adds the common options to a subcommand. `rendering` adds the ones that only matter when
-// the GL renderer runs (backend, lighting, gbuffer); `writes_output` adds --explain and
-// --stats, which only mean something for a command that renders a frame.
-void addCommonOptions(CLI::App& command, CommonOptions& options, bool rendering,
-                      bool writes_output = true);
+// Which of the common options a subcommand takes: only those it acts on, so that its --help
+// lists nothing it ignores or refuses (tests/cli/test_help_options.sh runs every one).
+struct CommonOptionSet {
+    bool gl = true;        // --backend, --tile-size, --gbuffer: the GL renderer runs
+    bool lighting = true;  // with gl: --lighting (bench has --strategies instead)
+    bool forward = true;   // --lighting offers forward (a dump reads a G-buffer, which forward lacks)
+    bool samples = true;  // --samples
+    bool explain = true;  // --explain: a frame plan is printed
+    bool stats = true;    // --stats: a frame's timings and counters are written
+};
+
+// Adds the common options `set` names to a subcommand (--size, --cutoff, --camera, --quiet,
+// --verbose and --allow-energy-gain always).
+void addCommonOptions(CLI::App& command, CommonOptions& options, CommonOptionSet set = {});
 
 // Messages: errors always, warnings unless --quiet, notes only with --verbose.
 void printError(const Error& error);

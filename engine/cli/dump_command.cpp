@@ -32,7 +32,7 @@ public:
         command_->add_flag("--half", half_, "half floats (Z, P, ids and counts stay float)");
         command_->add_option("--layers", layers_, "comma-separated subset of: RGBA, albedo, N, P, Z, ambient, "
                                                   "diffuse, specular, emission, material, object, primitive, lights");
-        addCommonOptions(*command_, options_, true);
+        addCommonOptions(*command_, options_, {.forward = false});
     }
 
     Result<void> execute() override {
@@ -48,8 +48,6 @@ public:
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
-        if (render_options->strategy == LightingStrategy::Forward)
-            return badInput("--lighting forward: a dump reads the G-buffer, which forward does not have");
         render_options->dump = true;
         auto rendered = renderForCommand(*scene, *render_options, options_, &progress);
         if (!rendered) return std::unexpected(rendered.error());

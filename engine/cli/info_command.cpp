@@ -16,7 +16,7 @@ public:
     void attach(CLI::App& app) override {
         command_ = app.add_subcommand("info", "print the GL backend, version and renderer; with SCENE, its contents and frame plan");
         command_->add_option("SCENE", scene_path_, "scene file to describe (not rendered)");
-        addCommonOptions(*command_, options_, true, /*writes_output=*/false);
+        addCommonOptions(*command_, options_, {.samples = false, .explain = false, .stats = false});
     }
 
     int run() override {

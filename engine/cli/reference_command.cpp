@@ -24,7 +24,7 @@ public:
         // The reference is exact unless asked otherwise (SPEC 8); set before the option is
         // declared so that --help shows this default.
         options_.cutoff = 0.0;
-        addCommonOptions(*command_, options_, false);
+        addCommonOptions(*command_, options_, {.gl = false, .explain = false, .stats = false});
     }
 
     Result<void> execute() override {

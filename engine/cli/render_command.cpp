@@ -29,7 +29,7 @@ public:
         command_->add_option("-o,--output", output_, ".png (tonemapped 8-bit sRGB) or .exr (linear float RGBA)")
             ->capture_default_str();
         command_->add_flag("--half", half_, "EXR output in half floats");
-        addCommonOptions(*command_, options_, true);
+        addCommonOptions(*command_, options_);
     }
 
     Result<void> execute() override {

@@ -58,7 +58,11 @@ public:
         // A test hook, hidden from --help (empty group): FRAME:WxH, repeatable.
         command_->add_option("--resize-at", resizes_, "resize the window before a frame")->group("");
         command_->add_flag("--explain", options_.explain, "print the first frame's plan (passes, attachments, variants, lights) first");
-        addCommonOptions(*command_, options_, true, /*writes_output=*/false);
+        addCommonOptions(*command_, options_, {.samples = false, .explain = false, .stats = false});
+        // Accepted, so that one command line serves render and view, but the window makes its
+        // own context: say so rather than offer a choice that does nothing.
+        command_->get_option("--backend")
+            ->description("ignored: the window makes its own GL context (GLFW: GLX or EGL); a value other than auto warns");
         command_->footer(bindingsHelp());
     }
 
