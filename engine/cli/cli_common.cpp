@@ -182,21 +182,47 @@ Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& o) {
 }
 
 CommandProgress::CommandProgress(std::string label, const CommonOptions& options)
-    : reporter_(std::move(label), 0, options.quiet), fixed_steps_(options.samples > 1 ? 4 : 3) {}
+    : reporter_(std::move(label), 0, options.quiet),
+      start_(std::chrono::steady_clock::now()),
+      steps_after_passes_(options.samples > 1 ? 2 : 1) {}
 
-void CommandProgress::begin(std::string stage) {
-    if (started_) ++done_;
-    started_ = true;
-    reporter_.step(done_, total(), std::move(stage));
+double CommandProgress::elapsedUs() const {
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void CommandProgress::beginPass(const std::string& pass, std::size_t, std::size_t count) {
+// ProgressReporter extrapolates its done/total at the pace so far: with done = the time so far
+// its estimate is exactly total - done, the time left measured here.
+void CommandProgress::report(std::string stage) {
+    if (passes_done_ == 0) {
+        reporter_.step(0, 1, std::move(stage));
+        return;
+    }
+    const double pass_us = passes_us_ / double(passes_done_);
+    const std::size_t steps_left = (passes_ - passes_done_) + (steps_after_passes_ - steps_after_done_);
+    const double done = elapsedUs();
+    reporter_.step(std::uint64_t(done), std::uint64_t(done + pass_us * double(steps_left)), std::move(stage));
+}
+
+void CommandProgress::begin(std::string stage) {
+    if (passes_ > 0) {  // the frame's passes are over: the last one has finished
+        if (after_passes_) ++steps_after_done_;
+        else passes_us_ = elapsedUs() - passes_start_us_, passes_done_ = passes_;
+        after_passes_ = true;
+    }
+    report(std::move(stage));
+}
+
+void CommandProgress::beginPass(const std::string& pass, std::size_t index, std::size_t count) {
+    if (index == 0) passes_start_us_ = elapsedUs();
     passes_ = count;
-    begin(pass + " pass");
+    passes_done_ = index;
+    passes_us_ = elapsedUs() - passes_start_us_;
+    report(pass + " pass");
 }
 
 void CommandProgress::finish() {
-    reporter_.step(total(), total(), "");
+    const auto done = std::uint64_t(elapsedUs()) + 1;
+    reporter_.step(done, done, "");
     reporter_.finish();
 }
 

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdint>
 
 #include <initializer_list>
@@ -73,8 +74,12 @@ int exitCode(const Error& error);
 // before any work, so a bad one fails at once; the message starts with the option.
 Result<void> checkOutputs(std::initializer_list<std::pair<const char*, std::string>> outputs);
 
-// The progress line of a render or dump (util/progress.h): one step each for loading,
-// uploading, every pass of the frame, resolving the samples and writing the output.
+// The progress line of a render or dump (util/progress.h): loading, uploading, every pass of
+// the frame, resolving the samples and writing the output, each named while it runs. Its
+// units are microseconds of work: done is the time so far, and the total adds what is left as
+// measured on the frame's passes that finished (their mean, times the passes left plus one
+// for each step after them). Loading and uploading say nothing about the frame's cost, so
+// until a pass has finished the line shows 0% and no estimate rather than a guess.
 class CommandProgress {
 public:
     CommandProgress(std::string label, const CommonOptions& options);
@@ -85,12 +90,17 @@ public:
     void finish();
 
 private:
-    std::uint64_t total() const { return fixed_steps_ + passes_; }
+    double elapsedUs() const;
+    void report(std::string stage);
     ProgressReporter reporter_;
-    std::uint64_t fixed_steps_;  // load, upload, (resolve), write
-    std::uint64_t passes_ = 4;   // a guess until the frame's graph is built
-    std::uint64_t done_ = 0;
-    bool started_ = false;
+    std::chrono::steady_clock::time_point start_;
+    std::size_t steps_after_passes_;  // (resolve), write
+    std::size_t steps_after_done_ = 0;
+    std::size_t passes_ = 0;          // the frame's pass count, known at its first pass
+    std::size_t passes_done_ = 0;
+    double passes_start_us_ = 0.0;    // when the first pass began
+    double passes_us_ = 0.0;          // the time the finished passes took together
+    bool after_passes_ = false;       // a step after the frame's passes runs
 };
 
 // One frame for a command: prints the plan with --explain, opens the context, renders (at

@@ -102,6 +102,39 @@ if command -v script >/dev/null; then
                 "resolving 2x2 samples" "writing $WORK/p-tty.png"; do
         grep -qaF "$step, " "$WORK/tty.txt" && pass "progress shows '$step'" || fail "progress lacks '$step'"
     done
+    # The estimate comes from work done (issue 23, item 8): the frame's finished passes. Loading
+    # and uploading say nothing about the frame's cost, so no line before the first pass has
+    # finished may show one (extrapolating from the load step once said "about 13 s left" of a
+    # render that ended 1.2 s later); once one shows, it stays within reason: the time so far
+    # plus the time left at most 3x the run's time, + 0.5 s for a loaded machine.
+    cat > "$WORK/progress_check.py" <<'PY'
+import re, sys
+lines = [l for l in re.split(r"[\r\n]", open(sys.argv[1], errors="replace").read()) if l.startswith("render: ")]
+seconds = lambda t: float(t.split()[0]) * (60 if "min" in t else 1)
+stages = [re.match(r"render: \d+% \[[# ]*\] (?:(.*?), )?([0-9.]+ s)", l) for l in lines]
+end = seconds(stages[-1].group(2))
+first_pass = next(i for i, m in enumerate(stages) if m.group(1) and m.group(1).endswith(" pass"))
+later = next((i for i in range(first_pass, len(stages)) if stages[i].group(1) != stages[first_pass].group(1)), len(stages))
+early = [l for l in lines[:later] if " left" in l]
+assert not early, "an estimate before any pass finished: %s" % early
+for l, m in zip(lines, stages):
+    left = re.search(r"about (.*) left", l)
+    if left:
+        assert seconds(m.group(2)) + seconds(left.group(1)) <= 3 * end + 0.5, (l, end)
+print("%d progress lines, the first pass at line %d, %d with an estimate, %.1f s in all" %
+      (len(lines), first_pass + 1, sum(" left" in l for l in lines), end))
+PY
+    python3 "$WORK/progress_check.py" "$WORK/tty.txt" && pass "no estimate before a pass has finished; estimates within reason" ||
+        { fail "progress estimates"; tr '\r' '\n' < "$WORK/tty.txt" | sed 's/^/  | /' | head -30; }
+    # A model whose load is most of its time (DamagedHelmet: 2048x2048 textures to decode and
+    # upload, about 1 s, then about 0.1 s of passes at 480x270): the estimate made from the
+    # load step said "about 4.2 s left" at 0.7 s of a 1.3 s run.
+    HELMET="$GLTF_SAMPLES/DamagedHelmet/DamagedHelmet.glb"
+    if [[ -n "$GLTF_SAMPLES" && -f "$HELMET" ]]; then
+        script -qec "$GBR render $HELMET --size 480x270 -o $WORK/helmet.png" /dev/null > "$WORK/tty-helmet.txt" 2>&1
+        python3 "$WORK/progress_check.py" "$WORK/tty-helmet.txt" && pass "a slow load gives no estimate until a pass has finished" ||
+            { fail "progress estimates of a slow load"; tr '\r' '\n' < "$WORK/tty-helmet.txt" | sed 's/^/  | /' | head -30; }
+    fi
     script -qec "${RUN[*]} --quiet -o $WORK/p-q.png" /dev/null > "$WORK/tty-q.txt" 2>&1
     if grep -qa "%" "$WORK/tty-q.txt"; then fail "progress with --quiet"; else pass "no progress with --quiet"; fi
     script -qec "$GBR reference $SCENE ${SMALL[*]} --samples 2 -o $WORK/p-ref.exr" /dev/null > "$WORK/tty-ref.txt" 2>&1
