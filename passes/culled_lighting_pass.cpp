@@ -63,7 +63,7 @@ TileDepths tileDepthBounds(const gl::Texture2D& depth_texture, const TileGrid& g
 // SPEC 9's oracle at one point (shading space, as the lights): the light's incident intensity reaches the
 // cutoff, inside its range and cone. Evaluated only for lights in the point's cell list,
 // which culling guarantees to hold every light that reaches the cell.
-bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
+bool reaches(const GpuLight& g, bool coned, const glm::dvec3& p, double eps) {
     const glm::dvec3 from = p - glm::dvec3(g.position_range);
     const double d = glm::length(from);
     const glm::dvec3 abc(g.attenuation_one_minus_cos_inner);
@@ -71,7 +71,7 @@ bool reaches(const GpuLight& g, bool spot, const glm::dvec3& p, double eps) {
                                   double(g.intensity_exponent.b)});
     if (peak / std::max(abc.x + abc.y * d + abc.z * d * d, kMinAttenuation) < eps) return false;
     if (g.position_range.w > 0.0f && d >= g.position_range.w) return false;
-    if (!spot || d == 0.0) return true;
+    if (!coned || d == 0.0) return true;
     return 1.0 - glm::dot(from / d, glm::dvec3(g.direction_one_minus_cos_cutoff)) <= g.direction_one_minus_cos_cutoff.w;
 }
 
@@ -167,7 +167,7 @@ std::uint64_t countOraclePairs(const FrameContext& frame, const TileGrid& grid, 
             pairs += first;
             for (std::uint32_t i : bins.list(cell)) {
                 const std::size_t index = first + i;
-                pairs += reaches(lights.lights[index], index >= lights.begin(LightType::Spot), shaded, frame.options.cutoff);
+                pairs += reaches(lights.lights[index], lightKind(lights.kindAt(index)).coned, shaded, frame.options.cutoff);
             }
         }
     return pairs;

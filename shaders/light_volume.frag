@@ -40,7 +40,7 @@ void main() {
     terms.diffuse = vec3(0.0);
     terms.specular = vec3(0.0);
     terms.emission = vec3(0.0);
-    addLocalLight(lightAt(v_light), v_light >= lightsBegin(GBR_LIGHT_SPOT) ? GBR_LIGHT_SPOT : GBR_LIGHT_POINT, s, m, terms);
+    addLocalLight(lightAt(v_light), lightKindAt(v_light), s, m, terms);
     uint before = atomicAdd(u_pairs_lo, 1u);
     if (before == 0xffffffffu) atomicAdd(u_pairs_hi, 1u);
     // Alpha 0: blending leaves the lighting pass's coverage alpha as it is.

@@ -41,6 +41,12 @@ struct LightList {
     std::uint32_t begin(LightType type) const { return kindIndex(type) == 0 ? 0u : ends[kindIndex(type) - 1]; }
     std::uint32_t end(LightType type) const { return ends[kindIndex(type)]; }
     std::size_t count(LightType type) const { return end(type) - begin(type); }
+    // The kind whose run holds light `index`.
+    LightType kindAt(std::size_t index) const {
+        std::size_t k = 0;
+        while (k + 1 < kLightKindCount && index >= ends[k]) ++k;
+        return kLightKinds[k].type;
+    }
     // The directional lights come first and are in no culled list: lights [0, this) of
     // every pixel (LightKind::positioned is false for them alone).
     std::uint32_t unboundedEnd() const { return end(LightType::Directional); }

@@ -38,6 +38,7 @@ std::string lightKindsGlsl() {
     std::string out = "// Generated from engine/util/light_kinds.h (lightKindsGlsl): edit there.\n";
     for (std::size_t i = 0; i < kLightKindCount; ++i)
         out += "const uint GBR_LIGHT_" + std::string(kLightKinds[i].glsl_name) + " = " + std::to_string(i) + "u;\n";
+    out += "const uint GBR_LIGHT_KIND_COUNT = " + std::to_string(kLightKindCount) + "u;\n";
     out += "const int GBR_LIGHT_TEXELS = " + std::to_string(kGpuLightTexels) + ";\n";
     return out;
 }

@@ -56,7 +56,8 @@ std::string lightKindNameList();
 // no new stride.
 inline constexpr int kGpuLightTexels = 5;
 
-// The GLSL text of "generated/light_kinds.glsl": the kind indices and GBR_LIGHT_TEXELS.
+// The GLSL text of "generated/light_kinds.glsl": the kind indices, GBR_LIGHT_KIND_COUNT and
+// GBR_LIGHT_TEXELS.
 std::string lightKindsGlsl();
 
 }  // namespace gbr

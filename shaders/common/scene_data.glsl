@@ -71,6 +71,12 @@ layout(std140, binding = GBR_BINDING_FRAME) uniform FrameUniforms {
 // The lights of `kind` (a GBR_LIGHT_* constant) are [lightsBegin(kind), lightsEnd(kind)).
 uint lightsEnd(uint kind) { return u_light_ranges[kind]; }
 uint lightsBegin(uint kind) { return kind == 0u ? 0u : u_light_ranges[kind - 1u]; }
+// The kind whose run holds light `index`.
+uint lightKindAt(uint index) {
+    uint kind = 0u;
+    for (uint k = 0u; k + 1u < GBR_LIGHT_KIND_COUNT; ++k) kind += uint(index >= u_light_ranges[k]);
+    return kind;
+}
 
 // Shading space (SPEC 4.3) has view space's axes and an origin near the visible geometry,
 // chosen per frame on the CPU (engine/frame/shading_origin.h): lights and G-buffer positions

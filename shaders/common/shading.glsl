@@ -273,7 +273,7 @@ void addLight(uint index, Surface s, GpuMaterial m, inout LightingTerms terms) {
         return;
     }
 #endif
-    addLocalLight(light, index >= lightsBegin(GBR_LIGHT_SPOT) ? GBR_LIGHT_SPOT : GBR_LIGHT_POINT, s, m, terms);
+    addLocalLight(light, lightKindAt(index), s, m, terms);
 }
 
 // Ambient and emission: the terms that need no light. The ambient is saturated first, as

@@ -81,6 +81,7 @@ TEST(LightKinds, TheLightListAndTheReferenceHoldOneRunPerKind) {
         EXPECT_EQ(shading.end(kind.type), list.end(kind.type)) << kind.name;
         for (std::uint32_t i = list.begin(kind.type); i < list.end(kind.type); ++i) {
             EXPECT_EQ(shading.kindAt(i), kind.type) << i;
+            EXPECT_EQ(list.kindAt(i), kind.type) << i;
             EXPECT_EQ(list.bounds[i].type, kind.type) << i;
             EXPECT_EQ(list.lights[i].extras.x, kNoShadowMap);
         }
