@@ -59,9 +59,13 @@ struct Row {
     std::uint64_t evaluated = 0, oracle = 0;
     int gbuffer_bytes = 0;
     std::size_t target_bytes = 0;
-    std::string auto_choice;
+    std::string auto_choice;  // what auto picks at this light count; for an auto row, what it chose
     std::optional<ImageMetrics> error;  // with --error: against the exact reference
     std::string error_note;             // why there is no error measurement
+    double spread() const { return min_ms > 0 ? max_ms / min_ms : 0.0; }
+    // SPEC 9: a row whose slowest timed frame took more than 1.5 times its fastest.
+    bool noisy() const { return !skipped && spread() > kNoisySpread; }
+    static constexpr double kNoisySpread = 1.5;
 };
 
 double median(std::vector<double> v) {
@@ -90,9 +94,12 @@ Result<std::vector<LightingStrategy>> parseStrategies(const std::string& text) {
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
+        // auto: each row renders with what the renderer picks at its light count (as --lighting
+        // auto does), and says what that was.
         const auto s = strategyFromName(item);
-        if (!s || *s == LightingStrategy::Auto)
-            return badInput("--strategies: unknown strategy '" + item + "' (forward, deferred-naive, volumes, tiled, clustered)");
+        if (!s)
+            return badInput("--strategies: unknown strategy '" + item +
+                            "' (auto, forward, deferred-naive, volumes, tiled, clustered)");
         out.push_back(*s);
     }
     if (out.empty()) return badInput("--strategies: give at least one strategy");
@@ -187,8 +194,11 @@ public:
             o.strategy = config.strategy;
             o.gbuffer = config.layout;
             o.cutoff = config.cutoff;
-            if (auto ok = timeFrames(scene, o, row); !ok) return ok;
-            last_[row.label] = {n, row.median_ms};
+            if (auto ok = timeFrames(scene, o, n, row); !ok) return ok;
+            if (row.skipped) {
+                rows_.push_back(row);
+                continue;
+            }
             if (reference_) {
                 if (auto ok = measureError(small, o, row); !ok) return ok;
             } else if (plan_.error) {
@@ -241,27 +251,88 @@ private:
         return {};
     }
 
-    // Estimated from this configuration's previous row, scaled by the light count (the naive
-    // strategies are linear in it; the culled ones grow more slowly): why the row is skipped.
+    // --budget-s before a row, from the rows of this configuration measured so far (at other
+    // light counts), never from a cost assumed linear in the light count: the culled strategies
+    // grow far slower (a fixed part, geometry and the per-pixel work, dominates at few lights).
+    // Skipped unrun when that is certain (a row at fewer lights already took this long per
+    // frame: more lights never cost less), or when two measured rows, extrapolated as a power
+    // of the light count fitted through them (exponent in [0, 1]), say so. With one measured
+    // row there is no slope to go by: the row runs and timeFrames() decides on its first frame,
+    // unless even one frame could take ten budgets (that row's time scaled linearly, the most
+    // a frame can grow), which guards against a frame that would hang the run.
     std::optional<std::string> budgetSkipNote(const std::string& label, std::size_t n) const {
-        const auto it = last_.find(label);
-        if (it == last_.end() || plan_.budget_s <= 0) return std::nullopt;
-        const double per_frame = it->second.second * double(n) / double(std::max<std::size_t>(it->second.first, 1));
-        const double estimate_s = per_frame * (plan_.frames + plan_.warmup) / 1000.0;
-        if (estimate_s <= plan_.budget_s) return std::nullopt;
-        char note[160];
-        std::snprintf(note, sizeof note, "skipped: estimated %.0f s > --budget-s %.0f", estimate_s, plan_.budget_s);
+        const auto it = measured_.find(label);
+        if (it == measured_.end() || plan_.budget_s <= 0) return std::nullopt;
+        const std::map<std::size_t, double>& rows = it->second;
+        const int frames = plan_.frames + plan_.warmup;
+        char note[240];
+        double at_least_ms = 0.0;
+        std::size_t lower_from = 0;
+        for (const auto& [lights, ms] : rows)
+            if (lights <= n && ms > at_least_ms) at_least_ms = ms, lower_from = lights;
+        if (at_least_ms * frames / 1000.0 > plan_.budget_s) {
+            std::snprintf(note, sizeof note,
+                          "skipped: estimated at least %.3g s (%d frames, each at least the %zu-light row's %.3g ms) "
+                          "> --budget-s %g",
+                          at_least_ms * frames / 1000.0, frames, lower_from, at_least_ms, plan_.budget_s);
+            return note;
+        }
+        // The measured counts nearest to n (in ratio), nearest first.
+        std::vector<std::pair<std::size_t, double>> nearest(rows.begin(), rows.end());
+        const auto distance = [n](std::size_t lights) {
+            return std::abs(std::log(double(std::max<std::size_t>(lights, 1)) / double(n)));
+        };
+        std::sort(nearest.begin(), nearest.end(),
+                  [&](const auto& a, const auto& b) { return distance(a.first) < distance(b.first); });
+        const auto [m1, t1] = nearest[0];
+        if (nearest.size() >= 2) {
+            const auto [m2, t2] = nearest[1];
+            const double k = std::clamp(std::log(t1 / t2) / std::log(double(m1) / double(m2)), 0.0, 1.0);
+            const double per_frame_ms = t1 * std::pow(double(n) / double(m1), k);
+            const double estimate_s = per_frame_ms * frames / 1000.0;
+            if (estimate_s <= plan_.budget_s) return std::nullopt;
+            std::snprintf(note, sizeof note,
+                          "skipped: estimated %.3g s (%d frames of %.3g ms: the %zu-light row's %.3g ms x "
+                          "(lights ratio)^%.2f, the slope from the %zu-light row) > --budget-s %g",
+                          estimate_s, frames, per_frame_ms, m1, t1, k, m2, plan_.budget_s);
+            return note;
+        }
+        const double up_to_s = t1 * std::max(1.0, double(n) / double(std::max<std::size_t>(m1, 1))) / 1000.0;
+        if (up_to_s <= kHangGuard * plan_.budget_s) return std::nullopt;
+        std::snprintf(note, sizeof note,
+                      "skipped: one frame could take up to %.3g s (the %zu-light row's %.3g ms, scaled by the light "
+                      "count), over %g x --budget-s %g",
+                      up_to_s, m1, t1, kHangGuard, plan_.budget_s);
         return note;
     }
+    static constexpr double kHangGuard = 10.0;
 
     // --warmup untimed frames, then --frames timed ones: their median, min and max, each
-    // pass's median, and the counts of the last frame.
-    Result<void> timeFrames(const Scene& scene, const RenderOptions& o, Row& row) {
+    // pass's median, and the counts of the last frame. The first frame measures the row for
+    // --budget-s: when it, times the frames the row needs, exceeds the budget, the row stops
+    // there, skipped with that measurement as its note.
+    Result<void> timeFrames(const Scene& scene, const RenderOptions& o, std::size_t n, Row& row) {
         std::vector<double> frame_ms;
         std::map<std::string, std::vector<double>> pass_ms;
-        for (int k = 0; k < plan_.warmup + plan_.frames; ++k) {
+        const int frames = plan_.warmup + plan_.frames;
+        for (int k = 0; k < frames; ++k) {
             auto frame = renderer_.renderFrame(frameInputOf(scene), o);
             if (!frame) return std::unexpected(frame.error());
+            if (o.strategy == LightingStrategy::Auto) row.auto_choice = strategyName(frame->plan.strategy);
+            if (k == 0) {
+                measured_[row.label][n] = frame->total_ms;
+                const double estimate_s = frame->total_ms * frames / 1000.0;
+                if (plan_.budget_s > 0 && frames > 1 && estimate_s > plan_.budget_s) {
+                    char note[200];
+                    std::snprintf(note, sizeof note,
+                                  "skipped after its first frame: %.3g ms, so %d frames would take about %.3g s "
+                                  "> --budget-s %g",
+                                  frame->total_ms, frames, estimate_s, plan_.budget_s);
+                    row.skipped = true;
+                    row.note = note;
+                    return {};
+                }
+            }
             if (k < plan_.warmup) continue;
             frame_ms.push_back(frame->total_ms);
             for (const PassTiming& t : frame->timings) pass_ms[t.pass].push_back(t.ms);
@@ -273,6 +344,7 @@ private:
         row.min_ms = *std::min_element(frame_ms.begin(), frame_ms.end());
         row.max_ms = *std::max_element(frame_ms.begin(), frame_ms.end());
         for (const auto& [pass, v] : pass_ms) row.pass_ms[pass] = median(v);
+        measured_[row.label][n] = row.median_ms;
         return {};
     }
 
@@ -319,7 +391,9 @@ private:
     const RenderOptions& options_;
     const std::chrono::steady_clock::time_point start_;
     std::vector<Row> rows_;
-    std::map<std::string, std::pair<std::size_t, double>> last_;    // label -> (lights, median ms)
+    // label -> light count -> ms per frame measured there (the median; the first frame's alone
+    // for a row skipped after it): what --budget-s's estimates start from.
+    std::map<std::string, std::map<std::size_t, double>> measured_;
     std::optional<std::pair<std::size_t, double>> last_reference_;  // (lights, seconds)
     // Per light count: the exact reference at the reduced size (or why there is none) and the
     // ids forward rows borrow at that size.
@@ -335,13 +409,17 @@ public:
         command_->add_option("SCENE", scene_path_, "scene file; omitted: the built-in many-lights scene");
         command_->add_option("--lights", lights_, "light counts, comma-separated (the scene's generators are rescaled)")
             ->capture_default_str();
-        command_->add_option("--strategies", strategies_, "strategies, comma-separated")->capture_default_str();
+        command_->add_option("--strategies", strategies_,
+                             "strategies, comma-separated: auto (each row: what --lighting auto picks at its light "
+                             "count), forward, deferred-naive, volumes, tiled, clustered")
+            ->capture_default_str();
         command_->add_option("--frames", frames_, "timed frames per row (median, min, max)")->capture_default_str()
             ->check(CLI::Range(1, 1000));
         command_->add_option("--warmup", warmup_, "untimed frames before each row (shader JIT, caches)")
             ->capture_default_str()->check(CLI::Range(0, 1000));
         command_->add_option("--out", out_dir_, "folder for bench.json, bench.csv and the plots")->capture_default_str();
-        command_->add_option("--budget-s", budget_s_, "skip rows whose estimated time exceeds this many seconds")
+        command_->add_option("--budget-s", budget_s_, "skip rows whose time would exceed this many seconds (estimated from the rows measured "
+                             "so far, else from a row's first frame)")
             ->capture_default_str();
         command_->add_flag("--error", error_,
                            "also measure each row against the exact CPU reference (--cutoff 0) at --error-size");
@@ -363,6 +441,12 @@ public:
         if (auto ok = prepareOutputFolder(); !ok) return ok;
         auto base = loadBenchScene();
         if (!base) return std::unexpected(base.error());
+        if (!plan.own_lights && base->generators.empty())
+            return badInput(scene_path_ + ": --lights sets the light count by rescaling the scene's light generators, "
+                            "and it has none (its " + std::to_string(base->lights.size()) +
+                            " lights are single lights). Drop --lights to time the scene with its own lights, add a "
+                            "generator to its \"lights\" (docs/scene-format.md, Generators), or run gbr bench "
+                            "without SCENE for the built-in many-lights scene");
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
         if (auto ok = addSweepConfigs(plan, *render_options); !ok) return ok;
@@ -462,28 +546,41 @@ private:
 
     static double efficiency(const Row& r) { return r.evaluated ? double(r.oracle) / double(r.evaluated) : 0.0; }
 
+    // An auto row shows what it chose: "auto=tiled/full/0.001".
+    static std::string displayLabel(const Row& r) {
+        if (r.strategy != "auto" || r.auto_choice.empty()) return r.label;
+        return "auto=" + r.auto_choice + r.label.substr(r.strategy.size());
+    }
+
     void printTable(const std::vector<Row>& rows) const {
-        std::printf("%-32s %8s %10s %10s %10s %14s %14s %6s", "strategy/layout/cutoff", "lights", "median_ms",
-                    "min_ms", "max_ms", "evaluated", "oracle", "eff");
+        std::printf("%-32s %8s %10s %10s %10s %7s %14s %14s %6s", "strategy/layout/cutoff", "lights", "median_ms",
+                    "min_ms", "max_ms", "max/min", "evaluated", "oracle", "eff");
         if (error_) std::printf(" %10s %8s", "rel_rmse", "psnr_db");
         std::printf("  %s\n", "passes (median ms)");
+        std::size_t noisy = 0;
         for (const Row& r : rows) {
+            const std::string label = displayLabel(r);
             if (r.skipped) {
-                std::printf("%-32s %8zu  %s\n", r.label.c_str(), r.lights, r.note.c_str());
+                std::printf("%-32s %8zu  %s\n", label.c_str(), r.lights, r.note.c_str());
                 continue;
             }
-            std::printf("%-32s %8zu %10.1f %10.1f %10.1f %14llu %14llu %6.3f", r.label.c_str(), r.lights,
-                        r.median_ms, r.min_ms, r.max_ms, (unsigned long long)r.evaluated,
+            noisy += r.noisy();
+            std::printf("%-32s %8zu %10.1f %10.1f %10.1f %7.2f %14llu %14llu %6.3f", label.c_str(), r.lights,
+                        r.median_ms, r.min_ms, r.max_ms, r.spread(), (unsigned long long)r.evaluated,
                         (unsigned long long)r.oracle, efficiency(r));
             if (error_ && r.error) std::printf(" %10.3g %8.1f", r.error->relative_rmse, r.error->psnr_db);
             else if (error_) std::printf(" %10s %8s", "-", "-");
-            std::printf("  %s\n", passList(r, " ", "%s %.1f").c_str());
+            std::printf("  %s%s\n", passList(r, " ", "%s %.1f").c_str(), r.noisy() ? "  NOISY" : "");
         }
         for (const Row& r : rows)
             if (!r.error_note.empty()) {
                 std::printf("%zu lights: %s\n", r.lights, r.error_note.c_str());
                 break;
             }
+        if (noisy > 0)
+            std::printf("%zu of %zu rows NOISY: their slowest frame took more than %.1f times their fastest "
+                        "(max/min); rerun with more --frames, or on a quieter machine, before comparing them\n",
+                        noisy, rows.size(), Row::kNoisySpread);
     }
 
     // Non-finite numbers (an identical pair's PSNR) become null, as in gbr diff --json.
@@ -500,14 +597,15 @@ private:
 
     Result<void> writeOutputs(const std::vector<Row>& rows, const std::string& backend) {
         nlohmann::json json_rows = nlohmann::json::array();
-        std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,evaluated_pairs,oracle_pairs,"
+        std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,noisy,evaluated_pairs,oracle_pairs,"
                           "efficiency,gbuffer_bytes_per_pixel,target_bytes,auto_choice,relative_rmse,max_abs,psnr_db,"
                           "pixels_over_one_step,passes\n";
         for (const Row& r : rows) {
             nlohmann::json row = {{"strategy", r.strategy}, {"layout", r.layout}, {"cutoff", r.cutoff},
                                   {"label", r.label}, {"lights", r.lights}, {"skipped", r.skipped},
                                   {"note", r.note}, {"median_ms", r.median_ms}, {"min_ms", r.min_ms},
-                                  {"max_ms", r.max_ms}, {"pass_ms", r.pass_ms}, {"evaluated_pairs", r.evaluated},
+                                  {"max_ms", r.max_ms}, {"max_over_min", r.spread()},
+                                  {"noisy", r.noisy()}, {"pass_ms", r.pass_ms}, {"evaluated_pairs", r.evaluated},
                                   {"oracle_pairs", r.oracle}, {"efficiency", efficiency(r)},
                                   {"gbuffer_bytes_per_pixel", r.gbuffer_bytes}, {"gl_target_bytes", r.target_bytes},
                                   {"auto_choice", r.auto_choice}, {"error", errorJson(r)}};
@@ -520,9 +618,9 @@ private:
                 std::snprintf(error_fields, sizeof error_fields, "%.6g,%.6g,%.3f,%zu", r.error->relative_rmse,
                               r.error->max_abs, r.error->psnr_db, r.error->pixels_over_one_step);
             char line[768];
-            std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
+            std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%d,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
                           r.strategy.c_str(), r.layout.c_str(), r.cutoff, r.lights, r.skipped ? 1 : 0, r.median_ms,
-                          r.min_ms, r.max_ms, (unsigned long long)r.evaluated, (unsigned long long)r.oracle,
+                          r.min_ms, r.max_ms, r.noisy() ? 1 : 0, (unsigned long long)r.evaluated, (unsigned long long)r.oracle,
                           efficiency(r), r.gbuffer_bytes, r.target_bytes, r.auto_choice.c_str(), error_fields,
                           passList(r, ";", "%s=%f").c_str());
             csv += line;

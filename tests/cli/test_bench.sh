@@ -53,7 +53,92 @@ expect_exit 2 "bad --layouts" -- "$GBR" bench --sweep --layouts full,tiny --out 
 expect_exit 2 "bad --error-size" -- "$GBR" bench --error --error-size 0x5 --out "$WORK/d"
 
 expect_exit 0 "a tiny budget skips rows" -- "$GBR" bench --size 64x36 --lights 4,4096 --strategies forward --frames 1 --warmup 0 --budget-s 0.000001 --out "$WORK/c"
-expect_stdout "skipped: estimated" "the skipped row says why"
+expect_stdout "skipped: estimated at least" "the skipped row says why, from the row measured before it"
+# With nothing measured before it, a row is skipped after its first frame, on that frame's time.
+expect_exit 0 "a tiny budget, a first row" -- "$GBR" bench --size 64x36 --lights 4 --strategies forward --frames 2 --warmup 0 --budget-s 0.000001 --out "$WORK/c1"
+expect_stdout "skipped after its first frame: .* ms, so 2 frames would take about" "a first row is skipped on its first frame's time"
+
+# --budget-s does not assume a cost linear in the light count (issue 23, item 9: 1 -> 1024
+# lights were skipped as "estimated 374 s" when a frame took 0.2 s). The budget here is a
+# quarter of what the 1-light row's time, scaled by 1024 lights and 20 frames, would give:
+# a linear estimate skips the 1024-light row; the real cost of tiled shading (a fixed part
+# and lists that grow far slower than the light count) fits easily, and the row must run.
+expect_exit 0 "bench at 1 light" -- "$GBR" bench --size 64x36 --lights 1 --strategies tiled --frames 5 --warmup 1 --out "$WORK/one" --quiet
+BUDGET=$(python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["rows"][0]; print("%.3f" % (r["median_ms"] * 1024 * 20 / 4 / 1000))' "$WORK/one/bench.json")
+expect_exit 0 "bench 1,1024 lights with --budget-s $BUDGET" -- "$GBR" bench --size 64x36 --lights 1,1024 --strategies tiled --frames 20 --warmup 0 --budget-s "$BUDGET" --out "$WORK/sub"
+python3 - "$WORK/sub/bench.json" "$BUDGET" <<'PY' && pass "the 1024-light row runs: its cost is measured, not scaled linearly" || { fail "the 1024-light row"; sed 's/^/  | /' "$WORK/out.txt"; }
+import json, sys
+rows = {r["lights"]: r for r in json.load(open(sys.argv[1]))["rows"]}
+assert not rows[1024]["skipped"], rows[1024]["note"]
+assert rows[1024]["median_ms"] * 20 / 1000 <= float(sys.argv[2]), rows[1024]
+PY
+
+# --strategies auto: the row renders with what --lighting auto picks, and says what it chose.
+expect_exit 0 "bench --strategies auto,tiled" -- "$GBR" bench --size 64x36 --lights 4,256 --strategies auto,tiled --frames 1 --warmup 0 --out "$WORK/auto"
+expect_stdout "^auto=(forward|deferred-naive|volumes|tiled|clustered)/full/0.001 " "the table names auto's choice"
+python3 - "$WORK/auto/bench.json" <<'PY' && pass "auto rows in bench.json" || fail "auto rows in bench.json"
+import json, sys
+rows = [r for r in json.load(open(sys.argv[1]))["rows"] if r["strategy"] == "auto"]
+assert len(rows) == 2, rows
+for r in rows:
+    assert not r["skipped"] and r["median_ms"] > 0, r
+    assert r["auto_choice"] in ("forward", "deferred-naive", "volumes", "tiled", "clustered"), r
+PY
+expect_exit 2 "--strategies still refuses an unknown name" -- "$GBR" bench --strategies auto,nope --out "$WORK/d"
+expect_stderr "unknown strategy 'nope' \(auto, forward" "the message lists auto too"
+
+# A scene without generators: --lights cannot rescale it; the message says what to do instead.
+expect_exit 2 "--lights on a scene without generators" -- "$GBR" bench "$SOURCE_DIR/scenes/point.json" --lights 4,16 --out "$WORK/d"
+expect_stderr "point.json: --lights .* has none .*Drop --lights to time the scene with its own lights" "says what to do instead"
+expect_exit 0 "the same scene with its own lights" -- "$GBR" bench "$SOURCE_DIR/scenes/point.json" --size 64x36 --frames 1 --warmup 0 --strategies deferred-naive --out "$WORK/own" --quiet
+
+# Min, max and noise (SPEC 9): every row has min_ms <= median <= max_ms, and the rows whose
+# max/min exceeds 1.5 are flagged noisy in bench.json, bench.csv and the table. Without warmup
+# the first timed frame compiles the row's shaders (3 to 7 ms on llvmpipe, measured, against
+# under 1 ms for a later 64x36 frame of this one-cube scene), so its rows are noisy here.
+expect_exit 0 "bench without warmup" -- "$GBR" bench "$SOURCE_DIR/scenes/point.json" --size 64x36 --strategies forward,deferred-naive,tiled --frames 3 --warmup 0 --out "$WORK/noise"
+expect_stdout "median_ms +min_ms +max_ms +max/min" "the table has min, max and max/min columns"
+expect_stdout "NOISY" "a noisy row is flagged in the table"
+python3 - "$WORK/noise/bench.json" "$WORK/noise/bench.csv" <<'PY' && pass "noisy rows flagged in bench.json and bench.csv" || fail "noisy flags"
+import csv, json, sys
+rows = json.load(open(sys.argv[1]))["rows"]
+for r in rows:
+    assert r["min_ms"] <= r["median_ms"] <= r["max_ms"], r
+    assert abs(r["max_over_min"] - r["max_ms"] / r["min_ms"]) < 1e-6, r
+    assert r["noisy"] == (r["max_ms"] / r["min_ms"] > 1.5), r
+assert any(r["noisy"] for r in rows), [(r["label"], r["max_over_min"]) for r in rows]
+table = list(csv.DictReader(open(sys.argv[2])))
+assert [int(t["noisy"]) for t in table] == [int(r["noisy"]) for r in rows], table
+PY
+
+# The plots (scripts/plot_bench.py), where matplotlib is: min-max bars, plain numbers on the
+# log axes, and a Pareto front that is a line even when one point makes it (the showcase's
+# sweep: every row has the same error).
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+    /usr/bin/python3 - "$SOURCE_DIR/scripts/plot_bench.py" "$WORK" <<'PY' && pass "plots: bars, plain log labels, the Pareto front drawn" || fail "plots"
+import importlib.util, sys
+spec = importlib.util.spec_from_file_location("plot_bench", sys.argv[1])
+plot = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(plot)
+assert [plot.plain(v) for v in (1, 20, 1000, 65536, 0.5, 1e-6)] == ["1", "20", "1000", "65536", "0.5", "1e-6"]
+figures = []
+plot.save = lambda fig, path: figures.append(fig)
+rows = [dict(strategy=s, layout="full", cutoff=c, lights=n, skipped=False, median_ms=m, min_ms=m * 0.9,
+             max_ms=m * 1.2, relative_rmse=2e-6)
+        for s, k in (("tiled", 1.0), ("forward", 3.0)) for n in (1, 256, 4096) for c in (0, 1e-3)
+        for m in [10 * k + n * k / 100 + c]]
+plot.plot_lights({"size": "64x36"}, rows, ".")
+plot.plot_error({"size": "64x36"}, rows, ".")
+lights, error = figures[0].axes[0], figures[1].axes[0]
+for ax in (lights, error):
+    assert ax.containers, "no min-max bars"
+    figures[0].canvas.draw(); figures[1].canvas.draw()
+    labels = [t.get_text() for t in ax.get_yticklabels() + ax.get_xticklabels() if t.get_text()]
+    assert labels and not any("^" in t or "mathdefault" in t for t in labels), labels
+front = [l for l in error.get_lines() if l.get_label() == "Pareto front"]
+assert front and len(set(front[0].get_xdata())) >= 2, "the Pareto front is no line"
+PY
+fi
 expect_exit 2 "unknown strategy" -- "$GBR" bench --strategies nope --out "$WORK/d"
 expect_exit 2 "bad light count" -- "$GBR" bench --lights 0 --out "$WORK/d"
 
