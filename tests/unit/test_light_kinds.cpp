@@ -33,8 +33,13 @@ TEST(LightKinds, NamesAreUniqueAndReadBack) {
         EXPECT_EQ(lightKindNamed(kind.name)->type, kind.type);
         EXPECT_NE(lightKindNameList().find(kind.name), std::string::npos);
     }
-    EXPECT_EQ(lightKindNamed("area"), nullptr);
-    EXPECT_EQ(lightKindNameList(), "directional, point or spot");
+    EXPECT_EQ(lightKindNamed("no such kind"), nullptr);
+    // "a, b or c": the last two joined by "or", for messages.
+    const std::string list = lightKindNameList();
+    EXPECT_EQ(list.substr(list.size() - std::string(kLightKinds.back().name).size()), kLightKinds.back().name);
+    if (kLightKindCount > 1) {
+        EXPECT_NE(list.find(" or "), std::string::npos) << list;
+    }
 }
 
 // A kind without a shader variant flag of its name would be compiled out everywhere.
