@@ -7,14 +7,9 @@
 #include "passes/target_pool.h"
 #include "util/pi.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace gbr {
-
-int outlineWidthPixels(double width_px) {
-    return std::clamp(int(std::lround(width_px)), 1, kMaxOutlineWidthPx);
-}
 
 void addOutlinePass(PassGraph& graph, const FrameContext& frame) {
     const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
@@ -46,6 +41,7 @@ void addOutlinePass(PassGraph& graph, const FrameContext& frame) {
         p.set("u_outline_width", outlineWidthPixels(outline.width_px));
         p.set("u_depth_threshold", float(kOutlineDepthThreshold));
         p.set("u_crease_cos", float(std::cos(kOutlineCreaseDegrees * kPi / 180.0)));
+        p.set("u_near_side", float(kOutlineNearSideFactor));
         drawFullscreen(p, *frame.fullscreen);
         return {};
     };

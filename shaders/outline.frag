@@ -1,6 +1,6 @@
 // Toon outline (SPEC 4.2): pixels at depth or normal discontinuities of the G-buffer take the
 // outline colour. Edges are drawn on the nearer side, `u_outline_width` pixels wide; the
-// thresholds are documented in docs/pipeline.md and passes/outline_pass.h.
+// thresholds come from engine/util/outline_rule.h (shared with the CPU reference) as uniforms.
 #include "common/bindings.glsl"
 #include "common/scene_data.glsl"
 #include "common/shading.glsl"
@@ -10,6 +10,7 @@ uniform vec4 u_outline_color;      // rgb
 uniform int u_outline_width;       // pixels, >= 1
 uniform float u_depth_threshold;   // relative step of the planar depth extrapolation
 uniform float u_crease_cos;        // cos of the smallest normal angle that is an edge
+uniform float u_near_side;         // p is not behind a sample at distance d: dist <= d * this
 
 layout(location = 0) out vec4 o_radiance;
 
@@ -58,11 +59,11 @@ void main() {
                 o_radiance = vec4(u_outline_color.rgb, 1.0);
                 return;
             }
-            // Crease: the normal turns by more than the angle, p not behind the other side.
+            // Crease: the normal turns by more than the angle, p not behind the other side (0.1%).
             vec3 n_lo = lo_in ? readGBufferNormal(lo) : n;
             vec3 n_hi = hi_in ? readGBufferNormal(hi) : n;
-            if ((dot(n, n_lo) < u_crease_cos && dist <= dist_lo * 1.001) ||
-                (dot(n, n_hi) < u_crease_cos && dist <= dist_hi * 1.001)) {
+            if ((dot(n, n_lo) < u_crease_cos && dist <= dist_lo * u_near_side) ||
+                (dot(n, n_hi) < u_crease_cos && dist <= dist_hi * u_near_side)) {
                 o_radiance = vec4(u_outline_color.rgb, 1.0);
                 return;
             }

@@ -3,6 +3,7 @@
 #include "reference/camera_rays.h"
 #include "reference/hit_surface.h"
 #include "reference/message.h"
+#include "reference/outline.h"
 #include "reference/scene_geometry.h"
 #include "reference/shading.h"
 #include "util/progress.h"
@@ -71,6 +72,19 @@ public:
         if (geometry_.has_transparent) composite(ray, t_min, opaque ? opaque->t : t_max,
                                                  opaque.has_value(), out, scratch);
         return out;
+    }
+
+    // What the outline reads at sample (i, j): the opaque surface's view distance and shading
+    // normal (the G-buffer's depth and normal), or the background (distance 0).
+    OutlineSample outlineSample(int i, int j) const {
+        const Ray ray = camera_.ray(i, j);
+        const auto opaque = geometry_.bvh.nearestHit(ray, camera_.tMin(ray), camera_.tMax(ray),
+                                                     [&](const BvhHit& h) {
+            return classifyHit(geometry_, camera_, ray, h) == HitKind::Opaque;
+        });
+        if (!opaque) return {};
+        const SurfacePoint p = surfaceAt(geometry_, camera_, *opaque);
+        return {camera_.viewDepth(p.surface.position), p.surface.normal};
     }
 
 private:
@@ -164,12 +178,19 @@ struct ReferenceRenderer::State {
     SceneGeometry geometry;
     ShadingScene shading;
     PixelTracer tracer;
+    std::optional<OutlineRule> outline;  // on the sample grid, when the scene asks for one
     double bvh_seconds = 0.0;
 
     State(const Scene& s, const ReferenceOptions& o, CameraRays c, SceneGeometry g,
           ShadingScene sh, double seconds)
         : scene(s), options(o), camera(std::move(c)), geometry(std::move(g)),
-          shading(std::move(sh)), tracer(geometry, camera, shading), bvh_seconds(seconds) {}
+          shading(std::move(sh)), tracer(geometry, camera, shading), bvh_seconds(seconds) {
+        if (s.image.outline)
+            outline = OutlineRule::make(*s.image.outline, o.samples,
+                                        s.camera.projection == Projection::Orthographic);
+    }
+    int gridWidth() const { return scene.image.width * options.samples; }
+    int gridHeight() const { return scene.image.height * options.samples; }
 };
 
 Result<ReferenceRenderer> ReferenceRenderer::make(const Scene& scene,
@@ -205,21 +226,34 @@ std::size_t ReferenceRenderer::bvhTriangles() const {
 
 namespace {
 
-// The mean of the pixel's N x N samples; ids from the centre one (a = b = N / 2).
-ReferencePixel resolvedPixel(const PixelTracer& tracer, int i, int j, int n,
-                             std::vector<TransparentHit>& scratch) {
-    if (n == 1) return tracer.trace(i, j, scratch);
+// The mean of the pixel's N x N samples; ids from the centre one (a = b = N / 2). A sample
+// that `outlined(x, y)` (on the sample grid) marks takes the outline colour over whatever
+// was composited there, as the GL outline pass overwrites the radiance after transparency;
+// its terms stay those of its surface (as in a dump).
+template <class Outlined>
+ReferencePixel resolvedPixel(const PixelTracer& tracer, const OutlineRule* outline, int i, int j,
+                             int n, std::vector<TransparentHit>& scratch, const Outlined& outlined) {
+    auto sample = [&](int x, int y) {
+        ReferencePixel s = tracer.trace(x, y, scratch);
+        if (outline && outlined(x, y)) {
+            s.color = outline->color();
+            s.outline_samples = 1;
+        }
+        return s;
+    };
+    if (n == 1) return sample(i, j);
     ReferencePixel out;
     out.color = glm::dvec3(0.0);
     for (int b = 0; b < n; ++b)
         for (int a = 0; a < n; ++a) {
-            const ReferencePixel s = tracer.trace(i * n + a, j * n + b, scratch);
+            const ReferencePixel s = sample(i * n + a, j * n + b);
             out.color += s.color;
             out.alpha += s.alpha;
             out.ambient += s.ambient;
             out.diffuse += s.diffuse;
             out.specular += s.specular;
             out.emission += s.emission;
+            out.outline_samples += s.outline_samples;
             if (a == n / 2 && b == n / 2) {
                 out.object = s.object;
                 out.primitive = s.primitive;
@@ -235,11 +269,48 @@ ReferencePixel resolvedPixel(const PixelTracer& tracer, int i, int j, int n,
     return out;
 }
 
+// Runs fn(row, scratch) for every row in 0..rows-1 on `threads` workers, rows handed out one
+// at a time: cost varies a lot between rows (sky versus geometry), so a shared counter
+// balances better than fixed bands. False when memory ran out (every worker stops).
+template <class Fn>
+bool forEachRow(int rows, int threads, const Fn& fn) {
+    std::atomic<int> next_row{0};
+    std::atomic<bool> failed{false};
+    auto work = [&] {
+        try {
+            std::vector<TransparentHit> scratch;
+            for (int j = next_row++; j < rows; j = next_row++) fn(j, scratch);
+        } catch (const std::bad_alloc&) {
+            // Only the transparency scratch list allocates; stop every worker.
+            failed = true;
+            next_row = rows;
+        }
+    };
+    {
+        std::vector<std::jthread> workers;
+        for (int k = 1; k < threads; ++k) {
+            try {
+                workers.emplace_back(work);
+            } catch (const std::system_error&) {
+                break;  // the system gives no more threads: render with those we have
+            }
+        }
+        work();
+    }  // joins
+    return !failed;
+}
+
 }  // namespace
 
 ReferencePixel ReferenceRenderer::pixel(int i, int j) const {
+    const State& st = *state_;
     std::vector<TransparentHit> scratch;
-    return resolvedPixel(state_->tracer, i, j, state_->options.samples, scratch);
+    const OutlineRule* outline = st.outline ? &*st.outline : nullptr;
+    // One pixel alone: the outline's neighbours are traced on demand.
+    auto at = [&st](int x, int y) { return st.tracer.outlineSample(x, y); };
+    return resolvedPixel(st.tracer, outline, i, j, st.options.samples, scratch, [&](int x, int y) {
+        return outline->outlined(x, y, st.gridWidth(), st.gridHeight(), at);
+    });
 }
 
 Result<ChannelImage> ReferenceRenderer::render() const {
@@ -260,40 +331,41 @@ Result<ChannelImage> ReferenceRenderer::render() const {
         return outOfMemory();
     }
     ChannelSet& out = *channels;
-    ProgressReporter progress("reference", std::uint64_t(height), !options.progress);
-    // Rows are handed out one at a time: cost varies a lot between rows (sky versus
-    // geometry), so a shared counter balances better than fixed bands.
-    std::atomic<int> next_row{0};
-    std::atomic<bool> failed{false};
-    auto work = [&] {
+    const State& st = *state_;
+    const OutlineRule* outline = st.outline ? &*st.outline : nullptr;
+    const int n = options.samples;
+    const int grid_w = st.gridWidth(), grid_h = st.gridHeight();
+    // The outline needs neighbours, so it is a second pass: first every sample's view
+    // distance and normal (the reference's G-buffer), then the rule over that buffer.
+    std::vector<OutlineSample> gbuffer;
+    if (outline) {
         try {
-            std::vector<TransparentHit> scratch;
-            for (int j = next_row++; j < height; j = next_row++) {
-                for (int i = 0; i < width; ++i)
-                    out.store(std::size_t(j) * width + i,
-                              resolvedPixel(tracer, i, j, options.samples, scratch));
-                progress.advance();
-            }
+            gbuffer.resize(std::size_t(grid_w) * std::size_t(grid_h));
         } catch (const std::bad_alloc&) {
-            // Only the transparency scratch list allocates; stop every worker.
-            failed = true;
-            next_row = height;
+            return outOfMemory();
         }
-    };
-    {
-        std::vector<std::jthread> workers;
-        const int threads = threadCount(options, height);
-        for (int k = 1; k < threads; ++k) {
-            try {
-                workers.emplace_back(work);
-            } catch (const std::system_error&) {
-                break;  // the system gives no more threads: render with those we have
-            }
-        }
-        work();
-    }  // joins
+    }
+    ProgressReporter progress("reference", std::uint64_t(height) * (outline ? 2 : 1), !options.progress);
+    const int threads = threadCount(options, height);
+    bool ok = true;
+    if (outline)
+        ok = forEachRow(height, threads, [&](int j, std::vector<TransparentHit>&) {
+            for (int y = j * n; y < (j + 1) * n; ++y)
+                for (int x = 0; x < grid_w; ++x)
+                    gbuffer[std::size_t(y) * grid_w + x] = tracer.outlineSample(x, y);
+            progress.advance();
+        });
+    auto at = [&](int x, int y) { return gbuffer[std::size_t(y) * grid_w + x]; };
+    auto outlined = [&](int x, int y) { return outline->outlined(x, y, grid_w, grid_h, at); };
+    if (ok)
+        ok = forEachRow(height, threads, [&](int j, std::vector<TransparentHit>& scratch) {
+            for (int i = 0; i < width; ++i)
+                out.store(std::size_t(j) * width + i,
+                          resolvedPixel(tracer, outline, i, j, n, scratch, outlined));
+            progress.advance();
+        });
     progress.finish();
-    if (failed) return outOfMemory();
+    if (!ok) return outOfMemory();
 
     ChannelImage image;
     image.width = width;

@@ -1,7 +1,8 @@
 // The CPU double-precision reference render of SPEC 8: the independent yardstick the GL
 // renderer's accuracy is measured against. No GL; same camera, geometry and shading rules as
 // the GL path (docs/reference.md), one primary ray per pixel centre (or per sample position
-// with ReferenceOptions::samples) through a BVH.
+// with ReferenceOptions::samples) through a BVH, and the toon outline from its own per-sample
+// depths and normals by the GL pass's rule.
 #pragma once
 
 #include "image/image.h"
@@ -38,6 +39,10 @@ struct ReferencePixel {
     glm::dvec3 emission{0.0};
     int object = -1;        // Instance::object of the opaque surface, -1 on background
     int primitive = -1;     // its triangle index within the mesh, -1 on background
+    // Of its N x N samples, how many took the toon outline's colour (SPEC 4.2: the GL
+    // pass's rule on the reference's own distances and normals, reference/outline.h); their
+    // terms stay those of the surface.
+    int outline_samples = 0;
 };
 
 // The prepared scene (BVH, camera, lights); build once, then trace pixels or whole images.

@@ -19,6 +19,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -557,6 +559,176 @@ TEST(Accuracy, GltfDuck) {
 TEST(Accuracy, GltfDamagedHelmet) {
     measureGltf("DamagedHelmet/DamagedHelmet.glb", kMipmappedHelmetBounds,
                 kNormalMappedBaseLevelBounds);
+}
+
+// ---------------------------------------------------------------- every scene file
+
+// Every scene in scenes/ (scenes/*.json, found at run time, so a new scene joins the suite by
+// being added), at 160x90 (all of them are 16:9), under the untextured bounds: none samples a
+// texture (the test fails and asks for bounds if one does).
+//
+// Transparent surfaces: KNOWN DISCREPANCY, not hidden by a bound. Under toon-glass.json's
+// glass (a double-sided sphere and cube, opacity 0.35) GL and the reference differ by up to
+// 0.084 (8% of the peak; 193 pixels over 1/255 at 480x270) with or without the outline, while
+// the same scene without the glass agrees to 1.2e-7. The glass cube's bottom face lies in the
+// floor's plane (coplanar hits, issue 23 item 12): lifted by 1 cm, the whole image agrees to
+// 2.1e-4 max abs, 0 pixels over 1/255. Until item 12 decides coplanar hits alike on both
+// sides, pixels where a transparent surface changes the reference's colour
+// (the reference with and without the transparent instances) are therefore measured apart:
+// printed ("under transparency"), not bounded, and left out of the opaque metrics, which keep
+// the untextured bounds. The outline check below covers them all the same.
+//
+// The toon outline (SPEC 4.2) is applied by the GL pass for deferred-naive and by the
+// reference from its own distances and normals by the same rule (util/outline_rule.h,
+// reference/outline.h); forward draws no outline (the plan warns), so forward is compared
+// with the reference of the scene without it. An outline pixel is exactly the outline colour
+// on both sides (one float rounding of the same double), so which pixels are outlined is
+// read off the colour. The rule is a set of thresholds; where a second difference of
+// 1 / distance or a normal's angle lies within float rounding of its threshold, GL (float,
+// depth from a 32-bit reversed-Z buffer) and the reference (double) decide differently, and
+// a pixel next to a coverage mismatch (a silhouette pixel one side sees and the other does
+// not) sees a different neighbour. Such a pixel is the outline colour on one side and lit
+// on the other: an error of the whole outline contrast, so these pixels are counted apart,
+// bounded by kMaxOutlineMismatchPixels, and left out of the shading metrics.
+// Measured at 160x90: see docs/accuracy.md.
+constexpr std::size_t kMaxOutlineMismatchPixels = 8;
+
+std::vector<fs::path> sceneFiles() {
+    std::vector<fs::path> files;
+    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(GBR_SOURCE_DIR) / "scenes"))
+        if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+bool isOutlineColour(const ChannelImage& image, std::size_t p, const glm::vec3& colour) {
+    return image.channels[0].values[p] == colour.r && image.channels[1].values[p] == colour.g &&
+           image.channels[2].values[p] == colour.b;
+}
+
+class SceneFileAccuracy : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(SceneFileAccuracy, AgreesWithItsReference) {
+    const fs::path path = GetParam();
+    const std::string name = path.filename().string();
+    Scene scene = loadOrFail(path);
+    ASSERT_FALSE(scene.instances.empty()) << name;
+    ASSERT_TRUE(scene.textures.empty())
+        << name << " samples textures: give it the texture bounds of this file, not the untextured ones";
+    scene.image.width = 160;
+    scene.image.height = 90;
+
+    auto rendered = renderAll(scene);
+    ASSERT_TRUE(rendered.has_value());
+    Rendered& r = *rendered;
+    std::size_t outline_pixels = 0, outline_mismatches = 0;
+    std::string mismatch_list;
+    // The pixels a transparent surface changes in the reference (see the comment above).
+    std::vector<bool> under_transparency(std::size_t(scene.image.width) * scene.image.height, false);
+    if (std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.transparent(); })) {
+        Scene opaque_only = scene;
+        std::erase_if(opaque_only.instances, [&](const Instance& i) {
+            return scene.materials[std::size_t(std::max(0, i.material(scene.meshes)))].transparent();
+        });
+        auto bare = renderReference(opaque_only, {.cutoff = 0.0, .progress = false, .terms = false});
+        ASSERT_TRUE(bare.has_value()) << bare.error().message;
+        for (std::size_t p = 0; p < under_transparency.size(); ++p)
+            for (int c = 0; c < 3; ++c)
+                under_transparency[p] = under_transparency[p] || bare->channels[c].values[p] != r.reference.channels[c].values[p];
+        double worst = 0.0;
+        std::size_t worst_p = 0, count = 0;
+        for (std::size_t p = 0; p < under_transparency.size(); ++p) {
+            if (!under_transparency[p]) continue;
+            ++count;
+            for (int c = 0; c < 3; ++c) {
+                const double d = std::abs(double(r.gl[1].second.channels[c].values[p]) - r.reference.channels[c].values[p]);
+                if (d > worst) worst = d, worst_p = p;
+            }
+        }
+        std::printf("[accuracy] %-26s under transparency (not bounded, a known discrepancy): %zu pixels, "
+                    "max abs %.3e at (%zu, %zu): gl %.6g %.6g %.6g ref %.6g %.6g %.6g\n",
+                    name.c_str(), count, worst, worst_p % scene.image.width, worst_p / scene.image.width,
+                    r.gl[1].second.channels[0].values[worst_p], r.gl[1].second.channels[1].values[worst_p],
+                    r.gl[1].second.channels[2].values[worst_p], r.reference.channels[0].values[worst_p],
+                    r.reference.channels[1].values[worst_p], r.reference.channels[2].values[worst_p]);
+    }
+    // Left out of the opaque metrics: ids -1 on both sides of every comparison.
+    auto dropUnderTransparency = [&](ChannelImage& a, ChannelImage& b) {
+        std::vector<float>& oa = channel(a, "object");
+        std::vector<float>& ob = channel(b, "object");
+        for (std::size_t p = 0; p < oa.size(); ++p)
+            if (under_transparency[p]) oa[p] = ob[p] = -1.0f;
+    };
+    if (scene.image.outline) {
+        // Forward draws no outline: its reference is the scene without one.
+        Scene plain = scene;
+        plain.image.outline.reset();
+        auto reference_plain = renderReference(plain, {.cutoff = 0.0, .progress = false, .terms = false});
+        ASSERT_TRUE(reference_plain.has_value()) << reference_plain.error().message;
+        ASSERT_EQ(std::string(r.gl[0].first), "forward");
+        const glm::vec3 colour(scene.image.outline->color);
+        ChannelImage& gl = r.gl[1].second;  // deferred-naive, with the outline pass
+        ChannelImage& ref = r.reference;
+        std::vector<float>& ogl = channel(gl, "object");
+        std::vector<float>& oref = channel(ref, "object");
+        for (std::size_t p = 0; p < ogl.size(); ++p) {
+            const bool in_gl = isOutlineColour(gl, p, colour), in_ref = isOutlineColour(ref, p, colour);
+            outline_pixels += in_ref;
+            if (in_gl == in_ref) continue;
+            ++outline_mismatches;
+            if (outline_mismatches <= 12)
+                mismatch_list += " (" + std::to_string(p % gl.width) + ", " + std::to_string(p / gl.width) +
+                                 "): " + (in_gl ? "gl" : "reference") + " outlined;";
+            // Counted apart and left out of the shading metrics of this strategy.
+            ogl[p] = oref[p] = -1.0f;
+        }
+        // The forward image against the plain reference (its own copy of the ids).
+        Rendered forward_only;
+        forward_only.reference = std::move(*reference_plain);
+        forward_only.reference_s = r.reference_s;
+        forward_only.gl.push_back(r.gl[0]);
+        forward_only.gl_ms.push_back(r.gl_ms[0]);
+        dropUnderTransparency(forward_only.gl[0].second, forward_only.reference);
+        const Measurement mf = compare(name + " (no outline)", forward_only);
+        print(mf, "");
+        expectWithin(mf, kUntexturedBounds);
+        Rendered deferred_only;
+        deferred_only.reference = r.reference;
+        deferred_only.reference_s = r.reference_s;
+        deferred_only.gl.push_back(r.gl[1]);
+        deferred_only.gl_ms.push_back(r.gl_ms[1]);
+        dropUnderTransparency(deferred_only.gl[0].second, deferred_only.reference);
+        const Measurement md = compare(name, deferred_only);
+        print(md, "");
+        std::printf("[accuracy] %-26s outline: %zu reference pixels, %zu differ (bound %zu)%s\n", name.c_str(),
+                    outline_pixels, outline_mismatches, kMaxOutlineMismatchPixels, mismatch_list.c_str());
+        std::fflush(stdout);
+        expectWithin(md, kUntexturedBounds);
+        EXPECT_GT(outline_pixels, 0u) << name << ": the reference draws no outline";
+        EXPECT_LE(outline_mismatches, kMaxOutlineMismatchPixels) << name << ":" << mismatch_list;
+        return;
+    }
+    for (auto& [strategy, image] : r.gl) dropUnderTransparency(image, r.reference);
+    const Measurement m = compare(name, r);
+    print(m, "");
+    expectWithin(m, kUntexturedBounds);
+}
+
+std::string sceneTestName(const ::testing::TestParamInfo<fs::path>& info) {
+    std::string n = info.param.stem().string();
+    for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneFileAccuracy, ::testing::ValuesIn(sceneFiles()), sceneTestName);
+
+TEST(Accuracy, SceneFilesAreAllInTheSuite) {
+    // The suite above is built from the folder itself; this guards against the folder moving.
+    const std::vector<fs::path> files = sceneFiles();
+    EXPECT_GE(files.size(), 8u);
+    EXPECT_NE(std::find(files.begin(), files.end(), fs::path(GBR_SOURCE_DIR) / "scenes" / "toon-glass.json"),
+              files.end());
 }
 
 }  // namespace

@@ -31,8 +31,9 @@ void checkInvariants(const ChannelImage& image, const Scene& scene) {
         // An opaque surface covers fully and carries an id.
         if (object[k] < 0.0f) continue;
         ASSERT_EQ(a[k], 1.0f);
-        // Without transparency the four terms add up to the colour (float rounding only).
-        if (any_transparent) continue;
+        // Without transparency the four terms add up to the colour (float rounding only);
+        // outlined pixels take the outline colour and keep their terms.
+        if (any_transparent || scene.image.outline) continue;
         for (int c = 0; c < 3; ++c) {
             const float sum = image.channels[4 + c].values[k] + image.channels[7 + c].values[k] +
                               image.channels[10 + c].values[k] + image.channels[13 + c].values[k];
