@@ -1,6 +1,7 @@
 #include "frame/frame_plan.h"
 
 #include "frame/strategy_choice.h"
+#include "util/outline_rule.h"
 
 #include <algorithm>
 #include <sstream>
@@ -135,6 +136,15 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
     plan.features = featuresOf(scene, plan.lights, want_ids, options.dump, options.disable_skips,
                                plan.shader_paths);
     plan.features.gbuffer = options.gbuffer;
+    // The outline pass caps its width (util/outline_rule.h); say so rather than draw a
+    // narrower outline than asked without a word.
+    if (scene.image.outline && outlineWidthClamped(scene.image.outline->width_px)) {
+        std::ostringstream w;
+        w << "outline width_px " << scene.image.outline->width_px << " is drawn " << kMaxOutlineWidthPx
+          << " px wide, the most the outline pass draws (each pixel of width costs 8 more G-buffer "
+             "reads per pixel)";
+        plan.warnings.push_back(w.str());
+    }
     return plan;
 }
 
