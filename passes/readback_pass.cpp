@@ -5,25 +5,28 @@
 #include "passes/lighting_strategies.h"
 #include "passes/target_pool.h"
 
-#include <cstring>
+#include <algorithm>
+#include <cstddef>
 
 namespace gbr {
 
 namespace {
 
-// GL rows are bottom-up; every gbr output is top-down.
+// GL rows are bottom-up; every gbr output is top-down. One frame-sized buffer, its rows
+// swapped in place: a second buffer and a copy cost more than the read itself, mostly in page
+// faults of fresh memory (docs/benchmarks.md, "The readback").
 template <class T>
 std::vector<T> readTopDown(const gl::Texture2D& texture, GLenum format, GLenum type, int components) {
     const int width = texture.width(), height = texture.height();
     const std::size_t row = std::size_t(width) * std::size_t(components);
-    std::vector<T> bottom_up(row * std::size_t(height));
+    std::vector<T> pixels(row * std::size_t(height));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(texture.id(), 0, format, type, GLsizei(bottom_up.size() * sizeof(T)), bottom_up.data());
-    std::vector<T> top_down(bottom_up.size());
-    for (int y = 0; y < height; ++y)
-        std::memcpy(&top_down[std::size_t(y) * row], &bottom_up[std::size_t(height - 1 - y) * row],
-                    row * sizeof(T));
-    return top_down;
+    glGetTextureImage(texture.id(), 0, format, type, GLsizei(pixels.size() * sizeof(T)), pixels.data());
+    for (int y = 0; y < height / 2; ++y)
+        std::swap_ranges(pixels.begin() + std::ptrdiff_t(std::size_t(y) * row),
+                         pixels.begin() + std::ptrdiff_t(std::size_t(y + 1) * row),
+                         pixels.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row));
+    return pixels;
 }
 
 std::vector<float> readRgba(const gl::Texture2D& texture) { return readTopDown<float>(texture, GL_RGBA, GL_FLOAT, 4); }
