@@ -1,12 +1,15 @@
 #include "cli/cli_common.h"
 
 #include "gl/debug_output.h"
+#include "image/image.h"
 #include "render/supersample.h"
 #include "scene/camera_choice.h"
 #include "scene/scene_loader.h"
 #include "util/atomic_file.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <cstdio>
 #include <regex>
@@ -71,6 +74,11 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
     if (set.explain)
         command.add_flag("--explain", o.explain, "print the frame plan (passes, attachments, variants, lights) first");
     if (set.stats) command.add_option("--stats", o.stats_path, "write timings and counters of the run to FILE.json");
+    if (set.exposure)
+        command.add_option("--exposure", o.exposure,
+                           "X or auto: multiplies the linear radiance by X (> 0) before the tonemap of the displayed "
+                           "image, overriding the scene's exposure; auto maps the 99th percentile of the lit pixels' "
+                           "luminance to 0.9 (--verbose says the factor); an EXR output stays linear and warns");
 }
 
 // On a terminal a message may arrive while a progress line is shown (util/progress.h): it
@@ -124,7 +132,65 @@ Result<void> checkOutputs(std::initializer_list<std::pair<const char*, std::stri
     return {};
 }
 
+// 0.0123, 73.2, 1e+03: four significant digits, as a user reads a factor.
+static std::string shortNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", v);
+    return text;
+}
+
+Result<ExposureChoice> exposureChoice(const CommonOptions& o) {
+    ExposureChoice choice;
+    if (o.exposure.empty()) return choice;
+    if (o.exposure == "auto") {
+        choice.automatic = true;
+        return choice;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(o.exposure.c_str(), &end);
+    if (end == o.exposure.c_str() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
+        return badInput("--exposure: expected a finite number > 0 or auto, got '" + o.exposure + "'");
+    choice.value = value;
+    return choice;
+}
+
+void applyAutoExposure(const ImageRGBA& radiance, ImageSettings& image, const CommonOptions& o) {
+    const auto exposure = autoExposure(radiance);
+    if (!exposure) {
+        printNote(o, "--exposure auto: no lit pixel, the exposure stays " + shortNumber(image.exposure));
+        return;
+    }
+    image.exposure = exposure->factor;
+    printNote(o, "--exposure auto: factor " + shortNumber(exposure->factor) + " (the 99th percentile of " +
+                     std::to_string(exposure->lit_pixels) + " lit pixels' luminance, " +
+                     shortNumber(exposure->percentile_luminance) + ", maps to " +
+                     shortNumber(kAutoExposureTarget) + ")");
+}
+
+void warnIfPhotometricClips(const Scene& scene, const ImageRGBA& radiance, const CommonOptions& o) {
+    const std::string ext = std::filesystem::path(scene.source).extension().string();
+    const bool gltf = ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";
+    if (!gltf || scene.default_lights || scene.lights.empty() || !o.exposure.empty()) return;
+    std::size_t lit = 0, clipped = 0;
+    for (std::size_t i = 0; i + 3 < radiance.pixels.size(); i += 4) {
+        const float* p = &radiance.pixels[i];
+        if (!(p[3] > 0.0f) || !(luminance(p[0], p[1], p[2]) > 0.0)) continue;
+        ++lit;
+        // The display value reaches white in some channel (every operator gives 1 at +inf; clamp
+        // and aces before that).
+        if (toneMap(std::max({p[0], p[1], p[2]}), {scene.image.tonemap, scene.image.exposure}) >= 1.0 - 0.5 / 255.0)
+            ++clipped;
+    }
+    if (lit == 0 || double(clipped) <= kClipWarnShare * double(lit)) return;
+    printWarning(o, scene.source + ": " + std::to_string((100 * clipped + lit / 2) / lit) +
+                        "% of the lit pixels are white at exposure " + shortNumber(scene.image.exposure) +
+                        " (KHR_lights_punctual intensities are candela and lux, taken as gbr's units); "
+                        "try --exposure auto");
+}
+
 Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& o) {
+    auto exposure = exposureChoice(o);
+    if (!exposure) return std::unexpected(exposure.error());
     Scene scene;
     if (path.empty()) {
         scene = builtinShowcaseScene();
@@ -146,6 +212,7 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
         scene.image.width = w;
         scene.image.height = h;
     }
+    if (exposure->value) scene.image.exposure = *exposure->value;
     if (auto chosen = chooseCamera(scene, o.camera, !o.size.empty()); !chosen)
         return std::unexpected(chosen.error());
     if (auto ok = checkSamples(o.samples, scene.image.width, scene.image.height); !ok)

@@ -36,6 +36,7 @@ struct CommonOptions {
     bool allow_energy_gain = false;
     std::string camera;  // --camera NAME|INDEX|auto; "" = the file's own choice
     int samples = 1;     // --samples N: N x N per pixel
+    std::string exposure;  // --exposure X|auto (PNG outputs, the viewer); "" = the scene's
 };
 
 // Which of the common options a subcommand takes: only those it acts on, so that its --help
@@ -47,6 +48,7 @@ struct CommonOptionSet {
     bool samples = true;  // --samples
     bool explain = true;  // --explain: a frame plan is printed
     bool stats = true;    // --stats: a frame's timings and counters are written
+    bool exposure = false;  // --exposure: the command makes display values (render's PNG, view)
 };
 
 // Adds the common options `set` names to a subcommand (--size, --cutoff, --camera, --quiet,
@@ -64,6 +66,25 @@ void printNote(const CommonOptions& options, const std::string& message);
 Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& options);
 
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& options);
+
+// --exposure X|auto (SPEC 1): X, a finite number > 0, replaces the scene's exposure when the
+// scene is loaded (loadSceneForCommand); `auto` is decided on the rendered frame by
+// applyAutoExposure. A bad value is BadInput.
+struct ExposureChoice {
+    bool automatic = false;
+    std::optional<double> value;  // a number given
+};
+Result<ExposureChoice> exposureChoice(const CommonOptions& options);
+
+// --exposure auto: sets `image.exposure` to image/tonemap.h's autoExposure factor of `radiance`
+// (left as it is, with a note, when no pixel is lit) and says the factor with --verbose.
+void applyAutoExposure(const ImageRGBA& radiance, ImageSettings& image, const CommonOptions& options);
+
+// A glTF scene with its own KHR_lights_punctual lights, written to PNG at the scene's exposure
+// (no --exposure): warns once when more than kClipWarnShare of the lit pixels clip to white,
+// suggesting --exposure auto (glTF's candela and lux are taken as gbr's units, docs/gltf.md).
+inline constexpr double kClipWarnShare = 0.05;
+void warnIfPhotometricClips(const Scene& scene, const ImageRGBA& radiance, const CommonOptions& options);
 
 // A current headless context for --backend; lists every attempt with --verbose.
 Result<std::unique_ptr<GlContext>> openContext(const CommonOptions& options);

@@ -29,7 +29,7 @@ public:
         command_->add_option("-o,--output", output_, ".png (tonemapped 8-bit sRGB) or .exr (linear float RGBA)")
             ->capture_default_str();
         command_->add_flag("--half", half_, "EXR output in half floats");
-        addCommonOptions(*command_, options_);
+        addCommonOptions(*command_, options_, {.exposure = true});
     }
 
     Result<void> execute() override {
@@ -37,6 +37,12 @@ public:
         if (auto ok = checkOutputs({{"-o", output_}, {"--stats", options_.stats_path}}); !ok) return ok;
         auto kind = outputKind(output_);
         if (!kind) return std::unexpected(kind.error());
+        auto exposure = exposureChoice(options_);
+        if (!exposure) return std::unexpected(exposure.error());
+        if (*kind == OutputKind::Exr && !options_.exposure.empty())
+            printWarning(options_, "--exposure " + options_.exposure + ": " + output_ +
+                                       " is an EXR, which holds the linear radiance unscaled; the exposure "
+                                       "applies to PNG outputs and the viewer");
         CommandProgress progress("render", options_);
         progress.begin("loading the scene");
         auto scene = loadSceneForCommand(scene_path_, options_);
@@ -55,7 +61,10 @@ public:
             if (!ok) return ok;
         }
         if (*kind == OutputKind::Png) {
-            auto written = writePng(output_, frame->radiance, {scene->image.tonemap, scene->image.exposure});
+            ImageSettings image = scene->image;
+            if (exposure->automatic) applyAutoExposure(frame->radiance, image, options_);
+            else warnIfPhotometricClips(*scene, frame->radiance, options_);
+            auto written = writePng(output_, frame->radiance, {image.tonemap, image.exposure});
             if (!written) return written;
         } else {
             auto report = writeExr(output_, frame->radiance, half_);

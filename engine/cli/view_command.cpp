@@ -58,7 +58,7 @@ public:
         // A test hook, hidden from --help (empty group): FRAME:WxH, repeatable.
         command_->add_option("--resize-at", resizes_, "resize the window before a frame")->group("");
         command_->add_flag("--explain", options_.explain, "print the first frame's plan (passes, attachments, variants, lights) first");
-        addCommonOptions(*command_, options_, {.samples = false, .explain = false, .stats = false});
+        addCommonOptions(*command_, options_, {.samples = false, .explain = false, .stats = false, .exposure = true});
         // Accepted, so that one command line serves render and view, but the window makes its
         // own context: say so rather than offer a choice that does nothing.
         command_->get_option("--backend")
@@ -83,6 +83,9 @@ public:
         viewer.note = [this](const std::string& m) { printNote(options_, m); };
         if (options_.backend != "auto")
             printWarning(options_, "--backend " + options_.backend + " does not apply to gbr view: its context is the window's");
+        auto exposure = exposureChoice(options_);
+        if (!exposure) return std::unexpected(exposure.error());
+        viewer.auto_exposure = exposure->automatic;
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());
         auto render_options = renderOptionsFrom(options_);

@@ -1,7 +1,10 @@
 #include "image/tonemap.h"
 
+#include "image/image.h"
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace gbr {
 
@@ -43,6 +46,28 @@ std::uint8_t quantize8(double v) {
 
 std::uint8_t encodeDisplay8(double linear, const ToneMapping& mapping) {
     return quantize8(srgbEncode(toneMap(linear, mapping)));
+}
+
+double luminance(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
+
+std::optional<AutoExposure> autoExposure(const ImageRGBA& radiance) {
+    std::vector<double> lit;
+    lit.reserve(radiance.pixels.size() / 4);
+    for (std::size_t i = 0; i + 3 < radiance.pixels.size(); i += 4) {
+        const float* p = &radiance.pixels[i];
+        if (!(p[3] > 0.0f)) continue;  // background
+        const double y = luminance(p[0], p[1], p[2]);
+        if (std::isfinite(y) && y > 0.0) lit.push_back(y);
+    }
+    if (lit.empty()) return std::nullopt;
+    const std::size_t rank = std::size_t(std::ceil(kAutoExposurePercentile * double(lit.size())));
+    const std::size_t k = std::clamp<std::size_t>(rank, 1, lit.size()) - 1;
+    std::nth_element(lit.begin(), lit.begin() + std::ptrdiff_t(k), lit.end());
+    AutoExposure out;
+    out.percentile_luminance = lit[k];
+    out.factor = kAutoExposureTarget / lit[k];
+    out.lit_pixels = lit.size();
+    return out;
 }
 
 }  // namespace gbr

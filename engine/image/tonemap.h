@@ -7,9 +7,13 @@
 
 #include "image/tonemap_kind.h"
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 
 namespace gbr {
+
+struct ImageRGBA;  // image/image.h, which includes this header
 
 struct ToneMapping {
     Tonemap tonemap = Tonemap::Clamp;
@@ -34,5 +38,21 @@ std::uint8_t quantize8(double v);
 
 // The whole chain for one channel: what writePng stores.
 std::uint8_t encodeDisplay8(double linear, const ToneMapping& mapping);
+
+// Rec. 709 / sRGB relative luminance of linear RGB.
+double luminance(double r, double g, double b);
+
+// `--exposure auto` (SPEC 1): the factor that maps the 99th percentile of the lit pixels'
+// luminance to 0.9 before the tonemap. Lit pixels are covered (A > 0) with a finite luminance
+// above 0; the percentile is the nearest rank, the ceil(0.99 n)-th smallest. docs/cli.md says why.
+inline constexpr double kAutoExposurePercentile = 0.99;
+inline constexpr double kAutoExposureTarget = 0.9;
+struct AutoExposure {
+    double factor = 1.0;
+    double percentile_luminance = 0.0;  // the luminance mapped to kAutoExposureTarget
+    std::size_t lit_pixels = 0;
+};
+// nullopt when no pixel is lit (nothing to expose for: keep the exposure as it is).
+std::optional<AutoExposure> autoExposure(const ImageRGBA& radiance);
 
 }  // namespace gbr

@@ -1,6 +1,7 @@
 #include "viewer/viewer_app.h"
 
 #include "image/image.h"
+#include "image/tonemap.h"
 #include "lighting/light_animation.h"
 #include "render/renderer.h"
 #include "viewer/viewer_state.h"
@@ -92,6 +93,8 @@ Result<ViewerReport> runViewer(const Scene& scene, Window& window, const ViewerO
     auto previous = Clock::now();
     auto title_at = previous - std::chrono::seconds(1);
 
+    double exposure = scene.image.exposure;
+    bool exposure_decided = !options.auto_exposure;
     PixelSize shown{};  // the size of the last frame drawn
     for (int frame = 1; options.frames == 0 || frame <= options.frames; ++frame) {
         const auto loop_start = Clock::now();
@@ -128,6 +131,23 @@ Result<ViewerReport> runViewer(const Scene& scene, Window& window, const ViewerO
         ImageSettings image = scene.image;
         image.width = size.width;
         image.height = size.height;
+        if (!exposure_decided) {  // once, from the first frame's view (docs/viewer.md)
+            auto measured = renderer.renderFrame(FrameInput{state.camera(), image, lights}, state.renderOptions());
+            if (!measured) return std::unexpected(measured.error());
+            if (const auto found = autoExposure(measured->radiance)) {
+                exposure = found->factor;
+                char text[160];
+                std::snprintf(text, sizeof text,
+                              "--exposure auto: factor %.4g (the 99th percentile of %zu lit pixels' luminance, %.4g, "
+                              "maps to %.4g)",
+                              found->factor, found->lit_pixels, found->percentile_luminance, kAutoExposureTarget);
+                options.note(text);
+            } else {
+                options.note("--exposure auto: no lit pixel, the exposure stays as the scene's");
+            }
+            exposure_decided = true;
+        }
+        image.exposure = exposure;
         const FrameInput input{state.camera(), image, lights};
 
         const bool last = options.frames > 0 && frame == options.frames;

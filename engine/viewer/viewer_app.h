@@ -29,6 +29,10 @@ struct ViewerOptions {
     int frames = 0;          // > 0: render this many frames, then exit
     std::string screenshot;  // with frames: the last frame's screenshot (PNG)
     std::vector<ResizeStep> resizes;
+    // --exposure auto: the first frame is also rendered to the CPU, and image/tonemap.h's
+    // autoExposure of its radiance is the exposure of every frame after (a number given is the
+    // scene's exposure already).
+    bool auto_exposure = false;
     std::function<void(const std::string&)> warn = [](const std::string&) {};
     std::function<void(const std::string&)> note = [](const std::string&) {};
 };

@@ -51,6 +51,9 @@ SAMPLE = {
     "--lights": "3", "--frames": "1", "--warmup": "1", "--out": W("bench2"), "--error-size": "16x9",
     "--max-abs": "1", "--min-psnr": "1", "--samples": "2", "--budget-s": "60", "--threads": "1",
 }
+# Values for TEXT options whose namesake elsewhere is a number (render's --exposure X|auto, diff's
+# --exposure FLOAT=1, which takes its default).
+SAMPLE_TEXT = {"--exposure": "auto"}
 OUTPUT = {"render": W("r2.png"), "dump": W("d2.exr"), "reference": W("ref2.exr")}
 
 
@@ -88,6 +91,8 @@ def help_options(text):
         elif listed:
             items = re.sub(r"\([^)]*\)", "", listed.group(1)).split(",")
             values = [v.strip().rstrip(".") for v in items if v.strip()]
+        elif name in SAMPLE_TEXT and kind.startswith("TEXT"):
+            values = [SAMPLE_TEXT[name]]
         elif name in SAMPLE and kind:
             values = [SAMPLE[name]]
         elif default and kind:

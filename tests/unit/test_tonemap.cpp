@@ -2,8 +2,11 @@
 // formulas, independently of engine/image/tonemap.cpp.
 #include "image/tonemap.h"
 
+#include "image/image.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -122,6 +125,61 @@ TEST(Tonemap, ChainIsMonotonic) {
             previous = v;
         }
     }
+}
+
+// --exposure X: a multiplier on the linear value before the operator (SPEC 6).
+TEST(Exposure, HalfHalvesTheLinearValueBeforeTheOperator) {
+    for (double x : {0.01, 0.2, 0.7, 1.5, 3.0}) {
+        EXPECT_DOUBLE_EQ(toneMap(x, {Tonemap::Clamp, 0.5}), std::min(0.5 * x, 1.0));
+        EXPECT_DOUBLE_EQ(toneMap(x, {Tonemap::Reinhard, 0.5}), 0.5 * x / (1.0 + 0.5 * x));
+    }
+}
+
+// An image of `lit` covered grey pixels of luminance 1, 2, ..., lit (in a shuffled order),
+// plus background pixels far brighter than any of them (A = 0: they must not count).
+ImageRGBA greyRamp(int lit, int background) {
+    ImageRGBA image;
+    image.width = lit + background;
+    image.height = 1;
+    for (int i = 0; i < lit; ++i) {
+        const float v = float((i * 37) % lit + 1);
+        image.pixels.insert(image.pixels.end(), {v, v, v, 1.0f});
+    }
+    for (int i = 0; i < background; ++i) image.pixels.insert(image.pixels.end(), {1e6f, 1e6f, 1e6f, 0.0f});
+    return image;
+}
+
+TEST(Exposure, AutoMapsTheNinetyNinthPercentileOfLitPixelsToNineTenths) {
+    // 200 lit pixels: the nearest rank ceil(0.99 x 200) = 198, luminance 198.
+    const auto exposure = autoExposure(greyRamp(200, 50));
+    ASSERT_TRUE(exposure.has_value());
+    EXPECT_EQ(exposure->lit_pixels, 200u);
+    EXPECT_DOUBLE_EQ(exposure->percentile_luminance, 198.0);
+    EXPECT_DOUBLE_EQ(exposure->factor, 0.9 / 198.0);
+    // Exposed by it, that pixel shows at 0.9 with clamp, and only the two brighter ones clip.
+    EXPECT_NEAR(toneMap(198.0, {Tonemap::Clamp, exposure->factor}), 0.9, 1e-12);
+    EXPECT_LT(toneMap(199.0, {Tonemap::Clamp, exposure->factor}), 1.0);
+}
+
+TEST(Exposure, AutoCountsOnlyCoveredFiniteLitPixelsWithRec709Luminance) {
+    ImageRGBA image;
+    image.width = 5;
+    image.height = 1;
+    image.pixels = {0, 0, 0, 1,                // covered, unlit: not counted
+                    std::numeric_limits<float>::quiet_NaN(), 1, 1, 1,  // not finite: not counted
+                    1, 0, 0, 1,                // pure red: luminance 0.2126
+                    0, 1, 0, 1,                // pure green: 0.7152
+                    100, 100, 100, 0};         // background
+    const auto exposure = autoExposure(image);
+    ASSERT_TRUE(exposure.has_value());
+    EXPECT_EQ(exposure->lit_pixels, 2u);
+    EXPECT_DOUBLE_EQ(exposure->percentile_luminance, luminance(0.0, 1.0, 0.0));
+    EXPECT_NEAR(luminance(0.0, 1.0, 0.0), 0.7152, 1e-12);
+}
+
+TEST(Exposure, AutoHasNothingToExposeWithoutALitPixel) {
+    EXPECT_FALSE(autoExposure(greyRamp(0, 10)).has_value());
+    EXPECT_FALSE(autoExposure(ImageRGBA{}).has_value());
 }
 
 }  // namespace
