@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace gbr {
 
@@ -36,12 +37,32 @@ void useFraming(Scene& scene) {
     scene.active_camera = -1;
 }
 
+// One warning when the file's camera leaves part of the model outside the image.
+void warnIfCropped(Scene& scene) {
+    if (scene.framing_camera || scene.active_camera < 0 ||
+        std::size_t(scene.active_camera) >= scene.cameras.size())
+        return;
+    const auto fit = modelInFrame(scene, scene.camera, double(scene.image.width) / scene.image.height);
+    if (!fit || !fit->crops() || fit->camera_inside_bounds) return;
+    const double share = 100.0 * double(fit->outside) / double(fit->vertices);
+    char percent[16];
+    std::snprintf(percent, sizeof percent, share < 1.0 ? "%.1f%%" : "%.0f%%", share);
+    scene.warnings.push_back((scene.source.empty() ? std::string() : scene.source + ": ") +
+                             describeCamera(scene.cameras[std::size_t(scene.active_camera)]) +
+                             " crops the model: " + percent + " of its vertices lie outside the " +
+                             std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                             " image; --camera auto frames all of it");
+}
+
 }  // namespace
 
 Result<void> chooseCamera(Scene& scene, const std::string& choice, bool keep_size) {
     const SceneCamera* chosen = nullptr;
     if (choice.empty()) {
-        if (!scene.framing_camera) return {};
+        if (!scene.framing_camera) {
+            warnIfCropped(scene);
+            return {};
+        }
         useFraming(scene);  // fitted to the final size
     } else if (choice == "auto") {
         useFraming(scene);
@@ -69,6 +90,7 @@ Result<void> chooseCamera(Scene& scene, const std::string& choice, bool keep_siz
         scene.notes.push_back("--camera " + choice + ": " + describeCamera(*chosen) + ", image " +
                               std::to_string(scene.image.width) + "x" +
                               std::to_string(scene.image.height));
+        warnIfCropped(scene);
     }
     if (scene.default_lights) applyDefaultRig(scene);
     return {};

@@ -18,6 +18,9 @@ namespace gbr {
 // A chosen file camera with an aspect ratio sets the image width unless `keep_size` (--size
 // was given). The default rig (Scene::default_lights) is aimed again from the chosen camera.
 // An unknown choice is BadInput naming it and listing the cameras there are.
+// A glTF camera (the file's default or one chosen) that crops the model (scene/framing.h's
+// modelInFrame: a vertex projects outside the image or past near/far) adds one warning that
+// suggests --camera auto, unless the eye lies inside the model's bounds (an interior view).
 Result<void> chooseCamera(Scene& scene, const std::string& choice, bool keep_size);
 
 // "cameras[1] 'close-up'": how messages and `gbr info` name a file's camera.

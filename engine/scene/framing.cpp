@@ -65,6 +65,34 @@ std::optional<SceneBounds> sceneBounds(const Scene& scene) {
     return s;
 }
 
+std::optional<ModelInFrame> modelInFrame(const Scene& scene, const Camera& camera, double aspect) {
+    const auto bounds = sceneBounds(scene);
+    if (!bounds || !(aspect > 0.0)) return std::nullopt;
+    // The view of frame/view.h: glm::lookAt(position, position + forward, up).
+    const glm::dvec3 f = glm::normalize(camera.forward);
+    const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));
+    const glm::dvec3 u = glm::cross(r, f);
+    const bool ortho = camera.projection == Projection::Orthographic;
+    const double half_y = ortho ? camera.ortho_half_height : std::tan(0.5 * camera.fov_y_deg * kPi / 180.0);
+    const double half_x = half_y * aspect;
+    ModelInFrame out;
+    const glm::dvec3& eye = camera.position;
+    out.camera_inside_bounds = glm::all(glm::greaterThanEqual(eye, bounds->lo)) &&
+                               glm::all(glm::lessThanEqual(eye, bounds->hi));
+    forEachWorldVertex(scene, [&](const glm::dvec3& p) {
+        ++out.vertices;
+        const glm::dvec3 d = p - eye;
+        const double depth = glm::dot(d, f);
+        if (!(depth >= camera.near) || depth > camera.far) {
+            ++out.outside;
+            return;
+        }
+        const double scale = ortho ? 1.0 : depth;
+        if (std::abs(glm::dot(d, r)) > half_x * scale || std::abs(glm::dot(d, u)) > half_y * scale) ++out.outside;
+    });
+    return out;
+}
+
 Camera framingCamera(const Scene& scene, double aspect) {
     const auto sphere = sceneBounds(scene);
     if (!sphere || !std::isfinite(sphere->radius) || !(aspect > 0.0)) return scene.camera;

@@ -37,4 +37,16 @@ inline constexpr double kFramingFill = 0.9;
 // camera when it has no vertex.
 Camera framingCamera(const Scene& scene, double aspect);
 
+// How the model lies in the frame of `camera` at `aspect`: a vertex is outside when it projects
+// beyond an edge of the image (|x| or |y| > 1 in normalised device coordinates) or lies
+// before the near or beyond the far plane. Every vertex of every instance, in world space, as
+// sceneBounds; nullopt when the scene has no vertex.
+struct ModelInFrame {
+    std::size_t vertices = 0;
+    std::size_t outside = 0;
+    bool camera_inside_bounds = false;  // the eye lies within the model's box: an interior view
+    bool crops() const { return outside > 0; }
+};
+std::optional<ModelInFrame> modelInFrame(const Scene& scene, const Camera& camera, double aspect);
+
 }  // namespace gbr

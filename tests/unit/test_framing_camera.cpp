@@ -267,5 +267,82 @@ TEST(CameraChoice, SceneFileCameraIsZero) {
     EXPECT_FALSE(chooseCamera(kept, "1", false));
 }
 
+// Issue 23, item 3: a file camera that crops the model warns once and suggests --camera auto.
+Scene cubeWithFileCamera(const glm::dvec3& eye, Projection projection = Projection::Perspective) {
+    Scene s = sceneWith(PrimitiveKind::Cube, glm::dmat4(1.0));
+    s.source = "model.gltf";
+    s.image.width = 160;
+    s.image.height = 90;
+    SceneCamera c;
+    c.name = "file";
+    c.camera.position = eye;
+    c.camera.forward = glm::normalize(-eye);
+    c.camera.projection = projection;
+    c.camera.fov_y_deg = 45.0;
+    c.camera.ortho_half_height = 1.5;
+    c.camera.near = 0.05;
+    c.camera.far = 100.0;
+    s.cameras.push_back(c);
+    s.camera = c.camera;
+    s.active_camera = 0;
+    return s;
+}
+
+std::size_t cropWarnings(const Scene& s) {
+    return std::size_t(std::count_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+        return w.find("crops the model") != std::string::npos;
+    }));
+}
+
+TEST(CameraCrop, FileCameraThatCropsWarnsOnceAndSuggestsAuto) {
+    Scene close = cubeWithFileCamera({0.3, 0.4, 1.6});
+    ASSERT_TRUE(chooseCamera(close, "", true));
+    ASSERT_EQ(cropWarnings(close), 1u);
+    const std::string& w = close.warnings.back();
+    EXPECT_NE(w.find("model.gltf: cameras[0] 'file' crops the model: "), std::string::npos) << w;
+    EXPECT_NE(w.find("outside the 160x90 image; --camera auto frames all of it"), std::string::npos) << w;
+
+    Scene chosen = cubeWithFileCamera({0.3, 0.4, 1.6});
+    ASSERT_TRUE(chooseCamera(chosen, "file", true));
+    EXPECT_EQ(cropWarnings(chosen), 1u) << "a camera chosen by name is checked too";
+
+    Scene far = cubeWithFileCamera({0.3, 0.4, 8.0});
+    ASSERT_TRUE(chooseCamera(far, "", true));
+    EXPECT_EQ(cropWarnings(far), 0u);
+
+    Scene framed = cubeWithFileCamera({0.3, 0.4, 1.6});
+    ASSERT_TRUE(chooseCamera(framed, "auto", true));
+    EXPECT_EQ(cropWarnings(framed), 0u) << "the framing camera never crops";
+
+    Scene inside = cubeWithFileCamera({0.1, 0.1, 0.2});
+    ASSERT_TRUE(chooseCamera(inside, "", true));
+    EXPECT_EQ(cropWarnings(inside), 0u) << "an eye inside the model's box is an interior view";
+
+    Scene ortho = cubeWithFileCamera({0.0, 0.0, 5.0}, Projection::Orthographic);
+    ortho.cameras[0].camera.ortho_half_height = ortho.camera.ortho_half_height = 0.3;
+    ASSERT_TRUE(chooseCamera(ortho, "", true));
+    EXPECT_EQ(cropWarnings(ortho), 1u) << "an orthographic view narrower than the cube";
+}
+
+// modelInFrame says "crops" exactly when the renderer's own projection puts a vertex beyond
+// an image edge or outside [near, far].
+TEST(CameraCrop, ModelInFrameAgreesWithTheRenderersProjection) {
+    int crops = 0, fits = 0;
+    for (double distance : {1.3, 1.8, 2.5, 3.2, 4.0, 6.0})
+        for (double side : {0.0, 0.7, 1.5})
+            for (int aspect_w : {90, 160, 320}) {
+                Scene s = cubeWithFileCamera({side, 0.3, distance});
+                const ScreenBox b = project(s, s.camera, aspect_w, 90);
+                const bool outside = b.x_lo < -1.0 || b.x_hi > 1.0 || b.y_lo < -1.0 || b.y_hi > 1.0 ||
+                                     b.depth_lo < s.camera.near || b.depth_hi > s.camera.far;
+                const auto fit = modelInFrame(s, s.camera, aspect_w / 90.0);
+                ASSERT_TRUE(fit);
+                EXPECT_EQ(fit->crops(), outside) << "distance " << distance << " side " << side << " width " << aspect_w;
+                (outside ? crops : fits)++;
+            }
+    EXPECT_GT(crops, 5);
+    EXPECT_GT(fits, 5);
+}
+
 }  // namespace
 }  // namespace gbr::test
