@@ -1,6 +1,7 @@
 #include "scene/gltf_file.h"
 
 #include "scene/gltf_extensions.h"
+#include "scene/texture_io.h"
 #include "util/printable.h"
 
 #include <nlohmann/json.hpp>
@@ -88,26 +89,110 @@ std::string percentDecoded(const std::string& uri) {
     return out;
 }
 
-// External buffers, checked before tinygltf reads them, so the message names `buffers[i]`.
-Result<void> checkExternalBuffers(const std::string& file, const nlohmann::json& doc,
-                                  const FileSet& files) {
-    if (!doc.is_object() || !doc.contains("buffers") || !doc["buffers"].is_array()) return {};
-    const auto& buffers = doc["buffers"];
-    for (std::size_t i = 0; i < buffers.size(); ++i) {
-        const auto& b = buffers[i];
-        if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
-        const std::string uri = b["uri"].get<std::string>();
-        if (uri.starts_with("data:")) continue;
-        const std::string element = file + ": buffers[" + std::to_string(i) + "]: ";
-        const auto size = files.size(percentDecoded(uri));
-        if (!size) return badInput(element + "file '" + printable(uri) + "' not found");
-        if (b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
-            *size < b["byteLength"].get<std::uint64_t>())
-            return badInput(element + "file '" + printable(uri) + "' has " + std::to_string(*size) +
-                            " bytes, byteLength says " +
-                            std::to_string(b["byteLength"].get<std::uint64_t>()));
+// Every problem with the files a glTF refers to, gathered so that one run reports them all
+// (as scene files do, docs/cli.md): one "FILE: ELEMENT: problem" line each, up to kMaxProblems.
+constexpr std::size_t kMaxProblems = 20;
+struct FileProblems {
+    std::vector<std::string> lines;
+    void add(std::string line) { lines.push_back(std::move(line)); }
+    Result<void> result(const std::string& file) const {
+        if (lines.empty()) return {};
+        std::string text;
+        for (std::size_t i = 0; i < lines.size() && i < kMaxProblems; ++i) text += (i ? "\n" : "") + lines[i];
+        if (lines.size() > kMaxProblems)
+            text += "\n" + file + ": and " + std::to_string(lines.size() - kMaxProblems) + " more problems";
+        return badInput(text);
     }
-    return {};
+};
+
+// " (tried PATH)" for a set that has places, else nothing.
+std::string triedAt(const FileSet& files, const std::string& name) {
+    const std::string where = files.tried(name);
+    return where.empty() ? std::string() : " (tried " + printable(where) + ")";
+}
+
+// The images some texture names as its source: the ones a material can need (an image no
+// texture uses is never decoded, so a missing one is not a problem).
+std::vector<bool> referencedImages(const nlohmann::json& doc, std::size_t images) {
+    std::vector<bool> used(images, false);
+    if (!doc.is_object() || !doc.contains("textures") || !doc["textures"].is_array()) return used;
+    for (const auto& t : doc["textures"])
+        if (t.is_object() && t.contains("source") && t["source"].is_number_unsigned()) {
+            const auto i = t["source"].get<std::uint64_t>();
+            if (i < images) used[static_cast<std::size_t>(i)] = true;
+        }
+    return used;
+}
+
+// External buffers and the external images textures use, looked up before tinygltf reads
+// anything, so that every missing one is named with the path tried. Returns whether a buffer
+// is missing (tinygltf cannot go on without it); `missing_images[i]` marks images reported.
+bool checkExternalFiles(const std::string& file, const nlohmann::json& doc, const FileSet& files,
+                        FileProblems& problems, std::vector<bool>& missing_images) {
+    bool buffer_missing = false;
+    if (doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array()) {
+        const auto& buffers = doc["buffers"];
+        for (std::size_t i = 0; i < buffers.size(); ++i) {
+            const auto& b = buffers[i];
+            if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+            const std::string uri = b["uri"].get<std::string>();
+            if (uri.starts_with("data:")) continue;
+            const std::string element = file + ": buffers[" + std::to_string(i) + "]: ";
+            const std::string name = percentDecoded(uri);
+            const auto size = files.size(name);
+            if (!size) {
+                problems.add(element + "file '" + printable(uri) + "' not found" + triedAt(files, name));
+                buffer_missing = true;
+            } else if (b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
+                       *size < b["byteLength"].get<std::uint64_t>()) {
+                problems.add(element + "file '" + printable(uri) + "' has " + std::to_string(*size) +
+                             " bytes, byteLength says " +
+                             std::to_string(b["byteLength"].get<std::uint64_t>()) + triedAt(files, name));
+                buffer_missing = true;
+            }
+        }
+    }
+    if (doc.is_object() && doc.contains("images") && doc["images"].is_array()) {
+        const auto& images = doc["images"];
+        const std::vector<bool> used = referencedImages(doc, images.size());
+        missing_images.assign(images.size(), false);
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const auto& image = images[i];
+            if (!used[i] || !image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
+            const std::string uri = image["uri"].get<std::string>();
+            if (uri.starts_with("data:")) continue;
+            const std::string name = percentDecoded(uri);
+            if (files.size(name)) continue;
+            problems.add(file + ": images[" + std::to_string(i) + "]: image file '" + printable(uri) +
+                         "' is missing" + triedAt(files, name));
+            missing_images[i] = true;
+        }
+    }
+    return buffer_missing;
+}
+
+// After tinygltf read the file (image bytes kept encoded): every image a texture uses must be
+// there and have a header stb_image can decode, checked before any image is decoded.
+void checkImageHeaders(const std::string& file, const tinygltf::Model& model, const FileSet& files,
+                       const std::vector<bool>& missing_images, FileProblems& problems) {
+    std::vector<bool> used(model.images.size(), false);
+    for (const auto& t : model.textures)
+        if (t.source >= 0 && static_cast<std::size_t>(t.source) < used.size()) used[static_cast<std::size_t>(t.source)] = true;
+    for (std::size_t i = 0; i < model.images.size(); ++i) {
+        if (!used[i] || (i < missing_images.size() && missing_images[i])) continue;
+        const auto& image = model.images[i];
+        const bool external = !image.uri.empty() && !image.uri.starts_with("data:");
+        const std::string element = file + ": images[" + std::to_string(i) + "]";
+        const std::string tried = external ? triedAt(files, percentDecoded(image.uri)) : std::string();
+        if (image.image.empty()) {
+            // tinygltf reports success for an external image it could not read (PLATFORM.md).
+            problems.add(element + ": image file '" + printable(image.uri) + "' is missing or unreadable" + tried);
+            continue;
+        }
+        const std::string name = element + (external ? " ('" + printable(image.uri) + "')" : std::string());
+        if (auto ok = checkTextureHeader(image.image.data(), image.image.size(), name); !ok)
+            problems.add(ok.error().message + tried);
+    }
 }
 
 // Keeps an image's encoded bytes instead of decoding every image up front: only referenced
@@ -181,7 +266,9 @@ Result<void> readModel(std::string_view bytes, const std::string& file, const Fi
         parseJson(file, glb ? "GLB JSON chunk" : "JSON", bytes.data() + json_start, json_size);
     if (!doc) return std::unexpected(std::move(doc.error()));
     if (auto r = checkRequiredExtensions(file, *doc); !r) return r;
-    if (auto r = checkExternalBuffers(file, *doc, files); !r) return r;
+    FileProblems problems;
+    std::vector<bool> missing_images;
+    if (checkExternalFiles(file, *doc, files, problems, missing_images)) return problems.result(file);
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keepEncodedImage, &model);
@@ -205,10 +292,12 @@ Result<void> readModel(std::string_view bytes, const std::string& file, const Fi
     if (!ok) {
         // Our image callback's messages already start with their element.
         const char* prefix = err.starts_with("images[") ? ": " : ": glTF: ";
-        return badInput(
-            file + prefix +
-            (err.empty() ? std::string("tinygltf could not parse the file") : oneLine(err)));
+        problems.add(file + prefix +
+                     (err.empty() ? std::string("tinygltf could not parse the file") : oneLine(err)));
+        return problems.result(file);
     }
+    checkImageHeaders(file, model, files, missing_images, problems);
+    if (auto r = problems.result(file); !r) return r;
     // tinygltf also reports some tolerable defects (chunk padding) through `err`.
     if (!err.empty()) warnings.push_back(file + ": glTF: " + oneLine(err));
     if (!warn.empty()) warnings.push_back(file + ": glTF: " + oneLine(warn));

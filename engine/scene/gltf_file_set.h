@@ -25,6 +25,12 @@ public:
     virtual std::optional<std::uint64_t> size(const std::string& name) const = 0;
     // Its bytes, at most kMaxGltfFileBytes; an error names the file.
     virtual Result<std::string> read(const std::string& name) const = 0;
+    // Where `name` was looked for, for messages ("models/textures/a.png"); "" when the set has
+    // no place to name (in memory).
+    virtual std::string tried(const std::string& name) const {
+        (void)name;
+        return {};
+    }
 };
 
 // The files of a folder on disk (names relative to it; absolute names as they are).
@@ -33,6 +39,7 @@ public:
     explicit FolderFileSet(std::filesystem::path folder) : folder_(std::move(folder)) {}
     std::optional<std::uint64_t> size(const std::string& name) const override;
     Result<std::string> read(const std::string& name) const override;
+    std::string tried(const std::string& name) const override { return resolve(name).string(); }
 
 private:
     std::filesystem::path resolve(const std::string& name) const;

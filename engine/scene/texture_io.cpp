@@ -28,21 +28,26 @@ bool isPngOrJpeg(const unsigned char* data, std::size_t size) {
 
 }  // namespace
 
-Result<Texture> decodeTextureMemory(const unsigned char* data, std::size_t size, std::string name,
-                                    bool srgb) {
+Result<void> checkTextureHeader(const unsigned char* data, std::size_t size, const std::string& name) {
     if (size == 0) return badInput(name + ": image is empty");
     if (size > std::size_t(INT_MAX)) return badInput(name + ": image data is larger than 2 GiB");
-    const int length = static_cast<int>(size);
     if (!isPngOrJpeg(data, size))
         return badInput(name + ": cannot decode image (not PNG or JPEG data)");
-
-    // Check the header before decoding, so an absurd size is refused, not allocated.
+    // The header before decoding, so an absurd size is refused, not allocated.
     int width = 0, height = 0, channels = 0;
-    if (!stbi_info_from_memory(data, length, &width, &height, &channels))
+    if (!stbi_info_from_memory(data, static_cast<int>(size), &width, &height, &channels))
         return badInput(name + ": cannot decode image (" + stbFailureReason() + ")");
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
         return badInput(name + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
                         ", sides must be 1.." + std::to_string(kMaxImageSide));
+    return {};
+}
+
+Result<Texture> decodeTextureMemory(const unsigned char* data, std::size_t size, std::string name,
+                                    bool srgb) {
+    if (auto ok = checkTextureHeader(data, size, name); !ok) return std::unexpected(ok.error());
+    const int length = static_cast<int>(size);
+    int width = 0, height = 0, channels = 0;
 
     std::unique_ptr<stbi_uc, StbiFree> pixels(
         stbi_load_from_memory(data, length, &width, &height, &channels, 4));

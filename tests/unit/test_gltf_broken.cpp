@@ -233,6 +233,8 @@ TEST_F(GltfBroken, ImageBufferViewBeyondBuffer) {
 }
 
 TEST_F(GltfBroken, MissingTexture) {
+    // The image exists: a missing one would be reported first, before the materials are read.
+    writeFile(dir / "x.png", pngBytes(2, 2, 4, std::vector<std::uint8_t>(16, 200)));
     GltfWriter w = texturedQuad("x.png");
     w.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 5;
     expectError(w.writeGltf(dir.path(), "notex"),
@@ -312,9 +314,16 @@ TEST_F(GltfBroken, RandomByteFlipsNeverCrash) {
         options.as_scene = true;
         auto r = appendGltf(scene, dir / "flip.glb", options);
         if (!r) {
-            EXPECT_EQ(r.error().message.find('\n'), std::string::npos);
-            EXPECT_EQ(r.error().message.rfind((dir / "flip.glb").string(), 0), 0u)
-                << r.error().message;
+            // Missing and undecodable files come one line each (all of them in one run); every
+            // line names the file first.
+            std::size_t start = 0;
+            const std::string& m = r.error().message;
+            do {
+                EXPECT_EQ(m.compare(start, (dir / "flip.glb").string().size(), (dir / "flip.glb").string()), 0)
+                    << m;
+                start = m.find('\n', start);
+                if (start != std::string::npos) ++start;
+            } while (start != std::string::npos);
         }
     }
 }
