@@ -216,7 +216,9 @@ TEST(ReferenceOutline, CubeOnFloorIsOutlinedAtItsEdgesOnly) {
                 // The flat floor's interior, away from the horizon.
                 bool near_sky = false;
                 for (int dj = -1; dj <= 1; ++dj) near_sky |= j + dj >= 0 && j + dj < r.h && id(i, j + dj) < 0;
-                if (!near_sky) EXPECT_FALSE(r.outline(i, j)) << where << ": flat floor outlined";
+                if (!near_sky) {
+                    EXPECT_FALSE(r.outline(i, j)) << where << ": flat floor outlined";
+                }
             }
             if (id(i, j) == 1) {
                 ++cube;
@@ -226,7 +228,9 @@ TEST(ReferenceOutline, CubeOnFloorIsOutlinedAtItsEdgesOnly) {
                     const int x = i + di, y = j + dj;
                     if (x >= 0 && y >= 0 && x < r.w && y < r.h && id(x, y) < 0) next_to_far = true;
                 }
-                if (next_to_far) EXPECT_TRUE(r.outline(i, j)) << where << ": silhouette against the sky";
+                if (next_to_far) {
+                    EXPECT_TRUE(r.outline(i, j)) << where << ": silhouette against the sky";
+                }
             }
         }
     EXPECT_GT(cube, 100);
@@ -269,7 +273,9 @@ TEST(ReferenceOutline, SupersamplingAppliesTheRuleOnTheSampleGrid) {
             const ReferencePixel p = three->pixel(i, j);
             samples_three += p.outline_samples;
             partial += p.outline_samples > 0 && p.outline_samples < 9;
-            if (i % 7 == 0 && j % 5 == 0) EXPECT_EQ(float(p.color.g), big.at("G", i, j)) << i << "," << j;
+            if (i % 7 == 0 && j % 5 == 0) {
+                EXPECT_EQ(float(p.color.g), big.at("G", i, j)) << i << "," << j;
+            }
         }
     // 9 samples a pixel, 3 x the width: the outlined area in pixels stays within ~25%.
     EXPECT_GT(samples_one, 50);
