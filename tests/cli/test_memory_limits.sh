@@ -92,9 +92,10 @@ if ((LIMITED)); then
     expect_limited 2000000 1 "reference image larger than memory" -- \
         "$GBR" reference "$SCENE" --size 16384x16384 -q -o "$WORK/a.exr"
     expect_stderr "reference: out of memory for a 16384x16384 image" "reference image size named"
-    # A GPU render whose readback does not fit.
+    # A GPU render whose targets and readback do not fit: 64 M pixels of a 52-byte G-buffer, a
+    # 16-byte radiance target and its 16-byte readback, about 5.4 GB.
     expect_limited 4000000 1 "render larger than memory" -- \
-        "$GBR" render "$SCENE" --size 6000x6000 -o "$WORK/a.png"
+        "$GBR" render "$SCENE" --size 8000x8000 -o "$WORK/a.png"
     expect_stderr "memory|bytes" "render larger than memory: says why"
     [[ ! -e "$WORK/a.exr" && ! -e "$WORK/a.png" ]] && pass "nothing written after running out of memory" ||
         fail "an output was written although the run failed"
