@@ -108,8 +108,17 @@ double spotCone(const ShadingLight& light, const glm::dvec3& l) {
     return t * t;
 }
 
+double positionPrecision(const glm::dvec3& p, const glm::dvec3& eye) {
+    return kOnThePoint * (1.0 + distanceFromEye(p, eye));
+}
+
 bool lightOnThePoint(double d, const glm::dvec3& p, const glm::dvec3& eye) {
-    return d <= kOnThePoint * (1.0 + distanceFromEye(p, eye));
+    return d <= positionPrecision(p, eye);
+}
+
+bool lightInThePlane(const glm::dvec3& from_light, const glm::dvec3& normal, const glm::dvec3& p,
+                     const glm::dvec3& eye) {
+    return glm::dot(-from_light, normal) <= positionPrecision(p, eye);
 }
 
 glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal) {
@@ -137,6 +146,7 @@ void addLocalLight(const ShadingLight& light, LightType kind, const Surface& s, 
     const glm::dvec3 from_light = s.position - light.position;
     double d = glm::length(from_light);
     if (lightOnThePoint(d, s.position, scene.eye)) d = 0.0;
+    else if (lightInThePlane(from_light, s.normal, s.position, scene.eye)) return;
     const double falloff = distanceFalloff(light.attenuation, d);
     // 4.4: with a cutoff, the light is zero wherever max(intensity) / D(d) < EPS.
     const glm::dvec3 intensity = light.intensity;

@@ -101,7 +101,12 @@ double rangeWindow(double range, double d);
 // The cone factor of a spot light for unit direction of travel l, in 1 - cos throughout.
 double spotCone(const ShadingLight& light, const glm::dvec3& l);
 // 4.1: a light at distance d from p lies on it, within position precision.
+// SPEC 4.1's precision of positions near p: kOnThePoint (1 + |p - e|).
+double positionPrecision(const glm::dvec3& p, const glm::dvec3& eye);
 bool lightOnThePoint(double d, const glm::dvec3& p, const glm::dvec3& eye);
+// 4.2: a light within position precision of p's tangent plane (or behind it) adds nothing.
+bool lightInThePlane(const glm::dvec3& from_light, const glm::dvec3& normal, const glm::dvec3& p,
+                     const glm::dvec3& eye);
 // Direction of travel from the light to p; d = 0 (on the point) shines down the normal.
 glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal);
 // 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range

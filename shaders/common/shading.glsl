@@ -154,9 +154,22 @@ float spotCone(GpuLight light, vec3 l) {
     return t * t;
 }
 
+// The precision of positions near p (SPEC 4.1): 1e-6 (1 + |p - e|).
+float positionPrecision(vec3 p) {
+    return GBR_ON_THE_POINT * (1.0 + distanceFromEye(p));
+}
+
 // 4.1: a light within position precision of the shaded point lies on it.
 bool lightOnThePoint(float d, vec3 p) {
-    return d <= GBR_ON_THE_POINT * (1.0 + distanceFromEye(p));
+    return d <= positionPrecision(p);
+}
+
+// 4.2's gate for a light in the surface's plane: a light whose height above the tangent plane
+// of p, dot(L - p, n), is within position precision lies in the plane (or behind it) and adds
+// nothing. Near such a light dot(-l, n) = height / d is rounding noise over d, as large as
+// 1e-6 / d, whose sign the incidence gate alone would follow from pixel to pixel.
+bool lightInThePlane(vec3 from_light, vec3 normal, vec3 p) {
+    return dot(-from_light, normal) <= positionPrecision(p);
 }
 
 // Direction of travel from a light at distance d from p (d = 0: on the point, where it
@@ -201,6 +214,7 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
     vec3 from_light = s.position - light.position_range.xyz;
     float d = length(from_light);
     if (lightOnThePoint(d, s.position)) d = 0.0;
+    else if (lightInThePlane(from_light, s.normal, s.position)) return;
     float falloff = distanceFalloff(light.attenuation_one_minus_cos_inner.xyz, d);
     // 4.4: with a cutoff, the light is zero wherever max(intensity) / D(d) < EPS.
     vec3 intensity = light.intensity_exponent.rgb;

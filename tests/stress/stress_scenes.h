@@ -205,11 +205,13 @@ inline Scene spotScene(double cutoff_deg, double exponent, double fov_deg) {
 }
 
 // A point light lying exactly in the floor's plane (attenuation (0, 0, 1)), lighting a sphere
-// beside it and, through the 1e-6 incidence gate, not the floor; a second light exactly on
-// the hit point of pixel (pi, pj) of the floor (SPEC 4.1's on-the-point rule).
-inline Scene lightOnSurfaceScene(int pi, int pj) {
+// beside it and, through the in-the-plane gate of SPEC 4.2, not the floor; a second light
+// exactly on the hit point of pixel (pi, pj) of the floor (SPEC 4.1's on-the-point rule).
+// With `floor_shininess` 0 the floor's highlight has no falloff: a gate that follows the
+// rounding of dot(-l, n) near the light lets k_s I / d^2 through there.
+inline Scene lightOnSurfaceScene(int pi, int pj, double floor_shininess = 16.0) {
     Scene s = emptyScene(kWidth, kHeight);
-    const int floor = addMaterial(s, phongMaterial("floor", {0.6, 0.6, 0.6}, 0.1, 0.6, 0.3, 16));
+    const int floor = addMaterial(s, phongMaterial("floor", {0.6, 0.6, 0.6}, 0.1, 0.6, 0.3, floor_shininess));
     addInstance(s, addMesh(s, PrimitiveKind::Plane), glm::scale(glm::dmat4(1.0), glm::dvec3(4, 1, 4)), floor);
     const int blue = addMaterial(s, phongMaterial("blue", {0.3, 0.4, 0.8}, 0.1, 0.6, 0.3, 16));
     addInstance(s, addMesh(s, PrimitiveKind::Sphere, 48),

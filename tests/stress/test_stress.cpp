@@ -275,6 +275,12 @@ const StressCase kCases[] = {
     {.name = "spot_0.001_exp_0", .scene = [] { return spotScene(0.001, 0.0, 0.003); }},
     {.name = "spot_0.001_exp_1e4", .scene = [] { return spotScene(0.001, 1e4, 0.003); }},
     {.name = "light_on_surface", .scene = [] { return lightOnSurfaceScene(kHitPixelX, kHitPixelY); }},
+    // Compact: the octahedral normal is good to 3e-5 rad, so dot(L - p, n) of the light in the
+    // floor's plane is off by d x 3e-5, past the 1e-6 in-the-plane gate from d = 0.03 m on: the
+    // gate flips on some pixels and lets a highlight with no falloff (k_s I / d^2) through
+    // (measured 1.16e-2). The full layout decides as the reference (1.2e-7).
+    {.name = "light_on_surface_shininess_0", .scene = [] { return lightOnSurfaceScene(kHitPixelX, kHitPixelY, 0.0); },
+     .compact = {3e-2, "a 16-bit octahedral normal cannot tell a light in the surface's plane: d x 3e-5 > 1e-6"}},
     {.name = "intensity_1e-30", .scene = [] { return intensityScene(1e-30); }},
     {.name = "intensity_1e20", .scene = [] { return intensityScene(1e20); }},
     {.name = "intensity_1e38", .scene = [] { return intensityScene(1e38); }},
