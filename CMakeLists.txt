@@ -10,6 +10,8 @@ option(GBR_BUILD_TESTS "Build the test suite" ON)
 option(GBR_WERROR "Treat compiler warnings as errors" OFF)
 set(GBR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(GBR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only: the `fuzz` preset)" OFF)
+option(GBR_UNITY "Compile each of gbr's libraries as a few unity files (the release, ci, ci-release and fuzz presets: one build, no incremental work)" OFF)
+option(GBR_TEST_PCH "Compile the test files' common headers (gtest, glm, the standard library) once, as one precompiled header (the `ci` preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 23)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -125,6 +127,14 @@ function(gbr_module name dir)
   endif()
   add_library(${name} STATIC ${srcs} ${ARGN})
   target_link_libraries(${name} PUBLIC gbr_compile_flags)
+  if(GBR_UNITY)
+    # Eight source files per unity file parse the shared headers (nlohmann-json, tinygltf,
+    # CLI11, glm, the standard library) once instead of eight times: about half the CPU time
+    # of a clean build of these libraries (docs/hardening.md). Presets for one-off builds use
+    # it; the incremental dev build does not, so it still catches a file that compiles only
+    # with what an earlier file of its batch included.
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
 
 gbr_module(gbr_util engine/util)
@@ -149,6 +159,10 @@ gbr_module(gbr_frame engine/frame)
 target_link_libraries(gbr_frame PUBLIC gbr_scene gbr_lighting)
 
 gbr_module(gbr_reference engine/reference)
+# Its renderer's private state holds a type of the file's anonymous namespace, which GCC's
+# -Wsubobject-linkage refuses once the file is included into a unity file.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/engine/reference/reference_renderer.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(gbr_reference PUBLIC gbr_scene gbr_image Threads::Threads)
 
 gbr_module(gbr_gl engine/gl)

@@ -5,20 +5,41 @@ include(GoogleTest)
 set(GBR_GLTF_SAMPLES "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
 find_program(GLSLANG_VALIDATOR glslangValidator)
 
-# One executable per test file, so a file's tests build and fail on their own.
-function(gbr_test_executable file libs)
-  get_filename_component(name ${file} NAME_WE)
-  add_executable(${name} ${file})
-  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
+# What every test file is compiled with (and the precompiled header with it, so that GCC
+# accepts the header in each of them: the same options, definitions and language level).
+function(gbr_test_compile_settings target)
+  target_link_libraries(${target} PRIVATE gbr_compile_flags glm::glm GTest::gtest)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
     GBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GBR_GLTF_SAMPLES="${GBR_GLTF_SAMPLES}"
     GBR_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}" GBR_BINARY="$<TARGET_FILE:gbr>")
   if(GBR_SANITIZE)
     # The sanitized CI build optimises gbr's libraries (-O1), where the tests spend their
     # time, but not the test files themselves: they compile 40 % faster at -O0 and run the
     # same checks (docs/hardening.md).
-    target_compile_options(${name} PRIVATE -O0)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
+if(GBR_TEST_PCH)
+  # The ~60 test files parse gtest, glm and the standard headers in about 4 s of CPU each
+  # under the sanitized -O0 build; one precompiled header, reused by every test executable,
+  # parses them once (docs/hardening.md has the measurement). -Winvalid-pch turns a header
+  # GCC would silently skip (options that drifted apart) into an error of the -Werror build.
+  add_library(gbr_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.cpp)
+  gbr_test_compile_settings(gbr_test_pch)
+  target_precompile_headers(gbr_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.h)
+endif()
+
+# One executable per test file, so a file's tests build and fail on their own.
+function(gbr_test_executable file libs)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
+  gbr_test_compile_settings(${name})
+  if(GBR_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM gbr_test_pch)
+    target_compile_options(${name} PRIVATE -Winvalid-pch)
   endif()
   set(GBR_LAST_TEST ${name} PARENT_SCOPE)
 endfunction()

@@ -6,6 +6,8 @@ namespace gbr::reference {
 
 namespace {
 
+// The material instance k names, -1 being the default (materials[0], or SPEC 2's default
+// material for hand-built scenes without materials).
 Result<const Material*> resolveMaterial(const Scene& scene, std::size_t k) {
     const int index = scene.instances[k].material(scene.meshes);
     if (index < 0) return scene.materials.empty() ? &defaultMaterial() : &scene.materials[0];
@@ -49,14 +51,6 @@ Result<void> checkMesh(const Mesh& mesh, std::size_t k) {
 
 }  // namespace
 
-const Material& defaultMaterial() {
-    static const Material material = [] {
-        Material m;
-        m.name = "default";
-        return m;
-    }();
-    return material;
-}
 
 Result<SceneGeometry> buildSceneGeometry(const Scene& scene) {
     SceneGeometry geometry;

@@ -28,10 +28,6 @@ struct SceneGeometry {
     bool has_transparent = false;  // some instance's material is transparent()
 };
 
-// The material an index of Scene::materials names, -1 being the default (materials[0], or a
-// default-constructed Material for hand-built scenes without materials).
-const Material& defaultMaterial();
-
 // Validates what the reference relies on (mesh, material and texture indices, vertex indices,
 // texture sizes, toon bands) and builds the BVH. Errors are BadInput and name the element.
 Result<SceneGeometry> buildSceneGeometry(const Scene& scene);

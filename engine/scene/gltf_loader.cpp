@@ -253,7 +253,7 @@ Result<void> Importer::visit(int root, const glm::dmat4& parent_world) {
 Result<void> Importer::run() {
     if (auto r = checkExtensions(ctx_); !r) return r;
     Scene& scene = ctx_.scene;
-    if (scene.materials.empty()) scene.materials.push_back(Material{.name = "default"});
+    if (scene.materials.empty()) scene.materials.push_back(defaultMaterial());
     first_instance_ = scene.instances.size();
     for (const Instance& inst : scene.instances)
         next_object_ = std::max(next_object_, inst.object + 1);

@@ -135,6 +135,17 @@ struct Material {
     bool transparent() const { return alpha_mode == AlphaMode::Blend || opacity < 1.0; }
 };
 
+// The material of an object that names none (SPEC 2's defaults): what scene files, glTF
+// primitives without a material and the reference's out-of-range indices get.
+inline const Material& defaultMaterial() {
+    static const Material material = [] {
+        Material m;
+        m.name = "default";
+        return m;
+    }();
+    return material;
+}
+
 struct Light {
     LightType type = LightType::Point;
     glm::dvec3 position{0.0};     // point, spot

@@ -114,12 +114,6 @@ Result<Json> parseJsonText(std::string_view text, const std::string& source_name
     }
 }
 
-Material defaultMaterial() {
-    Material material;
-    material.name = "default";
-    return material;
-}
-
 }  // namespace
 
 Result<Scene> parseSceneJson(std::string_view text, const std::string& source_name,

@@ -18,12 +18,6 @@ std::string lowerExtension(const std::filesystem::path& path) {
     return extension;
 }
 
-Material defaultMaterial() {
-    Material material;
-    material.name = "default";
-    return material;
-}
-
 }  // namespace
 
 Result<Scene> loadScene(const std::filesystem::path& path, const LoadOptions& options) {
