@@ -1,7 +1,8 @@
-// Moving lights for the viewer (and a benchmark that asks for them): each point and spot
-// light circles its spawn point in a horizontal plane, with its own period, phase and sense
-// drawn from a seed, so time t gives the same positions on every run and machine.
-// Plain data: no GL.
+// Moving lights (SPEC 13's animation.light_orbits, for gbr view and gbr render --frames): each
+// point and spot light circles its position in a horizontal plane, with its own period, phase
+// and sense drawn from a seed, so time t gives the same positions on every run and machine.
+// At t = 0 a light stands at its phase angle on the circle, `radius` from its position, not at
+// the position itself. Plain data: no GL.
 #pragma once
 
 #include "scene/scene.h"
@@ -14,11 +15,7 @@
 
 namespace gbr {
 
-struct LightOrbits {
-    double radius = 0.5;     // metres from the spawn point
-    double period_s = 8.0;   // mean time of one revolution; each light's is in [0.75, 1.25] x
-    std::uint64_t seed = 0;
-};
+// LightOrbits (the parameters, as a scene file gives them) lives in scene/scene.h.
 
 struct Orbit {
     glm::dvec3 centre{0.0};  // the spawn point

@@ -86,6 +86,19 @@ FrameResult resolveSupersampled(FrameResult large, int n) {
     return out;
 }
 
+Result<FrameResult> renderFrameSupersampled(Renderer& renderer, FrameInput input,
+                                            const RenderOptions& options, int samples,
+                                            const std::function<void()>& before_resolve) {
+    if (samples <= 1) return renderer.renderFrame(input, options);
+    if (auto ok = checkSamples(samples, input.image.width, input.image.height); !ok)
+        return std::unexpected(ok.error());
+    input.image = supersampledImage(input.image, samples);
+    auto frame = renderer.renderFrame(input, options);
+    if (!frame) return frame;
+    if (before_resolve) before_resolve();
+    return resolveSupersampled(std::move(*frame), samples);
+}
+
 Result<FrameResult> renderSupersampled(Renderer& renderer, const Scene& scene,
                                        const RenderOptions& options, int samples,
                                        const std::function<void()>& before_resolve) {
@@ -93,13 +106,9 @@ Result<FrameResult> renderSupersampled(Renderer& renderer, const Scene& scene,
     if (auto ok = checkSamples(samples, scene.image.width, scene.image.height); !ok)
         return std::unexpected(ok.error());
     if (auto ok = renderer.setScene(scene); !ok) return std::unexpected(ok.error());
-    FrameInput input = frameInputOf(scene);
-    input.image = supersampledImage(scene.image, samples);
-    auto frame = renderer.renderFrame(input, options);
-    if (!frame) return frame;
-    frame->upload_ms = renderer.lastUploadMs();
-    if (before_resolve) before_resolve();
-    return resolveSupersampled(std::move(*frame), samples);
+    auto frame = renderFrameSupersampled(renderer, frameInputOf(scene), options, samples, before_resolve);
+    if (frame) frame->upload_ms = renderer.lastUploadMs();
+    return frame;
 }
 
 }  // namespace gbr

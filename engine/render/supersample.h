@@ -42,4 +42,11 @@ Result<FrameResult> renderSupersampled(Renderer& renderer, const Scene& scene,
                                        const RenderOptions& options, int samples,
                                        const std::function<void()>& before_resolve = {});
 
+// One frame of the scene already uploaded to `renderer` (Renderer::setScene), rendered at
+// `samples` x input.image's size and resolved to it (`before_resolve` between the two): a
+// frame of a sequence (gbr render --frames). With 1 sample this is renderer.renderFrame(input).
+Result<FrameResult> renderFrameSupersampled(Renderer& renderer, FrameInput input,
+                                            const RenderOptions& options, int samples,
+                                            const std::function<void()>& before_resolve = {});
+
 }  // namespace gbr

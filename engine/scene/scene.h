@@ -175,6 +175,15 @@ struct LightGenerator {
     std::size_t count_in_file = 0;  // the count as written: rescaling keeps these proportions
 };
 
+// `animation.light_orbits` (SPEC 13): every point and spot light circles its position in a
+// horizontal plane (lighting/light_animation.h draws each light's period, phase and sense
+// from the seed). The defaults are the viewer's, for a scene that has no animation.
+struct LightOrbits {
+    double radius = 0.5;     // metres from the light's position
+    double period_s = 8.0;   // mean time of one revolution; each light's is in [0.75, 1.25] x
+    std::uint64_t seed = 0;
+};
+
 struct Vertex {
     glm::vec3 position{0.0f};
     glm::vec3 normal{0.0f};
@@ -216,6 +225,9 @@ struct Scene {
     std::vector<Material> materials;  // materials[0] is always the default material
     std::vector<Light> lights;        // generators already expanded
     std::vector<LightGenerator> generators;  // the `generate` entries behind some of `lights`
+    // The scene file's `animation.light_orbits`; absent: the lights stand still (a still render
+    // and the benchmark always use `lights` as written, docs/scene-format.md).
+    std::optional<LightOrbits> light_orbits;
     std::vector<Mesh> meshes;
     std::vector<Instance> instances;
     std::vector<Texture> textures;

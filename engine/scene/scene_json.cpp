@@ -132,7 +132,7 @@ Result<Scene> parseSceneJson(std::string_view text, const std::string& source_na
                         describeType(json));
     ProblemList problems(source_name);
     // A stray top-level key is reported, and the sections that are there are still read.
-    problems.check(checkObject(root, {"format", "image", "camera", "ambient", "materials", "lights", "objects"}));
+    problems.check(checkObject(root, {"format", "image", "camera", "ambient", "materials", "lights", "objects", "animation"}));
 
     // Without the right format nothing else can be trusted to mean what it says: stop here.
     const auto format_node = root.require("format");
@@ -148,6 +148,7 @@ Result<Scene> parseSceneJson(std::string_view text, const std::string& source_na
 
     if (auto image = root.find("image")) problems.check(readImage(*image, scene.image));
     if (auto camera = root.find("camera")) problems.check(readCamera(*camera, scene.camera));
+    if (auto animation = root.find("animation")) problems.check(readAnimation(*animation, scene));
     if (auto ambient = root.find("ambient")) {
         auto value = readVec3(*ambient, atLeast(0.0));
         if (problems.check(value)) scene.ambient = *value;

@@ -130,19 +130,6 @@ Result<void> readSingleLight(const Node& node, Scene& scene) {
     return {};
 }
 
-Result<std::uint64_t> readSeed(const Node& node) {
-    if (node.json().is_number_unsigned()) return node.json().get<std::uint64_t>();
-    const auto problem = [&](const std::string& got) {
-        return node.error("must be an integer in 0..18446744073709551615, got " + got);
-    };
-    if (node.json().is_number_integer()) return problem(std::to_string(node.json().get<long long>()));
-    GBR_TRY_ASSIGN(const double seed, readNumber(node));
-    // Integral doubles are exact only up to 2^53; beyond that the seed would silently change.
-    if (seed != std::floor(seed) || seed < 0.0) return problem(formatNumber(seed));
-    if (seed > 0x1.0p53) return node.error("seeds above 2^53 must be written as integers, not decimals");
-    return static_cast<std::uint64_t>(seed);
-}
-
 struct Bounds {
     glm::dvec3 min, max;
 };

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <span>
@@ -134,5 +135,8 @@ Result<glm::dvec3> readVec3(const Node& node);  // three finite numbers
 Result<glm::dvec3> readVec3(const Node& node, const Interval& interval);
 // A nonzero direction, returned normalised.
 Result<glm::dvec3> readDirection(const Node& node);
+// A random seed: an integer in 0..2^64-1 (a decimal-written one only up to 2^53, where doubles
+// stop being exact).
+Result<std::uint64_t> readSeed(const Node& node);
 
 }  // namespace gbr::scene_json

@@ -24,6 +24,8 @@ using MaterialIndex = std::map<std::string, int, std::less<>>;
 
 Result<void> readImage(const Node& node, ImageSettings& image);
 Result<void> readCamera(const Node& node, Camera& camera);
+// `animation`: sets Scene::light_orbits when it holds `light_orbits`.
+Result<void> readAnimation(const Node& node, Scene& scene);
 // The sections with many elements record each element's problem in `problems` and go on with
 // the next. A material that failed is still indexed (as the default material), so objects
 // naming it do not add an "unknown material" of their own.

@@ -84,7 +84,8 @@ Result<ViewerReport> runViewer(const Scene& scene, Window& window, const ViewerO
     if (auto ok = renderer.setScene(scene); !ok) return std::unexpected(ok.error());
     options.note("scene uploaded in " + formatMs(renderer.lastUploadMs()));
     ViewerState state(scene, options.render, options.view);
-    const LightOrbits orbits;  // the seeded orbits of lighting/light_animation.h
+    // The scene's animation.light_orbits, else the default orbits (lighting/light_animation.h).
+    const LightOrbits orbits = scene.light_orbits.value_or(LightOrbits{});
     std::vector<Light> moving;
     double animation_s = 0.0;
     std::set<std::string> warned;

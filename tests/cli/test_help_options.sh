@@ -55,6 +55,11 @@ SAMPLE = {
 # --exposure FLOAT=1, which takes its default).
 SAMPLE_TEXT = {"--exposure": "auto"}
 OUTPUT = {"render": W("r2.png"), "dump": W("d2.exr"), "reference": W("ref2.exr")}
+# Options that work only with others (CLI11's "Needs:"), and --frames, whose -o is a pattern: the
+# run adds these, replacing the base's values of the same options.
+SEQUENCE = {"render": ["--frames", "1", "-o", W("seq.#.png")], "dump": ["--frames", "1", "-o", W("seq.#.exr")]}
+COMPANIONS = {(c, o): SEQUENCE[c] for c in SEQUENCE for o in ("--fps", "--overwrite")}
+COMPANIONS.update({(c, "--frames"): SEQUENCE[c][2:] for c in SEQUENCE})
 
 
 def help_options(text):
@@ -126,6 +131,13 @@ def check(command, options, base):
                     k = args.index(alias)
                     del args[k:k + 2]
             args += [name] + ([value] if takes_value else [])
+            companions = COMPANIONS.get((command, name), [])
+            for k in range(0, len(companions), 2):
+                if companions[k] in args and companions[k] != name:
+                    j = args.index(companions[k])
+                    del args[j:j + 2]
+            args += [c for k in range(0, len(companions), 2) if companions[k] != name
+                     for c in companions[k:k + 2]]
             what = "gbr %s %s%s" % (command, name, " " + value if takes_value else "")
             wants_file = takes_value and re.search(r"FILE|\.png|\.json|\.exr|output", desc) and value.startswith(work)
             if wants_file and os.path.exists(value) and not os.path.isdir(value):

@@ -535,7 +535,33 @@ const Rejection kRejections[] = {
     {R"("objects": [[{"x": [1, {"y": 1}]}], {"mesh": "cube", "mesh": "cube"}])", "objects[1].mesh: duplicate key"},
     // format
     {R"("format": 1)", "format: duplicate key"},
+    // animation (SPEC 13)
+    {R"("animation": 1)", "animation: expected an object, got number"},
+    {R"("animation": {"light_orbit": {}})", "animation.light_orbit: unknown key (did you mean 'light_orbits'?)"},
+    {R"("animation": {"light_orbits": {"radius": 0.5, "perod_s": 4}})", "animation.light_orbits.perod_s: unknown key (did you mean 'period_s'?)"},
+    {R"("animation": {"light_orbits": {"radius": -0.5}})", "animation.light_orbits.radius: must be in [0, 1e+09], got -0.5"},
+    {R"("animation": {"light_orbits": {"radius": "1"}})", "animation.light_orbits.radius: expected a number, got string"},
+    {R"("animation": {"light_orbits": {"period_s": 0}})", "animation.light_orbits.period_s: must be >= 1e-06, got 0"},
+    {R"("animation": {"light_orbits": {"period_s": null}})", "animation.light_orbits.period_s: expected a number, got null"},
+    {R"("animation": {"light_orbits": {"seed": 1.5}})", "animation.light_orbits.seed: must be an integer in 0..18446744073709551615, got 1.5"},
+    {R"("animation": {"light_orbits": {"seed": -1}})", "animation.light_orbits.seed: must be an integer"},
+    {R"("animation": {"light_orbits": []})", "animation.light_orbits: expected an object, got array"},
 };
+
+TEST(SceneJsonAnimation, LightOrbitsAreReadWithTheViewersDefaults) {
+    EXPECT_FALSE(parseOk("").light_orbits) << "no animation: the lights stand still";
+    EXPECT_FALSE(parseOk(R"("animation": {})").light_orbits);
+    const Scene given = parseOk(R"("animation": {"light_orbits": {"radius": 0.25, "period_s": 4, "seed": 7}})");
+    ASSERT_TRUE(given.light_orbits);
+    EXPECT_EQ(given.light_orbits->radius, 0.25);
+    EXPECT_EQ(given.light_orbits->period_s, 4.0);
+    EXPECT_EQ(given.light_orbits->seed, 7u);
+    const Scene defaults = parseOk(R"("animation": {"light_orbits": {}})");
+    ASSERT_TRUE(defaults.light_orbits);
+    EXPECT_EQ(defaults.light_orbits->radius, LightOrbits{}.radius);
+    EXPECT_EQ(defaults.light_orbits->period_s, LightOrbits{}.period_s);
+    EXPECT_EQ(defaults.light_orbits->seed, LightOrbits{}.seed);
+}
 
 TEST(SceneJsonRejectsSetup, FormatVersionIsChecked) {
     auto scene = parseSceneJson(R"({"format": "gbr-scene/2"})", "scene.json", {}, {});
