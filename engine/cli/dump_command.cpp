@@ -40,14 +40,9 @@ public:
 
     Result<void> execute() override {
         // Before anything else, so that a bad output path fails at once (docs/cli.md).
-        std::optional<FrameSequence> sequence;
-        if (frames_.active()) {
-            auto prepared = prepareFrameSequence("dump", frames_, output_, options_);
-            if (!prepared) return std::unexpected(prepared.error());
-            sequence = std::move(*prepared);
-        } else if (auto ok = checkOutputs({{"-o", output_}, {"--stats", options_.stats_path}}); !ok) {
-            return ok;
-        }
+        auto prepared = prepareOutputs("dump", frames_, output_, options_);
+        if (!prepared) return std::unexpected(prepared.error());
+        std::optional<FrameSequence> sequence = std::move(*prepared);
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR") return badInput(output_ + ": a dump is an EXR file");
         layers_list_ = splitCommas(layers_);

@@ -114,8 +114,13 @@ void addFrameOptions(CLI::App& command, FrameOptions& options) {
 
 double frameTime(std::int64_t frame, double fps) { return double(frame) / fps; }
 
-Result<FrameSequence> prepareFrameSequence(const std::string& label, const FrameOptions& frames,
-                                           const std::string& output, const CommonOptions& options) {
+Result<std::optional<FrameSequence>> prepareOutputs(const std::string& label, const FrameOptions& frames,
+                                                    const std::string& output, const CommonOptions& options) {
+    if (!frames.active()) {
+        if (auto ok = checkOutputs({{"-o", output}, {"--stats", options.stats_path}}); !ok)
+            return std::unexpected(ok.error());
+        return std::nullopt;
+    }
     FrameSequence sequence;
     sequence.label = label;
     sequence.options = frames;

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace gbr::cli {
@@ -76,9 +77,11 @@ struct FrameSequence {
 Result<void> renderFrameSequence(const Scene& scene, const RenderOptions& render_options,
                                  const CommonOptions& options, const FrameSequence& sequence);
 
-// Checks that the options taken by a still render only fit a sequence: --stats (one frame's
-// numbers) is refused, and -o must be a pattern. Returns the parsed range and pattern.
-Result<FrameSequence> prepareFrameSequence(const std::string& label, const FrameOptions& frames,
-                                           const std::string& output, const CommonOptions& options);
+// Checks the outputs of a render or dump before any work: without --frames, -o and --stats
+// (checkOutputs), returning nullopt; with --frames, the range, the -o pattern (its folder
+// checked as for one output) and --fps, refusing --stats (one frame's numbers), returning the
+// sequence with its `complete` and `write` still to be set.
+Result<std::optional<FrameSequence>> prepareOutputs(const std::string& label, const FrameOptions& frames,
+                                                    const std::string& output, const CommonOptions& options);
 
 }  // namespace gbr::cli

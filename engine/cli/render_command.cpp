@@ -48,14 +48,9 @@ public:
 
     Result<void> execute() override {
         // Before anything else, so that a bad output path fails at once (docs/cli.md).
-        std::optional<FrameSequence> sequence;
-        if (frames_.active()) {
-            auto prepared = prepareFrameSequence("render", frames_, output_, options_);
-            if (!prepared) return std::unexpected(prepared.error());
-            sequence = std::move(*prepared);
-        } else if (auto ok = checkOutputs({{"-o", output_}, {"--stats", options_.stats_path}}); !ok) {
-            return ok;
-        }
+        auto prepared = prepareOutputs("render", frames_, output_, options_);
+        if (!prepared) return std::unexpected(prepared.error());
+        std::optional<FrameSequence> sequence = std::move(*prepared);
         auto kind = outputKind(output_);
         if (!kind) return std::unexpected(kind.error());
         auto exposure = exposureChoice(options_);
