@@ -5,6 +5,8 @@
 // 0) at that size, traced once per light count; --sweep adds the G-buffer layout and the
 // cutoff EPS as axes (time against error). A table on stdout, bench.json and bench.csv in
 // --out, and the plots drawn by scripts/plot_bench.py when python3-matplotlib is present.
+#include "cli/bench_merge.h"
+#include "cli/bench_output.h"
 #include "cli/cli_common.h"
 #include "cli/subcommands.h"
 #include "image/metrics.h"
@@ -14,7 +16,7 @@
 #include "scene/camera_choice.h"
 #include "scene/light_generator.h"
 #include "scene/scene_loader.h"
-#include "util/atomic_file.h"
+#include "util/file_read.h"
 #include "util/resources.h"
 
 #include <nlohmann/json.hpp>
@@ -47,6 +49,7 @@ struct Config {
 };
 
 struct Row {
+    std::size_t index = 0;  // in the whole row set: light count after light count, config after config
     std::string strategy;
     std::string layout;
     double cutoff = 0.0;
@@ -146,7 +149,37 @@ struct BenchPlan {
     int frames = 0, warmup = 0;
     double budget_s = 0.0;
     bool tty = false;  // progress on stderr
+    // --shard K/N: rows whose index i has i % N == K - 1 (K is 1-based: the K-th of N).
+    struct Shard {
+        std::size_t index = 1, count = 1;
+        bool has(std::size_t row) const { return row % count == index - 1; }
+    } shard;
+    std::size_t rowsInShard() const {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < counts.size() * configs.size(); ++i) n += shard.has(i);
+        return n;
+    }
 };
+
+// --shard K/N: whole numbers, 1 <= K <= N.
+Result<BenchPlan::Shard> parseShard(const std::string& text) {
+    unsigned long k = 0, n = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lu/%lu%c", &k, &n, &tail) != 2 || text.find_first_of("+- ") != std::string::npos ||
+        n < 1 || n > 1000000 || k < 1 || k > n)
+        return badInput("--shard " + text + ": expected K/N with 1 <= K <= N <= 1000000 (the K-th of N shards, "
+                        "counted from 1)");
+    return BenchPlan::Shard{k, n};
+}
+
+// FNV-1a, 64 bits: a scene file's identity in a sweep (two shards must render the same bytes).
+std::string fnv1a64(std::string_view bytes) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", (unsigned long long)h);
+    return text;
+}
 
 // The rows of one run, light count after light count, and what --budget-s's estimates learn
 // from the rows before.
@@ -155,9 +188,14 @@ public:
     BenchRun(Renderer& renderer, const BenchPlan& plan, const RenderOptions& options)
         : renderer_(renderer), plan_(plan), options_(options), start_(std::chrono::steady_clock::now()) {}
 
-    // Every configuration at `n` lights: `base` with its generators rescaled to n, or as it is
-    // when it keeps its own lights.
-    Result<void> measureLightCount(const Scene& base, std::size_t n) {
+    // Every configuration at `n` lights (the count_index-th light count) that belongs to the
+    // shard: `base` with its generators rescaled to n, or as it is when it keeps its own lights.
+    // A light count none of whose rows is in the shard costs nothing.
+    Result<void> measureLightCount(const Scene& base, std::size_t n, std::size_t count_index) {
+        const std::size_t first_row = count_index * plan_.configs.size();
+        bool any = false;
+        for (std::size_t c = 0; c < plan_.configs.size(); ++c) any = any || plan_.shard.has(first_row + c);
+        if (!any) return {};
         Scene scene = base;
         if (!plan_.own_lights)
             if (auto ok = rescaleGenerators(scene, n); !ok) return ok;
@@ -176,8 +214,11 @@ public:
         auto_options.strategy = LightingStrategy::Auto;
         auto auto_plan = Renderer::plan(scene, auto_options);
         const std::string auto_choice = auto_plan ? strategyName(auto_plan->strategy) : "?";
-        for (const Config& config : plan_.configs) {
-            Row row{.strategy = strategyName(config.strategy),
+        for (std::size_t c = 0; c < plan_.configs.size(); ++c) {
+            if (!plan_.shard.has(first_row + c)) continue;
+            const Config& config = plan_.configs[c];
+            Row row{.index = first_row + c,
+                    .strategy = strategyName(config.strategy),
                     .layout = gbufferLayoutName(config.layout),
                     .cutoff = config.cutoff,
                     .label = config.label(),
@@ -379,7 +420,7 @@ private:
 
     void reportProgress(const Row& row) const {
         if (!plan_.tty) return;
-        const std::size_t total_rows = plan_.counts.size() * plan_.configs.size();
+        const std::size_t total_rows = plan_.rowsInShard();
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const double left = elapsed / double(rows_.size()) * double(total_rows - rows_.size());
         std::fprintf(stderr, "\rgbr bench: row %zu/%zu (%s, %zu lights), about %.0f s left   ", rows_.size(),
@@ -431,11 +472,23 @@ public:
             ->capture_default_str();
         command_->add_option("--cutoffs", cutoffs_, "cutoff EPS values of --sweep, comma-separated")
             ->capture_default_str();
+        CLI::Option* shard = command_->add_option(
+            "--shard", shard_,
+            "K/N: run only the K-th of N interleaved parts of the row set (rows i with i % N = K - 1, K from 1), "
+            "for a job array; --merge joins the shards' --out folders");
+        command_->add_option("--merge", merge_dirs_,
+                             "DIR...: join the bench.json of shards of one sweep into --out (bench.json, bench.csv, "
+                             "plots); refuses missing or duplicated rows and shards of different sweeps")
+            ->excludes(shard);
         addCommonOptions(*command_, options_, {.lighting = false, .samples = false, .explain = false, .stats = false});
         options_.size = "1280x720";
     }
 
     Result<void> execute() override {
+        if (!merge_dirs_.empty()) {
+            if (auto ok = checkMergeOptions(); !ok) return ok;
+            return mergeBenchShards(merge_dirs_, out_dir_, options_);
+        }
         BenchPlan plan;
         if (auto ok = parseAxes(plan); !ok) return ok;
         if (auto ok = prepareOutputFolder(); !ok) return ok;
@@ -456,12 +509,16 @@ public:
         if (plan.own_lights) plan.counts = {base->lights.size()};
         Renderer renderer;  // after the context: it creates GL objects
         BenchRun run(renderer, plan, *render_options);
-        for (std::size_t n : plan.counts)
-            if (auto ok = run.measureLightCount(*base, n); !ok) return ok;
+        for (std::size_t i = 0; i < plan.counts.size(); ++i)
+            if (auto ok = run.measureLightCount(*base, plan.counts[i], i); !ok) return ok;
         if (plan.tty) std::fputc('\n', stderr);
         printTable(run.rows());
-        if (auto ok = writeOutputs(run.rows(), (*context)->backendName()); !ok) return ok;
-        plot();
+        if (auto ok = writeOutputs(run.rows(), (*context)->backendName(), plan); !ok) return ok;
+        if (plan.shard.count > 1)
+            printNote(options_, "shard " + std::to_string(plan.shard.index) + "/" + std::to_string(plan.shard.count) +
+                                    ": " + std::to_string(run.rows().size()) + " of " +
+                                    std::to_string(plan.counts.size() * plan.configs.size()) + " rows");
+        plotBench(out_dir_, options_);
         return {};
     }
 
@@ -486,6 +543,27 @@ private:
         plan.warmup = warmup_;
         plan.budget_s = budget_s_;
         plan.tty = !options_.quiet && ::isatty(2);
+        if (!shard_.empty()) {
+            auto shard = parseShard(shard_);
+            if (!shard) return std::unexpected(shard.error());
+            plan.shard = *shard;
+        }
+        return {};
+    }
+
+    // A merge takes everything from the shards: a run option beside --merge would be silently
+    // ignored, so it is refused.
+    Result<void> checkMergeOptions() const {
+        if (!scene_path_.empty())
+            return badInput("--merge: the scene comes from the shards; drop SCENE (" + scene_path_ + ")");
+        for (const CLI::Option* option : command_->get_options()) {
+            const std::string name = option->get_name();
+            if (option->count() == 0 || name == "--merge" || name == "--out" || name == "--quiet" ||
+                name == "--verbose" || name == "--help")
+                continue;
+            return badInput("--merge: " + name + " is a run option; a merge takes the options of its shards "
+                            "(only --out, --quiet and --verbose go with --merge)");
+        }
         return {};
     }
 
@@ -515,9 +593,18 @@ private:
     }
 
     Result<Scene> loadBenchScene() {
-        if (!scene_path_.empty()) return loadSceneForCommand(scene_path_, options_);
+        if (!scene_path_.empty()) {
+            auto scene = loadSceneForCommand(scene_path_, options_);
+            if (!scene) return scene;
+            // Read again for the sweep's identity only once it has loaded (so it is readable).
+            auto bytes = readFileCapped(scene_path_, kMaxSceneFileBytes);
+            if (!bytes) return std::unexpected(bytes.error());
+            scene_hash_ = fnv1a64(*bytes);
+            return scene;
+        }
         const auto text = findResource("scenes/many-lights.json");
         if (!text) return runtimeError("internal: the built-in many-lights scene is not embedded");
+        scene_hash_ = fnv1a64(*text);
         auto scene = parseSceneJson(*text, "(built-in many-lights scene)", std::filesystem::current_path(),
                                     LoadOptions{options_.allow_energy_gain});
         if (!scene) return scene;
@@ -595,16 +682,15 @@ private:
                 {"nan_pixels", e.nonfinite_a.nan_pixels}, {"inf_pixels", e.nonfinite_a.inf_pixels}};
     }
 
-    Result<void> writeOutputs(const std::vector<Row>& rows, const std::string& backend) {
+    // The shard's rows (all rows without --shard), each with its index in the whole row set,
+    // and what a merge checks them against (cli/bench_merge.h).
+    Result<void> writeOutputs(const std::vector<Row>& rows, const std::string& backend, const BenchPlan& plan) {
         nlohmann::json json_rows = nlohmann::json::array();
-        std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,noisy,evaluated_pairs,oracle_pairs,"
-                          "efficiency,gbuffer_bytes_per_pixel,target_bytes,auto_choice,relative_rmse,max_abs,psnr_db,"
-                          "pixels_over_one_step,passes\n";
         for (const Row& r : rows) {
-            nlohmann::json row = {{"strategy", r.strategy}, {"layout", r.layout}, {"cutoff", r.cutoff},
-                                  {"label", r.label}, {"lights", r.lights}, {"skipped", r.skipped},
-                                  {"note", r.note}, {"median_ms", r.median_ms}, {"min_ms", r.min_ms},
-                                  {"max_ms", r.max_ms}, {"max_over_min", r.spread()},
+            nlohmann::json row = {{"index", r.index}, {"strategy", r.strategy}, {"layout", r.layout},
+                                  {"cutoff", r.cutoff}, {"label", r.label}, {"lights", r.lights},
+                                  {"skipped", r.skipped}, {"note", r.note}, {"median_ms", r.median_ms},
+                                  {"min_ms", r.min_ms}, {"max_ms", r.max_ms}, {"max_over_min", r.spread()},
                                   {"noisy", r.noisy()}, {"pass_ms", r.pass_ms}, {"evaluated_pairs", r.evaluated},
                                   {"oracle_pairs", r.oracle}, {"efficiency", efficiency(r)},
                                   {"gbuffer_bytes_per_pixel", r.gbuffer_bytes}, {"gl_target_bytes", r.target_bytes},
@@ -613,43 +699,35 @@ private:
             if (r.error && std::isfinite(r.error->relative_rmse)) row["relative_rmse"] = r.error->relative_rmse;
             if (!r.error_note.empty()) row["error_note"] = r.error_note;
             json_rows.push_back(row);
-            char error_fields[160] = ",,,";
-            if (r.error)
-                std::snprintf(error_fields, sizeof error_fields, "%.6g,%.6g,%.3f,%zu", r.error->relative_rmse,
-                              r.error->max_abs, r.error->psnr_db, r.error->pixels_over_one_step);
-            char line[768];
-            std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%d,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
-                          r.strategy.c_str(), r.layout.c_str(), r.cutoff, r.lights, r.skipped ? 1 : 0, r.median_ms,
-                          r.min_ms, r.max_ms, r.noisy() ? 1 : 0, (unsigned long long)r.evaluated, (unsigned long long)r.oracle,
-                          efficiency(r), r.gbuffer_bytes, r.target_bytes, r.auto_choice.c_str(), error_fields,
-                          passList(r, ";", "%s=%f").c_str());
-            csv += line;
         }
         nlohmann::json doc = {{"backend", backend}, {"size", options_.size}, {"frames", frames_},
                               {"warmup", warmup_}, {"cutoff", options_.cutoff}, {"rows", json_rows}};
         if (error_) doc["error_size"] = error_size_;
-        if (auto ok = writeFileAtomically(out_dir_ + "/bench.json", doc.dump(2) + "\n"); !ok) return ok;
-        return writeFileAtomically(out_dir_ + "/bench.csv", csv);
+        doc["row_set"] = {{"rows", plan.counts.size() * plan.configs.size()}, {"sweep", sweepIdentity(plan)}};
+        doc["shard"] = {{"index", plan.shard.index}, {"count", plan.shard.count}};
+        return writeBenchFiles(out_dir_, doc);
     }
 
-    void plot() {
-        // The plots are drawn by a script with matplotlib (Debian python3-matplotlib); the
-        // benchmark's numbers do not depend on it, so a missing plotter is a warning.
-        const std::filesystem::path script = std::filesystem::path(GBR_SOURCE_ROOT) / "scripts/plot_bench.py";
-        if (!std::filesystem::exists(script)) {
-            printWarning(options_, "no plots: " + script.string() + " not found");
-            return;
-        }
-        // Debian's interpreter, which has python3-matplotlib: a python3 earlier on PATH (pyenv,
-        // a virtual environment) usually lacks it.
-        const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-        const std::string command =
-            python + " '" + script.string() + "' '" + out_dir_ + "/bench.json' '" + out_dir_ + "'";
-        std::fflush(stdout);  // the table first, then anything the script prints
-        if (std::system(command.c_str()) != 0)
-            printWarning(options_, "no plots: " + command + " failed (is python3-matplotlib installed?)");
-        else
-            printNote(options_, "plots in " + out_dir_);
+    // Everything that decides which rows the run has and what they measure: two shards of one
+    // sweep agree on all of it (the scene by its content, so a path spelt otherwise on another
+    // node still matches), and a merge refuses shards that do not.
+    nlohmann::json sweepIdentity(const BenchPlan& plan) const {
+        return {{"scene", scene_path_.empty() ? "(built-in many-lights scene)" : scene_path_},
+                {"scene_fnv1a64", scene_hash_},
+                {"lights", plan.own_lights ? "(the scene's own)" : lights_},
+                {"strategies", strategies_},
+                {"frames", frames_},
+                {"warmup", warmup_},
+                {"budget_s", budget_s_},
+                {"error", error_ ? error_size_ : ""},
+                {"sweep", sweep_ ? layouts_ + " x " + cutoffs_ : ""},
+                {"size", options_.size},
+                {"cutoff", options_.cutoff},
+                {"gbuffer", options_.gbuffer},
+                {"tile_size", options_.tile_size},
+                {"camera", options_.camera},
+                {"allow_energy_gain", options_.allow_energy_gain},
+                {"gbr", GBR_VERSION}};
     }
 
     std::string scene_path_;
@@ -664,6 +742,9 @@ private:
     bool sweep_ = false;
     std::string layouts_ = "full,compact";
     std::string cutoffs_ = "0,1e-4,1e-3,1e-2";
+    std::string shard_;                    // --shard K/N; empty: the whole row set
+    std::vector<std::string> merge_dirs_;  // --merge DIR...
+    std::string scene_hash_;               // fnv1a64 of the scene file's bytes
     CommonOptions options_;
 };
 

@@ -50,6 +50,7 @@ SAMPLE = {
     "--size": "16x9", "--camera": "auto", "--stats": W("stats.json"), "--screenshot": W("shot.png"),
     "--lights": "3", "--frames": "1", "--warmup": "1", "--out": W("bench2"), "--error-size": "16x9",
     "--max-abs": "1", "--min-psnr": "1", "--samples": "2", "--budget-s": "60", "--threads": "1",
+    "--shard": "1/2", "--merge": W("bench"),
 }
 # Values for TEXT options whose namesake elsewhere is a number (render's --exposure X|auto, diff's
 # --exposure FLOAT=1, which takes its default).
@@ -60,6 +61,9 @@ OUTPUT = {"render": W("r2.png"), "dump": W("d2.exr"), "reference": W("ref2.exr")
 SEQUENCE = {"render": ["--frames", "1", "-o", W("seq.#.png")], "dump": ["--frames", "1", "-o", W("seq.#.exr")]}
 COMPANIONS = {(c, o): SEQUENCE[c] for c in SEQUENCE for o in ("--fps", "--overwrite")}
 COMPANIONS.update({(c, "--frames"): SEQUENCE[c][2:] for c in SEQUENCE})
+# Options that take the place of a run: --merge joins the base run's --out (a whole run is shard
+# 1/1) and refuses the run's options, so its base is --out alone.
+OWN_BASE = {("bench", "--merge"): ["--out", W("merged")]}
 
 
 def help_options(text):
@@ -125,7 +129,7 @@ def check(command, options, base):
             if takes_value and value is None:
                 failures.append("%s %s: its help offers no value and SAMPLE has none" % (command, name))
                 continue
-            args = list(base)
+            args = list(OWN_BASE.get((command, name), base))
             for alias in names:  # replace the base's value
                 if alias in args:
                     k = args.index(alias)
