@@ -514,10 +514,14 @@ public:
         if (plan.tty) std::fputc('\n', stderr);
         printTable(run.rows());
         if (auto ok = writeOutputs(run.rows(), (*context)->backendName(), plan); !ok) return ok;
-        if (plan.shard.count > 1)
+        // A shard's plots would show a part of the lines; the merge draws the whole sweep's.
+        if (plan.shard.count > 1) {
             printNote(options_, "shard " + std::to_string(plan.shard.index) + "/" + std::to_string(plan.shard.count) +
                                     ": " + std::to_string(run.rows().size()) + " of " +
-                                    std::to_string(plan.counts.size() * plan.configs.size()) + " rows");
+                                    std::to_string(plan.counts.size() * plan.configs.size()) +
+                                    " rows; no plots (gbr bench --merge draws them)");
+            return {};
+        }
         plotBench(out_dir_, options_);
         return {};
     }

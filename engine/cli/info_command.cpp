@@ -47,6 +47,13 @@ public:
                     scene->image.width, scene->image.height, scene->meshes.size(), vertices,
                     scene->instances.size(), scene->materials.size(), scene->textures.size(),
                     scene->lights.size());
+        if (scene->light_orbits)
+            std::printf("animation: light orbits, radius %g m, mean period %g s, seed %llu (played by --frames and "
+                        "the viewer; still images use the written positions)\n",
+                        scene->light_orbits->radius, scene->light_orbits->period_s,
+                        (unsigned long long)scene->light_orbits->seed);
+        else
+            std::printf("animation: none\n");
         // What --camera can choose, and which one renders.
         std::string cameras;
         for (const SceneCamera& c : scene->cameras) cameras += (cameras.empty() ? "" : ", ") + describeCamera(c);

@@ -37,6 +37,7 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
     [[ -s "$WORK/merged/bench-lights.png" && -s "$WORK/merged/bench-error.png" ]] && pass "merge drew the plots" ||
         fail "merge drew no plots"
 fi
+[[ ! -e "$WORK/s1/bench-lights.png" ]] && pass "a shard draws no plots" || fail "a shard drew plots"
 
 # Refusals, exit 2, naming what is wrong.
 expect_exit 2 "a missing shard" -- "$GBR" bench --merge "$WORK/s1" "$WORK/s2" --out "$WORK/m2"

@@ -60,6 +60,9 @@ for k in 0 2; do
         fail "radius 0: frame $k differs from the still image"
 done
 
+expect_exit 0 "gbr info of the animated scene" -- "$GBR" info "$WORK/anim.json"
+expect_stdout "^animation: light orbits, radius 0.75 m, mean period 2 s, seed 3" "info says the animation"
+
 # A scene without animation: every frame the still image, one warning for the run.
 expect_exit 0 "no animation, frames 0:1" -- "${R[@]}" "$WORK/still.json" --frames 0:1 -o "$WORK/static.##.exr"
 expect_stderr "no animation.light_orbits: every frame is the same image" "warned: no animation"
@@ -75,8 +78,10 @@ expect_exit 0 "rerun over complete frames" -- "${R[@]}" "$WORK/anim.json" --fram
 [[ $(grep -c "already complete, skipped" "$WORK/err.txt") == 6 ]] && pass "six frames skipped, said so" ||
     fail "skipped frames not reported"
 [[ -z "$(find "$WORK/run" -newermt '2001-01-02' -name '*.exr')" ]] && pass "skipped outputs untouched" || fail "rewritten"
-expect_exit 0 "--overwrite" -- "${R[@]}" "$WORK/anim.json" --frames 0:5 --overwrite -o "$WORK/run/f.####.exr"
+expect_exit 0 "--overwrite" -- "${R[@]}" "$WORK/anim.json" --frames 0:5 --overwrite -o "$WORK/run/f.####.exr" -v
 [[ $(grep -c "): wrote " "$WORK/err.txt") == 6 ]] && pass "--overwrite renders all six again" || fail "--overwrite"
+[[ $(grep -c "scene uploaded in" "$WORK/err.txt") == 1 ]] && pass "the scene is uploaded once for six frames" ||
+    fail "the scene is uploaded more than once per run"
 head -c 300 "$WORK/before/f.0002.exr" >"$WORK/run/f.0002.exr"
 rm "$WORK/run/f.0004.exr"
 head -c 300 "$WORK/before/f.0004.exr" >"$WORK/run/.f.0004.exr.tmp-dead01"
