@@ -50,11 +50,20 @@ SAMPLE = {
     "--size": "16x9", "--camera": "auto", "--stats": W("stats.json"), "--screenshot": W("shot.png"),
     "--lights": "3", "--frames": "1", "--warmup": "1", "--out": W("bench2"), "--error-size": "16x9",
     "--max-abs": "1", "--min-psnr": "1", "--samples": "2", "--budget-s": "60", "--threads": "1",
+    "--shard": "1/2", "--merge": W("bench"),
 }
 # Values for TEXT options whose namesake elsewhere is a number (render's --exposure X|auto, diff's
 # --exposure FLOAT=1, which takes its default).
 SAMPLE_TEXT = {"--exposure": "auto"}
 OUTPUT = {"render": W("r2.png"), "dump": W("d2.exr"), "reference": W("ref2.exr")}
+# Options that work only with others (CLI11's "Needs:"), and --frames, whose -o is a pattern: the
+# run adds these, replacing the base's values of the same options.
+SEQUENCE = {"render": ["--frames", "1", "-o", W("seq.#.png")], "dump": ["--frames", "1", "-o", W("seq.#.exr")]}
+COMPANIONS = {(c, o): SEQUENCE[c] for c in SEQUENCE for o in ("--fps", "--overwrite")}
+COMPANIONS.update({(c, "--frames"): SEQUENCE[c][2:] for c in SEQUENCE})
+# Options that take the place of a run: --merge joins the base run's --out (a whole run is shard
+# 1/1) and refuses the run's options, so its base is --out alone.
+OWN_BASE = {("bench", "--merge"): ["--out", W("merged")]}
 
 
 def help_options(text):
@@ -120,12 +129,19 @@ def check(command, options, base):
             if takes_value and value is None:
                 failures.append("%s %s: its help offers no value and SAMPLE has none" % (command, name))
                 continue
-            args = list(base)
+            args = list(OWN_BASE.get((command, name), base))
             for alias in names:  # replace the base's value
                 if alias in args:
                     k = args.index(alias)
                     del args[k:k + 2]
             args += [name] + ([value] if takes_value else [])
+            companions = COMPANIONS.get((command, name), [])
+            for k in range(0, len(companions), 2):
+                if companions[k] in args and companions[k] != name:
+                    j = args.index(companions[k])
+                    del args[j:j + 2]
+            args += [c for k in range(0, len(companions), 2) if companions[k] != name
+                     for c in companions[k:k + 2]]
             what = "gbr %s %s%s" % (command, name, " " + value if takes_value else "")
             wants_file = takes_value and re.search(r"FILE|\.png|\.json|\.exr|output", desc) and value.startswith(work)
             if wants_file and os.path.exists(value) and not os.path.isdir(value):
