@@ -16,6 +16,9 @@ PACKAGES=(
   libgtest-dev glslang-tools openexr openimageio-tools xvfb xauth
   # gbr bench: the plots (scripts/plot_bench.py)
   python3-matplotlib
+  # tests/slurm: a one-node Slurm cluster with munge authentication, started by the test itself
+  # (the package's own service start is refused harmlessly where PID 1 is not systemd)
+  slurm-wlm munge
 )
 
 FUZZ_PACKAGES=(clang-16 libclang-rt-16-dev llvm-16)

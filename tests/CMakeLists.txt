@@ -82,6 +82,13 @@ foreach(script ${GBR_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2" COST 100)
 endforeach()
 
+# The Slurm job-array scripts (scripts/slurm/) on a one-node cluster the test starts and stops
+# itself (tests/slurm/one_node_cluster.sh); skipped where Slurm cannot run (not root, slurm-wlm
+# or munge missing). COST as the CLI scripts: it is as long, and mostly waits on its jobs.
+add_test(NAME slurm.scripts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_scripts.sh $<TARGET_FILE:gbr> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm.scripts PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "LP_NUM_THREADS=2" COST 100)
+
 # Tier 4: the viewer. Its input handling needs no window; the command itself runs under a
 # virtual display of its own (run_under_xvfb.sh; skipped when xvfb-run is missing).
 gbr_test_executable(${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_state.cpp "gbr_viewer")

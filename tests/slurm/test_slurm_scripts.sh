@@ -1,0 +1,151 @@
+# scripts/slurm/ on a one-node Slurm cluster that this test starts and stops itself
+# (one_node_cluster.sh: everything in a private folder, every daemon stopped by its PID, on
+# failure paths too). Skips (exit 77) with the reason where Slurm cannot start: not root, or
+# slurm-wlm / munge missing. Usage: bash test_slurm_scripts.sh GBR SOURCE_DIR
+#   1. the scripts' usage errors (no cluster needed)
+#   2. 24 frames at 320x180 of the animated many-lights scene in 4 tasks: every frame exists
+#      once and is bit-identical (cmp) to a local 'gbr render --frames' of the same frames;
+#      the wall time of both is printed (issue 22's target: the cluster within 1.5x)
+#   3. the same frames again while task 1 is requeued mid-run: it resumes (its restart skips
+#      the frames it had written), no frame is lost, duplicated or different, nothing is left
+#      behind (no temporary, no job)
+#   4. an 8-shard sweep merged equals a local 'gbr bench --sweep' with the same options, every
+#      column but the timings
+#   5. a bad scene: --wait exits non-zero and names the failed task's log
+#   6. nothing left running once the cluster is stopped
+source "$(dirname "$0")/../cli/lib.sh" "$@"
+source "$(dirname "$0")/one_node_cluster.sh"
+source "$SOURCE_DIR/scripts/slurm/lib.sh"  # field
+SCRIPTS="$SOURCE_DIR/scripts/slurm"
+SCENE="$SOURCE_DIR/scenes/many-lights.json"
+export GBR
+
+if why="$(slurm_cluster_unavailable)"; then
+    echo "SKIP: no one-node Slurm cluster here: $why"
+    exit 77
+fi
+trap 'slurm_cluster_stop; rm -rf "$WORK"' EXIT
+
+# seconds_since START_US: the wall time since START_US (${EPOCHREALTIME/./}), in seconds.
+now_us() { echo "${EPOCHREALTIME/./}"; }
+seconds_since() { awk -v us=$(($(now_us) - $1)) 'BEGIN { printf "%.2f", us / 1e6 }'; }
+TEST_START=$(now_us)
+
+# --- 1. usage errors, before any job is submitted
+for script in render-frames bench-sweep; do
+    expect_exit 0 "$script.sh --help" -- bash "$SCRIPTS/$script.sh" --help
+    expect_stdout "^usage: $script.sh" "$script.sh --help prints the usage"
+    expect_exit 2 "$script.sh refuses an unknown option" -- bash "$SCRIPTS/$script.sh" --bogus
+    expect_stderr "unknown option --bogus" "$script.sh names the unknown option"
+done
+expect_exit 2 "render-frames.sh refuses a backwards range" -- \
+    bash "$SCRIPTS/render-frames.sh" "$SCENE" 5:2 "$WORK/x/f.####.exr"
+expect_stderr "A is after B" "the message says what is wrong with the range"
+expect_exit 2 "render-frames.sh refuses a pattern without ####" -- \
+    bash "$SCRIPTS/render-frames.sh" "$SCENE" 0:2 "$WORK/x/f.exr"
+expect_exit 2 "render-frames.sh refuses a missing scene" -- \
+    bash "$SCRIPTS/render-frames.sh" "$WORK/none.json" 0:2 "$WORK/x/f.####.exr"
+expect_stderr "none.json: no such scene file" "the message names the scene"
+
+start=$(now_us)
+slurm_cluster_start "$WORK/cluster" || { fail "the one-node cluster did not start"; finish; }
+echo "cluster up in $(seconds_since "$start") s"
+
+# frames_match DIR: DIR holds exactly the 24 frames f.0000.exr .. f.0023.exr (and the logs
+# folder), nothing else, no hidden temporary, and each is bit-identical to the local one.
+frames_match() {
+    local dir="$1" what="$2" names want differ=()
+    names="$(cd "$dir" && ls -A | grep -v '^logs$' | tr '\n' ' ')"
+    want="$(cd "$WORK/local" && ls -A | tr '\n' ' ')"
+    [[ "$names" == "$want" ]] && pass "$what: the 24 frames, once each, nothing else" ||
+        fail "$what: the folder holds [$names], expected [$want]"
+    for f in "$WORK"/local/*.exr; do
+        cmp -s "$f" "$dir/$(basename "$f")" || differ+=("$(basename "$f")")
+    done
+    ((${#differ[@]} == 0)) && pass "$what: every frame bit-identical to the local render" ||
+        fail "$what: frames differ from the local render: ${differ[*]}"
+}
+
+# --- 2. 24 frames locally in one run, then through the cluster in 4 tasks
+RENDER=(--size 320x180 --quiet)
+start=$(now_us)
+expect_exit 0 "a local gbr render --frames 0:23" -- \
+    "$GBR" render "$SCENE" --frames 0:23 -o "$WORK/local/f.####.exr" "${RENDER[@]}"
+LOCAL_S=$(seconds_since "$start")
+(($(ls "$WORK/local" | wc -l) == 24)) || fail "the local render wrote $(ls "$WORK/local" | wc -l) frames, not 24"
+start=$(now_us)
+expect_exit 0 "render-frames.sh --tasks 4 --wait" -- bash "$SCRIPTS/render-frames.sh" --tasks 4 --wait \
+    --render-args "${RENDER[*]}" "$SCENE" 0:23 "$WORK/farm/f.####.exr"
+CLUSTER_S=$(seconds_since "$start")
+[[ "$(head -1 "$WORK/out.txt")" =~ ^[0-9]+$ ]] && pass "the first line is the job id" ||
+    fail "the first line is not a job id: $(head -1 "$WORK/out.txt")"
+frames_match "$WORK/farm" "4 tasks"
+echo "24 frames at 320x180: local $LOCAL_S s, cluster $CLUSTER_S s" \
+    "($(awk -v a="$CLUSTER_S" -v b="$LOCAL_S" 'BEGIN { printf "%.2f", a / b }')x)"
+
+# --- 3. the same with task 1 requeued once it has written its first frame (f.0001)
+bash "$SCRIPTS/render-frames.sh" --tasks 4 --wait --render-args "${RENDER[*]}" \
+    "$SCENE" 0:23 "$WORK/requeue/f.####.exr" >"$WORK/requeue.out" 2>"$WORK/requeue.err" &
+waiter=$!
+job=""
+until [[ -n "$job" ]] || ! kill -0 "$waiter" 2>/dev/null; do
+    sleep 0.05; job="$(head -1 "$WORK/requeue.out" 2>/dev/null || true)"
+done
+until [[ -e "$WORK/requeue/f.0001.exr" ]] || ! kill -0 "$waiter" 2>/dev/null; do sleep 0.02; done
+# task_state: the JobState of task 1.
+task_state() { field JobState "$(scontrol -o show job "${job}_1" 2>/dev/null)"; }
+echo "task 1 is $(task_state) with $(ls "$WORK/requeue" | grep -c exr) frames written: requeue"
+if scontrol requeue "${job}_1"; then
+    # A requeued job waits about 2 minutes (Reason=BeginTime) unless it is moved to start now,
+    # which the controller accepts only once it is pending again.
+    deadline=$((SECONDS + 30))
+    until [[ "$(task_state)" == PENDING ]] || ((SECONDS > deadline)); do sleep 0.05; done
+    scontrol update jobid="${job}_1" StartTime=now || fail "scontrol update StartTime=now refused"
+else
+    fail "scontrol requeue ${job}_1 refused"
+fi
+wait "$waiter" && pass "render-frames.sh --wait across a requeue exits 0" ||
+    { fail "render-frames.sh --wait across a requeue failed"; sed 's/^/  | /' "$WORK/requeue.err"; }
+frames_match "$WORK/requeue" "a requeued task"
+log="$WORK/requeue/logs/render-${job}_1.log"
+grep -q "restart 1" "$log" && pass "task 1 ran again (restart 1 in its log)" ||
+    fail "task 1's log shows no restart"
+grep -q "stopped by a signal" "$log" && pass "task 1 was stopped mid-run" ||
+    echo "note: task 1 had finished before the requeue reached it: the restart proves less"
+sed 's/^/  | /' "$log"
+
+# --- 4. 8 shards of a sweep, merged, against the same sweep run locally
+BENCH=(--lights 16 --size 160x90 --error-size 160x90 --frames 1 --warmup 0 --strategies tiled,clustered --quiet)
+start=$(now_us)
+expect_exit 0 "a local gbr bench --sweep" -- "$GBR" bench "$SCENE" --sweep "${BENCH[@]}" --out "$WORK/bench-local"
+echo "local sweep: $(seconds_since "$start") s"
+start=$(now_us)
+expect_exit 0 "bench-sweep.sh --tasks 8 --wait" -- \
+    bash "$SCRIPTS/bench-sweep.sh" --tasks 8 --wait "$SCENE" "$WORK/bench-farm" -- "${BENCH[@]}"
+echo "cluster sweep: $(seconds_since "$start") s"
+for f in bench.json bench.csv; do
+    [[ -s "$WORK/bench-farm/$f" ]] && pass "the merge wrote $f" || fail "the merge wrote no $f"
+done
+python3 "$(dirname "$0")/same_rows.py" "$WORK/bench-local/bench.json" "$WORK/bench-farm/bench.json" &&
+    pass "the merged rows equal the local sweep's (timings aside)" ||
+    fail "the merged rows differ from the local sweep's"
+
+# --- 5. a bad scene fails its tasks, and --wait says which log to read
+printf '{"format": "gbr-scene/1", "lights": 3}\n' >"$WORK/bad.json"
+expect_exit 1 "render-frames.sh --wait on a bad scene" -- \
+    bash "$SCRIPTS/render-frames.sh" --tasks 2 --wait "$WORK/bad.json" 0:3 "$WORK/bad/f.####.exr"
+expect_stderr "task 0 of job [0-9]+ ended FAILED \(exit 2:0\): log $WORK/bad/logs/render-[0-9]+_0.log" \
+    "the message names task 0's log"
+bad_log="$(grep -oE "$WORK/bad/logs/render-[0-9]+_0.log" "$WORK/err.txt" | head -1)"
+grep -q "bad.json" "$bad_log" 2>/dev/null && pass "the log holds gbr's message naming the scene" ||
+    fail "the log $bad_log lacks gbr's message"
+
+# --- 6. nothing left: no job, and no process once the daemons are stopped
+[[ -z "$(squeue -h 2>&1)" ]] && pass "no job left in the queue" || fail "jobs left: $(squeue -h 2>&1)"
+start=$(now_us)
+slurm_cluster_stop
+echo "cluster stopped in $(seconds_since "$start") s"
+left="$(slurm_cluster_processes)"
+[[ -z "$left" ]] && pass "no daemon or job process left" || fail "processes left: $left"
+echo "test wall time: $(seconds_since "$TEST_START") s"
+finish
