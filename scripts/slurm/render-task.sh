@@ -24,6 +24,12 @@ START=$((FIRST + TASK * STEP))
 STRIDE=$((TASKS * STEP))
 echo "render-task: task $TASK of $TASKS (job ${SLURM_JOB_ID:-?}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname), $(date -u +%FT%TZ): frames $START:$LAST:$STRIDE"
 
+# On a CPU node llvmpipe may start a thread per core of the whole machine; a task that asked
+# for --cpus-per-task gets that many, unless LP_NUM_THREADS says otherwise.
+if [[ -z "${LP_NUM_THREADS:-}" && -n "${SLURM_CPUS_PER_TASK:-}" ]]; then
+    export LP_NUM_THREADS="$SLURM_CPUS_PER_TASK"
+fi
+
 # Slurm stops a task (scancel, requeue, time limit) with SIGTERM to each of its processes,
 # which ends gbr before it can remove the temporary file of the frame it was writing (its
 # finished frames are complete: each is renamed into place only when written). The
@@ -39,8 +45,10 @@ remove_temporaries() {
     done
 }
 stop() {
-    [[ -n "$gbr_pid" ]] && kill -TERM "$gbr_pid" 2>/dev/null
-    wait "$gbr_pid" 2>/dev/null || true
+    if [[ -n "$gbr_pid" ]]; then
+        kill -TERM "$gbr_pid" 2>/dev/null || true  # Slurm's SIGTERM may have ended it already
+        wait "$gbr_pid" 2>/dev/null || true
+    fi
     remove_temporaries
     echo "render-task: task $TASK stopped by a signal, $(date -u +%FT%TZ)"
     exit 143

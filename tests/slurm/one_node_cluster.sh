@@ -1,13 +1,13 @@
 # A one-node Slurm cluster (Debian 12's slurm-wlm with munge) that lives entirely in a private
 # folder: configuration, state, spool, logs, PID files and the munge key and socket. Nothing
 # under /etc, /var or /run is read or changed and no system service is involved, so a CI
-# machine is left as it was. Facts behind each setting: ../shared/PLATFORM.md, "Slurm on one
-# node".
+# machine is left as it was. docs/scale-out.md describes it and why each setting.
 #
 # Sourced by tests/slurm/test_slurm_scripts.sh:
 #   slurm_cluster_unavailable   prints why a cluster cannot start here (true) or nothing (false)
 #   slurm_cluster_start DIR     starts munged, slurmctld and slurmd under DIR (exports SLURM_CONF)
-#                               and returns once the node is idle; false with the logs' tails
+#                               and returns once the node is idle; false with the logs' tails.
+#                               DIR's parents must be searchable by all (munged checks).
 #   slurm_cluster_stop          cancels every job, waits for them, stops each daemon it started
 #                               by its PID; safe to call twice (put it in an EXIT trap)
 #   slurm_cluster_processes     prints the processes of the cluster still running (its daemons
@@ -127,8 +127,16 @@ slurm_cluster_start() {
     local dir="$1" ports
     SLURM_CLUSTER_DIR="$dir"
     mkdir -p "$dir"/{munge,state,spool,run,log}
-    # munged refuses a socket folder that not everyone may enter (mktemp -d makes 0700).
+    # munged refuses a socket in a folder that not everyone may enter, at any level (mktemp -d
+    # makes 0700): DIR's parents are the caller's to open, DIR is ours.
     chmod 755 "$dir" "$dir/munge"
+    local up="$dir"
+    while up="$(dirname "$up")" && [[ "$up" != / ]]; do
+        if [[ ! "$(stat -c %A "$up")" =~ [xt]$ ]]; then
+            echo "one_node_cluster: munged needs execute permission for all on $up (chmod o+x)"
+            return 1
+        fi
+    done
     read -r -a ports <<<"$(slurm_cluster_free_ports)"
     slurm_cluster_write_conf "$dir" "${ports[0]}" "${ports[1]}"
     export SLURM_CONF="$dir/slurm.conf"

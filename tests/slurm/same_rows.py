@@ -1,12 +1,13 @@
-"""same_rows.py A.json B.json: true when two gbr bench.json files hold the same rows, in the same
-order, every field equal except the timings (fields ending in _ms, and `noisy`, which is
-derived from them): those differ from run to run, everything else (row set, strategy choices,
-pair counts, errors against the reference) is a function of the scene and the options, so a
-merged sweep must reproduce a local one exactly. Prints the first differences otherwise."""
+"""same_rows.py A.json B.json: true when two gbr bench.json files hold the same rows, in the
+same order, every field equal except the timings (fields ending in _ms, and `max_over_min`
+and `noisy`, which are derived from them). Timings differ from run to run; everything else
+(the row set, strategy choices, pair counts, errors against the reference) is a function of
+the scene and the options, so a merged sweep must reproduce a local one exactly. Prints the
+first difference otherwise."""
 import json
 import sys
 
-TIMING_DERIVED = {"noisy"}
+TIMING_DERIVED = {"noisy", "max_over_min"}
 
 
 def without_timings(value):

@@ -48,6 +48,7 @@ expect_exit 2 "render-frames.sh refuses a missing scene" -- \
 expect_stderr "none.json: no such scene file" "the message names the scene"
 
 start=$(now_us)
+chmod 755 "$WORK"  # munged wants its socket's every parent folder searchable by all
 slurm_cluster_start "$WORK/cluster" || { fail "the one-node cluster did not start"; finish; }
 echo "cluster up in $(seconds_since "$start") s"
 
@@ -110,8 +111,13 @@ frames_match "$WORK/requeue" "a requeued task"
 log="$WORK/requeue/logs/render-${job}_1.log"
 grep -q "restart 1" "$log" && pass "task 1 ran again (restart 1 in its log)" ||
     fail "task 1's log shows no restart"
-grep -q "stopped by a signal" "$log" && pass "task 1 was stopped mid-run" ||
-    echo "note: task 1 had finished before the requeue reached it: the restart proves less"
+# The proof of a resume: the second run skipped some of task 1's frames and rendered others.
+second_run="$(sed -n '/restart 1/,$p' "$log")"
+if grep -q "already complete, skipped" <<<"$second_run" && grep -q ": wrote " <<<"$second_run"; then
+    pass "task 1 resumed: its second run skipped the frames it had and rendered the rest"
+else
+    echo "note: task 1's first run had written all or none of its frames: the restart proves less"
+fi
 sed 's/^/  | /' "$log"
 
 # --- 4. 8 shards of a sweep, merged, against the same sweep run locally
