@@ -9,7 +9,7 @@
 set -euo pipefail
 MODE="$1" GBR="$2" TASKS="$3" OUTDIR="$4"
 shift 4
-echo "bench-task: $MODE (job ${SLURM_JOB_ID:-?}, task ${SLURM_ARRAY_TASK_ID:-none}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname), $(date -u +%FT%TZ)"
+echo "bench-task: $MODE (job ${SLURM_JOB_ID:-?}, task ${SLURM_ARRAY_TASK_ID:-none}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname), $(date -u +%FT%T.%3NZ)"
 # On a CPU node llvmpipe may start a thread per core of the whole machine; a task that asked
 # for --cpus-per-task gets that many, unless LP_NUM_THREADS says otherwise.
 if [[ -z "${LP_NUM_THREADS:-}" && -n "${SLURM_CPUS_PER_TASK:-}" ]]; then

@@ -22,7 +22,7 @@ shift 7
 TASK="${SLURM_ARRAY_TASK_ID:-0}"
 START=$((FIRST + TASK * STEP))
 STRIDE=$((TASKS * STEP))
-echo "render-task: task $TASK of $TASKS (job ${SLURM_JOB_ID:-?}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname), $(date -u +%FT%TZ): frames $START:$LAST:$STRIDE"
+echo "render-task: task $TASK of $TASKS (job ${SLURM_JOB_ID:-?}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname), $(date -u +%FT%T.%3NZ): frames $START:$LAST:$STRIDE"
 
 # On a CPU node llvmpipe may start a thread per core of the whole machine; a task that asked
 # for --cpus-per-task gets that many, unless LP_NUM_THREADS says otherwise.
@@ -50,7 +50,7 @@ stop() {
         wait "$gbr_pid" 2>/dev/null || true
     fi
     remove_temporaries
-    echo "render-task: task $TASK stopped by a signal, $(date -u +%FT%TZ)"
+    echo "render-task: task $TASK stopped by a signal, $(date -u +%FT%T.%3NZ)"
     exit 143
 }
 trap stop TERM INT
@@ -60,5 +60,5 @@ trap stop TERM INT
 gbr_pid=$!
 status=0
 wait "$gbr_pid" || status=$?
-echo "render-task: task $TASK ended with exit status $status, $(date -u +%FT%TZ)"
+echo "render-task: task $TASK ended with exit status $status, $(date -u +%FT%T.%3NZ)"
 exit "$status"

@@ -68,7 +68,9 @@ frames_match() {
 }
 
 # --- 2. 24 frames locally in one run, then through the cluster in 4 tasks
-RENDER=(--size 320x180 --quiet)
+# Not --quiet: the tasks' logs get gbr's line per frame (written, or complete and skipped).
+RENDER=(--size 320x180)
+mkdir "$WORK/local"
 start=$(now_us)
 expect_exit 0 "a local gbr render --frames 0:23" -- \
     "$GBR" render "$SCENE" --frames 0:23 -o "$WORK/local/f.####.exr" "${RENDER[@]}"
@@ -121,13 +123,16 @@ fi
 sed 's/^/  | /' "$log"
 
 # --- 4. 8 shards of a sweep, merged, against the same sweep run locally
-BENCH=(--lights 16 --size 160x90 --error-size 160x90 --frames 1 --warmup 0 --strategies tiled,clustered --quiet)
+# The showcase at 160x90, one strategy, one frame a row: its 8 rows (layout x cutoff), one a
+# shard, in seconds; the many-lights scene's sweep takes three times as long for the same check.
+BENCH=(--size 160x90 --error-size 160x90 --frames 1 --warmup 0 --strategies tiled --quiet)
+BENCH_SCENE="$SOURCE_DIR/scenes/showcase.json"
 start=$(now_us)
-expect_exit 0 "a local gbr bench --sweep" -- "$GBR" bench "$SCENE" --sweep "${BENCH[@]}" --out "$WORK/bench-local"
+expect_exit 0 "a local gbr bench --sweep" -- "$GBR" bench "$BENCH_SCENE" --sweep "${BENCH[@]}" --out "$WORK/bench-local"
 echo "local sweep: $(seconds_since "$start") s"
 start=$(now_us)
 expect_exit 0 "bench-sweep.sh --tasks 8 --wait" -- \
-    bash "$SCRIPTS/bench-sweep.sh" --tasks 8 --wait "$SCENE" "$WORK/bench-farm" -- "${BENCH[@]}"
+    bash "$SCRIPTS/bench-sweep.sh" --tasks 8 --wait "$BENCH_SCENE" "$WORK/bench-farm" -- "${BENCH[@]}"
 echo "cluster sweep: $(seconds_since "$start") s"
 for f in bench.json bench.csv; do
     [[ -s "$WORK/bench-farm/$f" ]] && pass "the merge wrote $f" || fail "the merge wrote no $f"
