@@ -12,6 +12,7 @@
 #                               by its PID; safe to call twice (put it in an EXIT trap)
 #   slurm_cluster_processes     prints the processes of the cluster still running (its daemons
 #                               and jobs: after slurm_cluster_stop, none is right)
+# SLURM_CLUSTER_JOBS_PER_CORE=N: jobs that may share one core (default 4; 1: one job a core).
 # Run directly for a cluster to try the scripts by hand, stopped when the shell exits:
 #   bash tests/slurm/one_node_cluster.sh shell
 SLURM_CLUSTER_DIR=""
@@ -46,7 +47,9 @@ print(" ".join(str(s.getsockname()[1]) for s in socks))'
 }
 
 slurm_cluster_write_conf() {
-    local dir="$1" ctld_port="$2" slurmd_port="$3" node_hw
+    local dir="$1" ctld_port="$2" slurmd_port="$3" node_hw oversubscribe=NO
+    local per_core="${SLURM_CLUSTER_JOBS_PER_CORE:-4}"
+    ((per_core > 1)) && oversubscribe="FORCE:$per_core"
     # The node's real CPUs and memory (slurmd drains a node configured with more than it has).
     node_hw="$(slurmd -C | head -1 | sed 's/^NodeName=[^ ]* //')"
     cat >"$dir/slurm.conf" <<EOF
@@ -78,7 +81,7 @@ MpiDefault=none
 AccountingStorageType=accounting_storage/none
 JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/none
-# Array tasks share the node, one core each; the scheduler starts a submitted job at once.
+# Array tasks share the node, by cores; the scheduler starts a submitted job at once.
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/builtin
@@ -89,7 +92,9 @@ ReturnToService=2
 InactiveLimit=0
 MinJobAge=300
 NodeName=$SLURM_CLUSTER_NODE NodeAddr=127.0.0.1 $node_hw State=UNKNOWN
-PartitionName=test Nodes=$SLURM_CLUSTER_NODE Default=YES MaxTime=INFINITE State=UP
+# Up to SLURM_CLUSTER_JOBS_PER_CORE jobs on one core (default 4): a test's 4 or 8 tasks then
+# run at once on a 2-core machine instead of in waves, each wave costing a scheduling pass.
+PartitionName=test Nodes=$SLURM_CLUSTER_NODE Default=YES MaxTime=INFINITE State=UP OverSubscribe=$oversubscribe
 EOF
 }
 

@@ -3,16 +3,14 @@
 # failure paths too). Skips (exit 77) with the reason where Slurm cannot start: not root, or
 # slurm-wlm / munge missing. Usage: bash test_slurm_scripts.sh GBR SOURCE_DIR
 #   1. the scripts' usage errors (no cluster needed)
-#   2. 24 frames at 320x180 of the animated many-lights scene in 4 tasks: every frame exists
-#      once and is bit-identical (cmp) to a local 'gbr render --frames' of the same frames;
-#      the wall time of both is printed (issue 22's target: the cluster within 1.5x)
-#   3. the same frames again while task 1 is requeued mid-run: it resumes (its restart skips
-#      the frames it had written), no frame is lost, duplicated or different, nothing is left
-#      behind (no temporary, no job)
-#   4. an 8-shard sweep merged equals a local 'gbr bench --sweep' with the same options, every
+#   2. 24 frames at 320x180 of the animated many-lights scene in 4 tasks while task 1 is
+#      requeued mid-run: it resumes (its restart skips the frames it had written); every frame
+#      exists once, nothing else (no temporary), each bit-identical (cmp) to a local 'gbr
+#      render --frames' of the same frames
+#   3. an 8-shard sweep merged equals a local 'gbr bench --sweep' with the same options, every
 #      column but the timings
-#   5. a bad scene: --wait exits non-zero and names the failed task's log
-#   6. nothing left running once the cluster is stopped
+#   4. a bad scene: --wait exits non-zero and names the failed task's log
+#   5. nothing left running once the cluster is stopped
 source "$(dirname "$0")/../cli/lib.sh" "$@"
 source "$(dirname "$0")/one_node_cluster.sh"
 source "$SOURCE_DIR/scripts/slurm/lib.sh"  # field
@@ -25,6 +23,7 @@ if why="$(slurm_cluster_unavailable)"; then
     exit 77
 fi
 trap 'slurm_cluster_stop; rm -rf "$WORK"' EXIT
+trap 'exit 143' TERM INT HUP  # killed (a CTest timeout): the EXIT trap still stops the cluster
 
 # seconds_since START_US: the wall time since START_US (${EPOCHREALTIME/./}), in seconds.
 now_us() { echo "${EPOCHREALTIME/./}"; }
@@ -67,26 +66,19 @@ frames_match() {
         fail "$what: frames differ from the local render: ${differ[*]}"
 }
 
-# --- 2. 24 frames locally in one run, then through the cluster in 4 tasks
+# --- 2. 24 frames locally in one run (the reference), then through the cluster in 4 tasks
+# while task 1 is requeued once it has written its first frame (f.0001). The ratio of the two
+# times without a requeue is tests/slurm/measure_overhead.sh's (docs/scale-out.md).
 # Not --quiet: the tasks' logs get gbr's line per frame (written, or complete and skipped).
 RENDER=(--size 320x180)
 mkdir "$WORK/local"
 start=$(now_us)
 expect_exit 0 "a local gbr render --frames 0:23" -- \
     "$GBR" render "$SCENE" --frames 0:23 -o "$WORK/local/f.####.exr" "${RENDER[@]}"
-LOCAL_S=$(seconds_since "$start")
+echo "24 frames at 320x180 locally: $(seconds_since "$start") s"
 (($(ls "$WORK/local" | wc -l) == 24)) || fail "the local render wrote $(ls "$WORK/local" | wc -l) frames, not 24"
-start=$(now_us)
-expect_exit 0 "render-frames.sh --tasks 4 --wait" -- bash "$SCRIPTS/render-frames.sh" --tasks 4 --wait \
-    --render-args "${RENDER[*]}" "$SCENE" 0:23 "$WORK/farm/f.####.exr"
-CLUSTER_S=$(seconds_since "$start")
-[[ "$(head -1 "$WORK/out.txt")" =~ ^[0-9]+$ ]] && pass "the first line is the job id" ||
-    fail "the first line is not a job id: $(head -1 "$WORK/out.txt")"
-frames_match "$WORK/farm" "4 tasks"
-echo "24 frames at 320x180: local $LOCAL_S s, cluster $CLUSTER_S s" \
-    "($(awk -v a="$CLUSTER_S" -v b="$LOCAL_S" 'BEGIN { printf "%.2f", a / b }')x)"
 
-# --- 3. the same with task 1 requeued once it has written its first frame (f.0001)
+start=$(now_us)
 bash "$SCRIPTS/render-frames.sh" --tasks 4 --wait --render-args "${RENDER[*]}" \
     "$SCENE" 0:23 "$WORK/requeue/f.####.exr" >"$WORK/requeue.out" 2>"$WORK/requeue.err" &
 waiter=$!
@@ -94,6 +86,7 @@ job=""
 until [[ -n "$job" ]] || ! kill -0 "$waiter" 2>/dev/null; do
     sleep 0.05; job="$(head -1 "$WORK/requeue.out" 2>/dev/null || true)"
 done
+[[ "$job" =~ ^[0-9]+$ ]] && pass "the first line is the job id ($job)" || fail "the first line is not a job id: '$job'"
 until [[ -e "$WORK/requeue/f.0001.exr" ]] || ! kill -0 "$waiter" 2>/dev/null; do sleep 0.02; done
 # task_state: the JobState of task 1.
 task_state() { field JobState "$(scontrol -o show job "${job}_1" 2>/dev/null)"; }
@@ -109,7 +102,8 @@ else
 fi
 wait "$waiter" && pass "render-frames.sh --wait across a requeue exits 0" ||
     { fail "render-frames.sh --wait across a requeue failed"; sed 's/^/  | /' "$WORK/requeue.err"; }
-frames_match "$WORK/requeue" "a requeued task"
+echo "24 frames at 320x180 through the cluster, one task requeued: $(seconds_since "$start") s"
+frames_match "$WORK/requeue" "4 tasks, one requeued"
 log="$WORK/requeue/logs/render-${job}_1.log"
 grep -q "restart 1" "$log" && pass "task 1 ran again (restart 1 in its log)" ||
     fail "task 1's log shows no restart"
@@ -122,7 +116,7 @@ else
 fi
 sed 's/^/  | /' "$log"
 
-# --- 4. 8 shards of a sweep, merged, against the same sweep run locally
+# --- 3. 8 shards of a sweep, merged, against the same sweep run locally
 # The showcase at 160x90, one strategy, one frame a row: its 8 rows (layout x cutoff), one a
 # shard, in seconds; the many-lights scene's sweep takes three times as long for the same check.
 BENCH=(--size 160x90 --error-size 160x90 --frames 1 --warmup 0 --strategies tiled --quiet)
@@ -141,7 +135,7 @@ python3 "$(dirname "$0")/same_rows.py" "$WORK/bench-local/bench.json" "$WORK/ben
     pass "the merged rows equal the local sweep's (timings aside)" ||
     fail "the merged rows differ from the local sweep's"
 
-# --- 5. a bad scene fails its tasks, and --wait says which log to read
+# --- 4. a bad scene fails its tasks, and --wait says which log to read
 printf '{"format": "gbr-scene/1", "lights": 3}\n' >"$WORK/bad.json"
 expect_exit 1 "render-frames.sh --wait on a bad scene" -- \
     bash "$SCRIPTS/render-frames.sh" --tasks 2 --wait "$WORK/bad.json" 0:3 "$WORK/bad/f.####.exr"
@@ -151,7 +145,7 @@ bad_log="$(grep -oE "$WORK/bad/logs/render-[0-9]+_0.log" "$WORK/err.txt" | head 
 grep -q "bad.json" "$bad_log" 2>/dev/null && pass "the log holds gbr's message naming the scene" ||
     fail "the log $bad_log lacks gbr's message"
 
-# --- 6. nothing left: no job, and no process once the daemons are stopped
+# --- 5. nothing left: no job, and no process once the daemons are stopped
 [[ -z "$(squeue -h 2>&1)" ]] && pass "no job left in the queue" || fail "jobs left: $(squeue -h 2>&1)"
 start=$(now_us)
 slurm_cluster_stop
