@@ -73,7 +73,8 @@ FIRST=$((10#${BASH_REMATCH[1]}))
 LAST=$((10#${BASH_REMATCH[2]}))
 STEP=$((10#${BASH_REMATCH[4]:-1}))
 ((FIRST <= LAST)) || die "frame range '$RANGE': A is after B"
-[[ "$OUT_PATTERN" =~ \#+ ]] || die "$OUT_PATTERN: the pattern has no #### for the frame number"
+[[ "$(basename "$OUT_PATTERN")" =~ ^[^#]*#+[^#]*$ && "$(dirname "$OUT_PATTERN")" != *"#"* ]] ||
+    die "$OUT_PATTERN: the file name needs one run of # for the frame number (out.####.exr)"
 COUNT=$(((LAST - FIRST) / STEP + 1))
 TASKS="${TASKS:-$(((COUNT + 9) / 10))}"
 ((TASKS <= COUNT)) || TASKS=$COUNT
