@@ -31,34 +31,12 @@ SCENE, OUTDIR, the logs and gbr must be on a file system every node sees.
 EOF
 }
 
-TASKS=8
-WAIT=0
-LOGS=""
-SBATCH_ARGS=()
-SBATCH_GPU_ARGS=()
 SHARD_ARGS=()
-BENCH_ARGS=()
-POSITIONAL=()
-while (($#)); do
-    case "$1" in
-        -h|--help) usage; exit 0 ;;
-        --wait) WAIT=1 ;;
-        --) shift; BENCH_ARGS+=("$@"); break ;;
-        --tasks|--logs|--sbatch|-p|--partition|-A|--account|-t|--time|--gpus)
-            (($# >= 2)) || die "$1 needs a value"
-            case "$1" in
-                --tasks) positive_integer "$2" || die "--tasks wants a positive integer, not '$2'"
-                         TASKS="$2" ;;
-                --logs) LOGS="$2" ;;
-                --sbatch) SHARD_ARGS+=("$2") ;;
-                *) common_sbatch_option "$1" "$2" ;;
-            esac
-            shift ;;
-        -*) die "unknown option $1 (see --help)" ;;
-        *) POSITIONAL+=("$1") ;;
-    esac
-    shift
-done
+SCRIPT_VALUE_OPTIONS=(--sbatch)
+script_option() { SHARD_ARGS+=("$2"); }
+parse_arguments "$@"
+TASKS="${TASKS:-8}"
+BENCH_ARGS=("${AFTER_DASHES[@]}")
 ((${#POSITIONAL[@]} == 2)) || die "wants SCENE OUTDIR (see --help)"
 SCENE="${POSITIONAL[0]}"
 [[ -f "$SCENE" ]] || die "$SCENE: no such scene file"

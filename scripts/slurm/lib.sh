@@ -42,6 +42,35 @@ common_sbatch_option() {
     esac
 }
 
+# parse_arguments "$@": the command line both scripts share. Sets WAIT (0/1), TASKS and LOGS
+# ("" when not given), SBATCH_ARGS and SBATCH_GPU_ARGS (common_sbatch_option), POSITIONAL and
+# AFTER_DASHES (everything after --). The script's own options with a value are the names in
+# SCRIPT_VALUE_OPTIONS, handed to its script_option NAME VALUE.
+parse_arguments() {
+    WAIT=0 TASKS="" LOGS=""
+    POSITIONAL=() AFTER_DASHES=() SBATCH_ARGS=() SBATCH_GPU_ARGS=()
+    local value_options=" --tasks --logs -p --partition -A --account -t --time --gpus ${SCRIPT_VALUE_OPTIONS[*]} "
+    while (($#)); do
+        case "$1" in
+            -h|--help) usage; exit 0 ;;
+            --wait) WAIT=1 ;;
+            --) shift; AFTER_DASHES=("$@"); break ;;
+            -*)
+                [[ "$value_options" == *" $1 "* ]] || die "unknown option $1 (see --help)"
+                (($# >= 2)) || die "$1 needs a value"
+                case "$1" in
+                    --tasks) positive_integer "$2" || die "--tasks wants a positive integer, not '$2'"
+                             TASKS="$2" ;;
+                    --logs) LOGS="$2" ;;
+                    *) common_sbatch_option "$1" "$2" || script_option "$1" "$2" ;;
+                esac
+                shift ;;
+            *) POSITIONAL+=("$1") ;;
+        esac
+        shift
+    done
+}
+
 COMMON_OPTIONS_HELP='  -p, --partition P   the partition (queue) to submit to
   -A, --account A     the account to charge
   -t, --time T        the time limit of each task (sbatch --time syntax: MIN, H:MM:SS, D-H)

@@ -33,33 +33,11 @@ SCENE, OUT_PATTERN, the logs and gbr must be on a file system every node sees.
 EOF
 }
 
-TASKS=""
-WAIT=0
 RENDER_ARGS=()
-LOGS=""
-SBATCH_ARGS=()
-SBATCH_GPU_ARGS=()
-POSITIONAL=()
-while (($#)); do
-    case "$1" in
-        -h|--help) usage; exit 0 ;;
-        --wait) WAIT=1 ;;
-        --) shift; SBATCH_ARGS+=("$@"); break ;;
-        --tasks|--render-args|--logs|-p|--partition|-A|--account|-t|--time|--gpus)
-            (($# >= 2)) || die "$1 needs a value"
-            case "$1" in
-                --tasks) positive_integer "$2" || die "--tasks wants a positive integer, not '$2'"
-                         TASKS="$2" ;;
-                --render-args) read -r -a more <<<"$2"; RENDER_ARGS+=("${more[@]}") ;;
-                --logs) LOGS="$2" ;;
-                *) common_sbatch_option "$1" "$2" ;;
-            esac
-            shift ;;
-        -*) die "unknown option $1 (see --help)" ;;
-        *) POSITIONAL+=("$1") ;;
-    esac
-    shift
-done
+SCRIPT_VALUE_OPTIONS=(--render-args)
+script_option() { local more; read -r -a more <<<"$2"; RENDER_ARGS+=("${more[@]}"); }
+parse_arguments "$@"
+SBATCH_ARGS+=("${AFTER_DASHES[@]}")
 ((${#POSITIONAL[@]} == 3)) || die "wants SCENE A:B[:STEP] OUT_PATTERN (see --help)"
 SCENE="${POSITIONAL[0]}"
 RANGE="${POSITIONAL[1]}"

@@ -37,6 +37,17 @@ for script in render-frames bench-sweep; do
     expect_exit 2 "$script.sh refuses an unknown option" -- bash "$SCRIPTS/$script.sh" --bogus
     expect_stderr "unknown option --bogus" "$script.sh names the unknown option"
 done
+# Every option --help lists is accepted (with a value 1 where it takes one, the missing SCENE
+# is then the only complaint).
+for script in render-frames bench-sweep; do
+    unknown=()
+    for option in $(bash "$SCRIPTS/$script.sh" --help | grep -oE '^  (-[a-zA-Z], )?--[a-z-]+' | grep -oE -- '--[a-z-]+'); do
+        [[ "$option" == --help ]] && continue
+        bash "$SCRIPTS/$script.sh" "$option" 1 2>&1 | grep -q "unknown option" && unknown+=("$option")
+    done
+    ((${#unknown[@]} == 0)) && pass "$script.sh accepts every option its --help lists" ||
+        fail "$script.sh --help lists options it refuses: ${unknown[*]}"
+done
 expect_exit 2 "render-frames.sh refuses a backwards range" -- \
     bash "$SCRIPTS/render-frames.sh" "$SCENE" 5:2 "$WORK/x/f.####.exr"
 expect_stderr "A is after B" "the message says what is wrong with the range"
@@ -90,7 +101,7 @@ done
 until [[ -e "$WORK/requeue/f.0001.exr" ]] || ! kill -0 "$waiter" 2>/dev/null; do sleep 0.02; done
 # task_state: the JobState of task 1.
 task_state() { field JobState "$(scontrol -o show job "${job}_1" 2>/dev/null)"; }
-echo "task 1 is $(task_state) with $(ls "$WORK/requeue" | grep -c exr) frames written: requeue"
+echo "task 1 is $(task_state), $(ls "$WORK/requeue" | grep -c exr) frames in the folder: requeue"
 if scontrol requeue "${job}_1"; then
     # A requeued job waits about 2 minutes (Reason=BeginTime) unless it is moved to start now,
     # which the controller accepts only once it is pending again.
@@ -134,6 +145,17 @@ done
 python3 "$(dirname "$0")/same_rows.py" "$WORK/bench-local/bench.json" "$WORK/bench-farm/bench.json" &&
     pass "the merged rows equal the local sweep's (timings aside)" ||
     fail "the merged rows differ from the local sweep's"
+# Self-check: the comparison sees a changed pair count (and ignores a changed timing).
+python3 - "$WORK/bench-farm/bench.json" "$WORK/changed.json" <<'PY'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+doc["rows"][-1]["median_ms"] += 1.0
+doc["rows"][-1]["evaluated_pairs"] += 1
+json.dump(doc, open(sys.argv[2], "w"))
+PY
+python3 "$(dirname "$0")/same_rows.py" "$WORK/bench-local/bench.json" "$WORK/changed.json" >/dev/null &&
+    fail "self-check: same_rows.py misses a changed evaluated_pairs" ||
+    pass "self-check: same_rows.py sees a changed evaluated_pairs"
 
 # --- 4. a bad scene fails its tasks, and --wait says which log to read
 printf '{"format": "gbr-scene/1", "lights": 3}\n' >"$WORK/bad.json"
@@ -147,6 +169,12 @@ grep -q "bad.json" "$bad_log" 2>/dev/null && pass "the log holds gbr's message n
 
 # --- 5. nothing left: no job, and no process once the daemons are stopped
 [[ -z "$(squeue -h 2>&1)" ]] && pass "no job left in the queue" || fail "jobs left: $(squeue -h 2>&1)"
+# Self-check of the scan below: while the cluster runs it finds the three daemons.
+running="$(slurm_cluster_processes)"
+for daemon in munged slurmctld slurmd; do
+    grep -qE "^[0-9]+ $daemon " <<<"$running" && pass "self-check: the process scan finds $daemon" ||
+        fail "self-check: the process scan misses $daemon: [$running]"
+done
 start=$(now_us)
 slurm_cluster_stop
 echo "cluster stopped in $(seconds_since "$start") s"
