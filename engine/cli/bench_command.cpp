@@ -14,6 +14,7 @@
 #include "scene/camera_choice.h"
 #include "scene/light_generator.h"
 #include "scene/scene_loader.h"
+#include "scene/shadow_mode.h"
 #include "util/atomic_file.h"
 #include "util/resources.h"
 
@@ -441,6 +442,8 @@ public:
         if (auto ok = prepareOutputFolder(); !ok) return ok;
         auto base = loadBenchScene();
         if (!base) return std::unexpected(base.error());
+        if (const std::string w = referenceOnlyShadowsWarning(shadowCastingLights(*base)); !w.empty())
+            printWarning(options_, w);
         if (!plan.own_lights && base->generators.empty())
             return badInput(scene_path_ + ": --lights sets the light count by rescaling the scene's light generators, "
                             "and it has none (its " + std::to_string(base->lights.size()) +
@@ -531,6 +534,7 @@ private:
             scene->image.height = h;
         }
         if (auto chosen = chooseCamera(*scene, options_.camera, true); !chosen) return std::unexpected(chosen.error());
+        applyShadowOption(*scene, options_);
         return scene;
     }
 

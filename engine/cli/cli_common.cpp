@@ -5,6 +5,7 @@
 #include "render/supersample.h"
 #include "scene/camera_choice.h"
 #include "scene/scene_loader.h"
+#include "scene/shadow_mode.h"
 #include "util/atomic_file.h"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <cstdio>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,11 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
     command.add_option("--camera", o.camera,
                        "camera: a glTF camera's NAME or INDEX, or auto (the framing camera); "
                        "default: the file's first camera, else auto");
+    command.add_option("--shadows", o.shadows,
+                       "which lights cast shadows: scene (each light's shadow key; glTF lights none), on (every "
+                       "point, spot and directional light), off (none)")
+        ->check(CLI::IsMember({"scene", "on", "off"}))
+        ->capture_default_str();
     if (set.samples)
         command.add_option("--samples", o.samples,
                            "anti-aliasing: N x N samples per pixel on a regular grid, averaged "
@@ -69,6 +76,11 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
                            "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
                            "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
             ->check(CLI::IsMember({"full", "compact"}))
+            ->capture_default_str();
+        command.add_option("--shadow-budget", o.shadow_budget_mb,
+                           "memory for GL shadow maps in MB (SPEC 4.5; GL shadow maps are not built yet, so it "
+                           "bounds nothing yet: shadows are exact in gbr reference only)")
+            ->check(CLI::Range(0, 1 << 20))
             ->capture_default_str();
     }
     if (set.explain)
@@ -213,6 +225,7 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
         scene.image.height = h;
     }
     if (exposure->value) scene.image.exposure = *exposure->value;
+    applyShadowOption(scene, o);
     if (auto chosen = chooseCamera(scene, o.camera, !o.size.empty()); !chosen)
         return std::unexpected(chosen.error());
     if (auto ok = checkSamples(o.samples, scene.image.width, scene.image.height); !ok)
@@ -220,6 +233,20 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
     for (const std::string& w : scene.warnings) printWarning(o, w);
     for (const std::string& n : scene.notes) printNote(o, n);
     return scene;
+}
+
+std::vector<std::string> splitCommas(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream stream(text);
+    std::string item;
+    while (std::getline(stream, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+void applyShadowOption(Scene& scene, const CommonOptions& o) {
+    // CLI11 has checked the name; an unknown one (a caller outside CLI11) keeps the scene's.
+    applyShadowMode(scene, shadowModeFromName(o.shadows).value_or(ShadowMode::Scene));
 }
 
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {

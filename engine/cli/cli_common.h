@@ -37,6 +37,8 @@ struct CommonOptions {
     std::string camera;  // --camera NAME|INDEX|auto; "" = the file's own choice
     int samples = 1;     // --samples N: N x N per pixel
     std::string exposure;  // --exposure X|auto (PNG outputs, the viewer); "" = the scene's
+    std::string shadows = "scene";  // --shadows scene|on|off (SPEC 4.5, scene/shadow_mode.h)
+    int shadow_budget_mb = 512;     // --shadow-budget MB: GL shadow maps' memory (not built yet)
 };
 
 // Which of the common options a subcommand takes: only those it acts on, so that its --help
@@ -66,6 +68,13 @@ void printNote(const CommonOptions& options, const std::string& message);
 Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& options);
 
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& options);
+
+// "a,b,,c" -> {"a", "b", "c"}: the items of a comma-separated list (--layers), empty ones dropped.
+std::vector<std::string> splitCommas(const std::string& text);
+
+// --shadows (SPEC 1, 4.5) applied to a loaded scene; loadSceneForCommand calls it, and so
+// must any command that builds its scene another way (bench's built-in scene).
+void applyShadowOption(Scene& scene, const CommonOptions& options);
 
 // --exposure X|auto (SPEC 1): X, a finite number > 0, replaces the scene's exposure when the
 // scene is loaded (loadSceneForCommand); `auto` is decided on the rendered frame by

@@ -14,15 +14,6 @@ namespace gbr::cli {
 
 namespace {
 
-std::vector<std::string> splitCommas(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, ','))
-        if (!item.empty()) out.push_back(item);
-    return out;
-}
-
 class DumpCommand final : public Subcommand {
 public:
     void attach(CLI::App& app) override {

@@ -1,6 +1,7 @@
 #include "frame/frame_plan.h"
 
 #include "frame/strategy_choice.h"
+#include "scene/shadow_mode.h"
 #include "util/outline_rule.h"
 
 #include <algorithm>
@@ -145,6 +146,8 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
              "reads per pixel)";
         plan.warnings.push_back(w.str());
     }
+    plan.shadow_casters = shadowCastingLights(scene);
+    if (!plan.shadow_casters.empty()) plan.warnings.push_back(referenceOnlyShadowsWarning(plan.shadow_casters));
     return plan;
 }
 
@@ -253,6 +256,9 @@ std::string FramePlan::explain() const {
     out << "), "
         << lights.dropped_zero << " dropped for zero intensity, " << lights.dropped_outside
         << " dropped outside the view\n";
+    out << "shadows: "
+        << (shadow_casters.empty() ? std::string("no light casts one") : referenceOnlyShadowsWarning(shadow_casters))
+        << "\n";
     if (cutoff.eps > 0.0)
         out << "cutoff " << cutoff.eps << ": limits " << cutoff.limited_lights
             << " light" << (cutoff.limited_lights == 1 ? "" : "s")

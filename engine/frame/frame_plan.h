@@ -91,6 +91,9 @@ struct FramePlan {
     std::size_t triangles = 0;
     std::size_t transparent_draws = 0;
     std::vector<std::string> warnings;
+    // Scene::lights indices of the shadow-casting lights (SPEC 4.5): exact in the reference,
+    // not yet in GL (docs/shadows.md); --explain names them, and the warnings say so.
+    std::vector<std::size_t> shadow_casters;
     std::string strategy_reason;  // why auto chose it, or "asked for"
 
     // Whether the named pass runs; an unknown name throws std::logic_error.

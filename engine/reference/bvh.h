@@ -61,6 +61,11 @@ public:
     template <class Visit>
     void forEachHit(const Ray& ray, double t_min, double t_max, Visit&& visit) const;
 
+    // Whether some hit with t in [t_min, t_max] passes `accept(const BvhHit&) -> bool`; stops at
+    // the first one found (shadow rays: any occluder will do).
+    template <class Accept>
+    bool anyHit(const Ray& ray, double t_min, double t_max, Accept&& accept) const;
+
     // In leaf order; BvhHit::primitive indexes this.
     const std::vector<BvhTriangle>& triangles() const { return triangles_; }
     std::size_t nodeCount() const { return nodes_.size(); }
@@ -184,7 +189,15 @@ std::optional<BvhHit> Bvh::nearestHit(const Ray& ray, double t_min, double t_max
 
 template <class Visit>
 void Bvh::forEachHit(const Ray& ray, double t_min, double t_max, Visit&& visit) const {
-    if (nodes_.empty() || !(t_min <= t_max)) return;
+    anyHit(ray, t_min, t_max, [&visit](const BvhHit& hit) {
+        visit(hit);
+        return false;  // never stop: every hit is visited
+    });
+}
+
+template <class Accept>
+bool Bvh::anyHit(const Ray& ray, double t_min, double t_max, Accept&& accept) const {
+    if (nodes_.empty() || !(t_min <= t_max)) return false;
     const RayBox rb = prepare(ray);
     constexpr double kMiss = std::numeric_limits<double>::infinity();
     std::array<std::uint32_t, kStackSize> stack;
@@ -199,13 +212,14 @@ void Bvh::forEachHit(const Ray& ray, double t_min, double t_max, Visit&& visit) 
                 auto hit = intersectTriangle(ray, triangles_[k], t_min, t_max);
                 if (!hit) continue;
                 hit->primitive = k;
-                visit(*hit);
+                if (accept(*hit)) return true;
             }
             continue;
         }
         stack[top++] = node.first + 1;
         stack[top++] = node.first;
     }
+    return false;
 }
 
 }  // namespace gbr::reference

@@ -129,6 +129,15 @@ HitKind classifyHit(const SceneGeometry& geometry, const CameraRays& camera, con
     return m.transparent() ? HitKind::Transparent : HitKind::Opaque;
 }
 
+bool blocksLight(const SceneGeometry& geometry, const BvhHit& hit) {
+    const BvhTriangle& tri = geometry.bvh.triangles()[hit.primitive];
+    const InstanceFrame& frame = geometry.instances[tri.instance];
+    const Material& m = *frame.material;
+    if (m.transparent()) return false;
+    if (m.alpha_mode != AlphaMode::Mask) return true;
+    return surfaceColor(geometry, frame, cornersOf(*frame.mesh, tri.triangle, hit)).a >= m.alpha_cutoff;
+}
+
 SurfacePoint surfaceAt(const SceneGeometry& geometry, const CameraRays& camera,
                        const BvhHit& hit) {
     const BvhTriangle& tri = geometry.bvh.triangles()[hit.primitive];

@@ -22,6 +22,10 @@ enum class HitKind {
 HitKind classifyHit(const SceneGeometry& geometry, const CameraRays& camera, const Ray& ray,
                     const BvhHit& hit);
 
+// Whether the surface a ray hits blocks light (SPEC 4.5): opaque and alpha-masked surfaces
+// where their alpha passes the cutoff do, from either side; blended (transparent) ones do not.
+bool blocksLight(const SceneGeometry& geometry, const BvhHit& hit);
+
 struct SurfacePoint {
     Surface surface;
     double alpha = 1.0;  // opacity x texture alpha x vertex alpha, clamped to [0, 1]

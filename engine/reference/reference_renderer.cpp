@@ -6,6 +6,7 @@
 #include "reference/outline.h"
 #include "reference/scene_geometry.h"
 #include "reference/shading.h"
+#include "reference/shadow_rays.h"
 #include "util/progress.h"
 
 #include <algorithm>
@@ -59,7 +60,8 @@ public:
         });
         if (opaque) {
             const SurfacePoint p = surfaceAt(geometry_, camera_, *opaque);
-            const LightingTerms terms = shadeAllLights(p.surface, shading_);
+            const LightingTerms terms =
+                shadeAllLights(p.surface, shading_, ShadowRays(geometry_, opaque->primitive));
             out.color = finiteRadiance(totalRadiance(terms));
             out.ambient = terms.ambient;
             out.diffuse = terms.diffuse;
@@ -68,6 +70,11 @@ public:
             out.alpha = 1.0;
             out.object = geometry_.instances[p.instance].object;
             out.primitive = int(p.triangle);
+            out.material = std::max(0, geometry_.scene->instances[p.instance].material(geometry_.scene->meshes));
+            out.normal = p.surface.normal;
+            out.position = p.surface.position;
+            out.depth = camera_.viewDepth(p.surface.position);
+            out.shadowed = terms.shadowed;
         }
         if (geometry_.has_transparent) composite(ray, t_min, opaque ? opaque->t : t_max,
                                                  opaque.has_value(), out, scratch);
@@ -107,8 +114,9 @@ private:
             if (previous && sameSurface(geometry_.bvh, *previous, h)) continue;
             previous = &h;
             const SurfacePoint p = surfaceAt(geometry_, camera_, h.hit);
-            const glm::dvec3 c =
-                finiteRadiance(totalRadiance(shadeAllLights(p.surface, shading_)));
+            // Transparent surfaces cast no shadow but receive them (SPEC 4.5).
+            const glm::dvec3 c = finiteRadiance(
+                totalRadiance(shadeAllLights(p.surface, shading_, ShadowRays(geometry_, h.hit.primitive))));
             out.color = p.alpha * c + (1.0 - p.alpha) * out.color;
             out.alpha = p.alpha + (1.0 - p.alpha) * out.alpha;
         }
@@ -122,24 +130,36 @@ private:
 // The output channels as flat arrays, written row by row from many threads (each pixel once).
 struct ChannelSet {
     std::vector<ImageChannel> channels;
-    std::size_t terms_first = 0;  // index of ambient.R, or 0 when absent
-    std::size_t ids_first = 0;    // index of object, or 0 when absent
+    std::size_t surface_first = 0;   // index of N.X (then P.X/Y/Z, Z), or 0 when absent
+    std::size_t terms_first = 0;     // index of ambient.R, or 0 when absent
+    std::size_t material_index = 0;  // index of material, or 0 when absent
+    std::size_t ids_first = 0;       // index of object, or 0 when absent
+    std::size_t shadowed_index = 0;  // index of shadowed.X, or 0 when absent
 
     ChannelSet(std::size_t pixels, const ReferenceOptions& options) {
         auto add = [&](std::string name) {
             channels.push_back(ImageChannel{std::move(name), std::vector<float>(pixels, 0.0f)});
+            return channels.size() - 1;
         };
         for (const char* c : {"R", "G", "B", "A"}) add(c);
+        if (options.surface) {
+            surface_first = channels.size();
+            for (const char* layer : {"N", "P"})
+                for (const char* c : {"X", "Y", "Z"}) add(std::string(layer) + "." + c);
+            add("Z");
+        }
         if (options.terms) {
             terms_first = channels.size();
             for (const char* layer : {"ambient", "diffuse", "specular", "emission"})
                 for (const char* c : {"R", "G", "B"}) add(std::string(layer) + "." + c);
         }
+        if (options.surface) material_index = add("material");
         if (options.ids) {
             ids_first = channels.size();
             add("object");
             add("primitive");
         }
+        if (options.shadowed) shadowed_index = add("shadowed.X");
     }
 
     void store(std::size_t pixel, const ReferencePixel& s) {
@@ -155,10 +175,19 @@ struct ChannelSet {
             put3(terms_first + 6, s.specular);
             put3(terms_first + 9, s.emission);
         }
+        if (surface_first) {
+            for (int c = 0; c < 3; ++c) {
+                channels[surface_first + c].values[pixel] = float(s.normal[c]);
+                channels[surface_first + 3 + c].values[pixel] = float(s.position[c]);
+            }
+            channels[surface_first + 6].values[pixel] = float(s.depth);
+        }
+        if (material_index) channels[material_index].values[pixel] = float(s.material);
         if (ids_first) {
             channels[ids_first].values[pixel] = float(s.object);
             channels[ids_first + 1].values[pixel] = float(s.primitive);
         }
+        if (shadowed_index) channels[shadowed_index].values[pixel] = float(s.shadowed);
     }
 };
 
@@ -257,6 +286,11 @@ ReferencePixel resolvedPixel(const PixelTracer& tracer, const OutlineRule* outli
             if (a == n / 2 && b == n / 2) {
                 out.object = s.object;
                 out.primitive = s.primitive;
+                out.material = s.material;
+                out.normal = s.normal;
+                out.position = s.position;
+                out.depth = s.depth;
+                out.shadowed = s.shadowed;
             }
         }
     const double inv = 1.0 / double(n * n);

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <limits>
 #include <memory>
 
 namespace gbr {
@@ -21,10 +22,12 @@ struct ReferenceOptions {
     bool progress = true;  // progress on stderr (shown only when stderr is a terminal)
     bool terms = true;     // also ambient.*, diffuse.*, specular.*, emission.* of the opaque hit
     bool ids = true;       // also object and primitive of the opaque hit, -1 on background
+    bool surface = false;  // also N.X/Y/Z, P.X/Y/Z, Z and material of the opaque hit (SPEC 7)
+    bool shadowed = false; // also shadowed.X: SPEC 7's count of occluded shadow-casting lights
     // N x N rays per pixel (1..kMaxSamples), through (i + (a + 0.5) / N, j + (b + 0.5) / N):
     // the pixel centres of an image N times larger, which is what the GL renderer rasterises
-    // for --samples N (render/supersample.h). Colour, alpha and the terms are their mean; ids
-    // come from the centre sample a = b = N / 2.
+    // for --samples N (render/supersample.h). Colour, alpha and the terms are their mean; ids,
+    // the surface channels and shadowed come from the centre sample a = b = N / 2.
     int samples = 1;
 };
 
@@ -39,6 +42,13 @@ struct ReferencePixel {
     glm::dvec3 emission{0.0};
     int object = -1;        // Instance::object of the opaque surface, -1 on background
     int primitive = -1;     // its triangle index within the mesh, -1 on background
+    int material = -1;      // its material index (as the GL dump's: the default is 0), -1 on background
+    glm::dvec3 normal{0.0}; // its unit shading normal (facing the viewer when double-sided); 0 on background
+    glm::dvec3 position{0.0};  // its world-space position; 0 on background
+    double depth = std::numeric_limits<double>::infinity();  // linear view depth; +inf on background
+    // SPEC 7: the shadow-casting lights that reach the opaque surface (I_e > 0) but are
+    // occluded there (V < 0.5); 0 on background.
+    int shadowed = 0;
     // Of its N x N samples, how many took the toon outline's colour (SPEC 4.2: the GL
     // pass's rule on the reference's own distances and normals, reference/outline.h); their
     // terms stay those of the surface.
@@ -72,8 +82,9 @@ private:
 };
 
 // ReferenceRenderer::make(scene, options) then render(). Channels, in this order: R, G, B, A;
-// with `terms` ambient.R/G/B, diffuse.R/G/B, specular.R/G/B, emission.R/G/B; with `ids`
-// object, primitive. Size Scene::image. Attributes: "gbr.renderer" = "reference",
+// with `surface` N.X/Y/Z, P.X/Y/Z, Z; with `terms` ambient.R/G/B, diffuse.R/G/B, specular.R/G/B,
+// emission.R/G/B; with `surface` material; with `ids` object, primitive; with `shadowed`
+// shadowed.X. Size Scene::image. Attributes: "gbr.renderer" = "reference",
 // "gbr.scene" = Scene::source, "gbr.cutoff". Fails with BadInput when the scene is not
 // renderable (camera, indices, textures), with Runtime when memory runs out.
 Result<ChannelImage> renderReference(const Scene& scene, const ReferenceOptions& options = {});

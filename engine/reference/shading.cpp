@@ -21,6 +21,7 @@ ShadingLight prepareLight(const Light& light) {
     g.exponent = light.exponent;
     g.attenuation = light.attenuation;
     g.one_minus_cos_inner = light.inner_deg ? oneMinusCosDegrees(*light.inner_deg) : kUseExponent;
+    g.casts_shadow = light.shadow.casts;
     return g;
 }
 
@@ -125,6 +126,14 @@ glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dv
     return d > 0.0 ? from_light / d : -normal;
 }
 
+double lightVisibility(const ShadingLight& light, LightType kind, const Surface& s, bool reaches,
+                       const ShadowQuery& shadows, LightingTerms& terms) {
+    if (!light.casts_shadow || !reaches) return 1.0;
+    const double v = shadows.visibility(light, kind, s.position);
+    if (v < 0.5) ++terms.shadowed;
+    return v;
+}
+
 void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
                     const Surface& s, const ShadingMaterial& m, LightingTerms& terms) {
     const double n_dot_l = glm::dot(-l, s.normal);
@@ -141,31 +150,45 @@ void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double sca
         saturatedProduct(intensity, (scale * m.k_specular) * m.specular_color * spec);
 }
 
+double largestChannel(const glm::dvec3& c) { return std::max(c.r, std::max(c.g, c.b)); }
+
+void addDirectionalLight(const ShadingLight& light, const Surface& s, const ShadingMaterial& m,
+                         const ShadowQuery& shadows, LightingTerms& terms) {
+    const double v = lightVisibility(light, LightType::Directional, s, largestChannel(light.intensity) > 0.0,
+                                     shadows, terms);
+    addDirectLight(light.direction, light.intensity, v, s, m, terms);
+}
+
+// The GLSL returns for a light in (or behind) the surface's plane before its falloff; here
+// that gate follows the visibility, because `shadowed` counts every light with I_e > 0,
+// whichever side it is on (SPEC 7). The terms are the same either way.
 void addLocalLight(const ShadingLight& light, LightType kind, const Surface& s, const ShadingMaterial& m,
-                   const ShadingScene& scene, LightingTerms& terms) {
+                   const ShadingScene& scene, const ShadowQuery& shadows, LightingTerms& terms) {
     const glm::dvec3 from_light = s.position - light.position;
     double d = glm::length(from_light);
-    if (lightOnThePoint(d, s.position, scene.eye)) d = 0.0;
-    else if (lightInThePlane(from_light, s.normal, s.position, scene.eye)) return;
+    const bool on_the_point = lightOnThePoint(d, s.position, scene.eye);
+    if (on_the_point) d = 0.0;
     const double falloff = distanceFalloff(light.attenuation, d);
     // 4.4: with a cutoff, the light is zero wherever max(intensity) / D(d) < EPS.
     const glm::dvec3 intensity = light.intensity;
-    if (falloff * std::max(intensity.r, std::max(intensity.g, intensity.b)) < scene.cutoff) return;
+    if (falloff * largestChannel(intensity) < scene.cutoff) return;
     const glm::dvec3 l = travelDirection(from_light, d, s.normal);
     double scale = falloff * rangeWindow(light.range, d);
     if (kind == LightType::Spot) scale *= spotCone(light, l);
-    addDirectLight(l, intensity, scale, s, m, terms);
+    const double v = lightVisibility(light, kind, s, scale * largestChannel(intensity) > 0.0, shadows, terms);
+    if (!on_the_point && lightInThePlane(from_light, s.normal, s.position, scene.eye)) return;
+    addDirectLight(l, intensity, scale * v, s, m, terms);
 }
 
 void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
-              LightingTerms& terms) {
+              const ShadowQuery& shadows, LightingTerms& terms) {
     const ShadingLight& light = scene.lights[index];
     const LightType kind = scene.kindAt(index);
     if (kind == LightType::Directional) {
-        addDirectLight(light.direction, light.intensity, 1.0, s, m, terms);
+        addDirectionalLight(light, s, m, shadows, terms);
         return;
     }
-    addLocalLight(light, kind, s, m, scene, terms);
+    addLocalLight(light, kind, s, m, scene, shadows, terms);
 }
 
 LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient) {
@@ -177,15 +200,15 @@ LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::
     return terms;
 }
 
-LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene) {
+LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene, const ShadowQuery& shadows) {
     const ShadingMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m, scene.ambient);
     for (unsigned i = scene.begin(LightType::Directional); i < scene.end(LightType::Directional); ++i)
-        addDirectLight(scene.lights[i].direction, scene.lights[i].intensity, 1.0, s, m, terms);
+        addDirectionalLight(scene.lights[i], s, m, shadows, terms);
     for (unsigned i = scene.begin(LightType::Point); i < scene.end(LightType::Point); ++i)
-        addLocalLight(scene.lights[i], LightType::Point, s, m, scene, terms);
+        addLocalLight(scene.lights[i], LightType::Point, s, m, scene, shadows, terms);
     for (unsigned i = scene.begin(LightType::Spot); i < scene.end(LightType::Spot); ++i)
-        addLocalLight(scene.lights[i], LightType::Spot, s, m, scene, terms);
+        addLocalLight(scene.lights[i], LightType::Spot, s, m, scene, shadows, terms);
     return terms;
 }
 

@@ -30,6 +30,7 @@ struct ShadingLight {
     double exponent = 1.0;      // spot
     glm::dvec3 attenuation{1.0, 0.0, 1.0};  // (a, b, c)
     double one_minus_cos_inner = kUseExponent;  // spot: smooth cone, or kUseExponent
+    bool casts_shadow = false;  // SPEC 4.5 (the GLSL's extras.x >= 0: a shadow map)
 };
 
 // The lights in the order the GL light buffer holds them: one run per kind, in kLightKinds'
@@ -75,13 +76,32 @@ struct ShadingMaterial {
 // roughness where the material samples a metallicRoughness texture (scene/metallic_roughness.h).
 ShadingMaterial surfaceMaterial(const Surface& s);
 
-// The four terms of 4.2, kept apart for `gbr dump`; their sum is the pixel.
+// The four terms of 4.2, kept apart for `gbr dump`; their sum is the pixel. `shadowed` is the
+// dump's channel of SPEC 7: the shadow-casting lights that reach the point (I_e > 0) but are
+// occluded (V < 0.5). (The GLSL struct gets it with the GL shadow maps.)
 struct LightingTerms {
     glm::dvec3 ambient{0.0};
     glm::dvec3 diffuse{0.0};
     glm::dvec3 specular{0.0};
     glm::dvec3 emission{0.0};
+    int shadowed = 0;
 };
+
+// V_L of SPEC 4.5 at one shaded point, for a light that casts shadows: the reference traces a
+// shadow ray (reference/shadow_rays.h); NoShadows (every light visible) is what a caller
+// without geometry passes. The GLSL side reads V from the light's shadow map.
+class ShadowQuery {
+public:
+    virtual double visibility(const ShadingLight& light, LightType kind, const glm::dvec3& p) const = 0;
+
+protected:
+    ~ShadowQuery() = default;
+};
+class NoShadows final : public ShadowQuery {
+public:
+    double visibility(const ShadingLight&, LightType, const glm::dvec3&) const override { return 1.0; }
+};
+inline constexpr NoShadows kNoShadows{};
 
 // |p - e| of 4.1's on-the-point rule.
 double distanceFromEye(const glm::dvec3& p, const glm::dvec3& eye);
@@ -109,20 +129,29 @@ bool lightInThePlane(const glm::dvec3& from_light, const glm::dvec3& normal, con
                      const glm::dvec3& eye);
 // Direction of travel from the light to p; d = 0 (on the point) shines down the normal.
 glm::dvec3 travelDirection(const glm::dvec3& from_light, double d, const glm::dvec3& normal);
+// 4.5: V_L at s for a light whose I_e at s is `reaches` (> 0) or not; 1 for a light that casts
+// no shadow, and for one that does not reach s (its terms are zero anyway: no ray is traced).
+// Counts the light in terms.shadowed where it reaches s and V < 0.5 (SPEC 7).
+double lightVisibility(const ShadingLight& light, LightType kind, const Surface& s, bool reaches,
+                       const ShadowQuery& shadows, LightingTerms& terms);
 // 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range
-// window and the cone).
+// window, the cone and the visibility V).
 void addDirectLight(const glm::dvec3& l, const glm::dvec3& intensity, double scale,
                     const Surface& s, const ShadingMaterial& m, LightingTerms& terms);
+// A directional light (its direction of travel and intensity, times V).
+void addDirectionalLight(const ShadingLight& light, const Surface& s, const ShadingMaterial& m,
+                         const ShadowQuery& shadows, LightingTerms& terms);
 // A light of a positioned kind (point, spot: LightKind::positioned) at its position.
 void addLocalLight(const ShadingLight& light, LightType kind, const Surface& s, const ShadingMaterial& m,
-                   const ShadingScene& scene, LightingTerms& terms);
+                   const ShadingScene& scene, const ShadowQuery& shadows, LightingTerms& terms);
 // Light `index` of scene.lights, its kind given by the run it lies in (ShadingScene::kindAt).
 void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
-              LightingTerms& terms);
-// Ambient and emission: the terms that need no light.
+              const ShadowQuery& shadows, LightingTerms& terms);
+// Ambient and emission: the terms that need no light (never shadowed: 4.5).
 LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient);
-// Every light of the scene.
-LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene);
+// Every light of the scene, each shadow-casting one times its V from `shadows`.
+LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene,
+                             const ShadowQuery& shadows = kNoShadows);
 glm::dvec3 totalRadiance(const LightingTerms& t);
 // Saturates to the largest finite float so no pixel is ever Inf; NaN is mapped to 0.
 glm::dvec3 finiteRadiance(const glm::dvec3& c);

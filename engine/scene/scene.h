@@ -135,6 +135,20 @@ struct Material {
     bool transparent() const { return alpha_mode == AlphaMode::Blend || opacity < 1.0; }
 };
 
+// SPEC 4.5: how a light casts shadows. Plain data in the light record; the reference traces
+// exact shadow rays for every light with `casts` set; map_size, filter and pcf_taps are what
+// the GL shadow maps will use (docs/shadows.md).
+enum class ShadowFilter : std::uint8_t { Hard, Pcf };
+struct LightShadow {
+    bool casts = false;
+    int map_size = 2048;  // texels per side: a power of two in [kMinShadowMapSize, kMaxShadowMapSize]
+    ShadowFilter filter = ShadowFilter::Hard;
+    int pcf_taps = 3;     // odd, in [1, kMaxPcfTaps]: pcf filters pcf_taps x pcf_taps comparisons
+};
+inline constexpr int kMinShadowMapSize = 64;
+inline constexpr int kMaxShadowMapSize = 8192;
+inline constexpr int kMaxPcfTaps = 9;
+
 struct Light {
     LightType type = LightType::Point;
     glm::dvec3 position{0.0};     // point, spot
@@ -145,6 +159,7 @@ struct Light {
     double cutoff_deg = 30.0;     // spot
     double exponent = 1.0;        // spot, used when inner_deg is absent
     std::optional<double> inner_deg;  // spot: glTF smooth cone
+    LightShadow shadow;           // SPEC 4.5; only kinds with LightKind::shadows
 };
 
 // A `generate` entry of the scene file (SPEC 2), kept beside the lights it expanded to so

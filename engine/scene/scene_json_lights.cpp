@@ -25,11 +25,12 @@ std::vector<std::string_view> shapeKeys(LightType type) {
     if (kind.aimed) keys.push_back("direction");
     if (kind.attenuated) keys.insert(keys.end(), {"attenuation", "range"});
     if (kind.coned) keys.insert(keys.end(), {"cutoff_deg", "exponent", "inner_deg"});
+    if (kind.shadows) keys.push_back("shadow");
     return keys;
 }
 
 constexpr std::string_view kAllShapeKeys[] = {"position", "direction", "attenuation", "range",
-                                              "cutoff_deg", "exponent", "inner_deg"};
+                                              "cutoff_deg", "exponent", "inner_deg", "shadow"};
 
 // A light key that exists but not for this type gets a clearer message than "unknown key".
 Result<void> rejectKeysOfOtherTypes(const Node& node, LightType type, bool is_generator) {
@@ -44,6 +45,41 @@ Result<void> rejectKeysOfOtherTypes(const Node& node, LightType type, bool is_ge
         return errorAt(node.file(), node.childPath(key), problem);
     }
     return {};
+}
+
+// SPEC 4.5's `shadow`: true or false, or {"map_size": N, "filter": "hard"|"pcf", "pcf_taps": K},
+// which casts with the defaults for what it leaves out (docs/shadows.md).
+Result<LightShadow> readShadow(const Node& node) {
+    LightShadow shadow;
+    if (node.json().is_boolean()) {
+        shadow.casts = node.json().get<bool>();
+        return shadow;
+    }
+    if (!node.json().is_object())
+        return node.error("expected true, false or an object {map_size, filter, pcf_taps}, got " +
+                          describeType(node.json()));
+    GBR_TRY(checkObject(node, {"map_size", "filter", "pcf_taps"}));
+    shadow.casts = true;
+    if (auto size = node.find("map_size")) {
+        GBR_TRY_ASSIGN(const long long texels, readInteger(*size, kMinShadowMapSize, kMaxShadowMapSize));
+        if ((texels & (texels - 1)) != 0)
+            return size->error("must be a power of two (64, 128, ..., 8192), got " + std::to_string(texels));
+        shadow.map_size = int(texels);
+    }
+    if (auto filter = node.find("filter")) {
+        GBR_TRY_ASSIGN(const std::string name, readString(*filter));
+        if (name == "hard") shadow.filter = ShadowFilter::Hard;
+        else if (name == "pcf") shadow.filter = ShadowFilter::Pcf;
+        else return filter->error("unknown filter '" + name + "' (expected hard or pcf)");
+    }
+    if (auto taps = node.find("pcf_taps")) {
+        GBR_TRY_ASSIGN(const long long k, readInteger(*taps, 1, kMaxPcfTaps));
+        if (k % 2 == 0)
+            return taps->error("must be odd (a kernel centred on the texel: 1, 3, 5, 7 or 9), got " +
+                               std::to_string(k));
+        shadow.pcf_taps = int(k);
+    }
+    return shadow;
 }
 
 Result<glm::dvec3> readAttenuation(const Node& node) {
@@ -65,6 +101,9 @@ Result<void> readShape(const Node& node, Light& light, bool is_generator) {
     };
     const LightKind& kind = lightKind(light.type);
     light.attenuation = {kind.default_attenuation[0], kind.default_attenuation[1], kind.default_attenuation[2]};
+    if (auto shadow = node.find("shadow"); shadow && kind.shadows) {
+        GBR_TRY_ASSIGN(light.shadow, readShadow(*shadow));
+    }
     if (kind.aimed) {
         if (auto direction = node.find("direction")) {
             GBR_TRY_ASSIGN(light.direction, readDirection(*direction));

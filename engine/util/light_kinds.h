@@ -30,15 +30,16 @@ struct LightKind {
     bool aimed;       // has a direction (of travel)
     bool attenuated;  // D(d) and the range window (attenuation, range)
     bool coned;       // a cone (cutoff_deg, and exponent or inner_deg)
+    bool shadows;     // may cast shadows (the `shadow` key, SPEC 4.5)
     // The scene file's default (a, b, c) of D(d) = a + b d + c d^2 (SPEC 4.1).
     double default_attenuation[3];
 };
 
 inline constexpr std::size_t kLightKindCount = 3;
 inline constexpr std::array<LightKind, kLightKindCount> kLightKinds = {{
-    {LightType::Directional, "directional", "DIRECTIONAL", false, true, false, false, {1.0, 0.0, 1.0}},
-    {LightType::Point, "point", "POINT", true, false, true, false, {1.0, 0.0, 1.0}},
-    {LightType::Spot, "spot", "SPOT", true, true, true, true, {1.0, 0.0, 0.0}},
+    {LightType::Directional, "directional", "DIRECTIONAL", false, true, false, false, true, {1.0, 0.0, 1.0}},
+    {LightType::Point, "point", "POINT", true, false, true, false, true, {1.0, 0.0, 1.0}},
+    {LightType::Spot, "spot", "SPOT", true, true, true, true, true, {1.0, 0.0, 0.0}},
 }};
 // u_light_ranges is a uvec4 of run ends: a fourth kind still fits.
 static_assert(kLightKindCount <= 4, "u_light_ranges holds at most four runs");

@@ -61,8 +61,7 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
     evaluated = 0u;
 #ifdef GBR_HAS_DIRECTIONAL
     for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
-        addDirectLight(lightAt(i).direction_one_minus_cos_cutoff.xyz,
-                       lightAt(i).intensity_exponent.rgb, 1.0, s, m, terms);
+        addDirectionalLight(lightAt(i), s, m, terms);
     evaluated += lightsEnd(GBR_LIGHT_DIRECTIONAL) - lightsBegin(GBR_LIGHT_DIRECTIONAL);
 #endif
 #if defined(GBR_HAS_POINT) || defined(GBR_HAS_SPOT)

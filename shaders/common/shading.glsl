@@ -178,8 +178,16 @@ vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
     return d > 0.0 ? from_light / d : -normal;
 }
 
+// V_L of SPEC 4.5 for a light travelling along l to s: the light record's extras.x names its
+// shadow map (-1: none). GL shadow maps are not built yet (docs/shadows.md), so every light is
+// visible here; the reference (engine/reference/shading.cpp) traces exact shadow rays. The
+// map lookup replaces this body; the callers already multiply it into the light's scale.
+float lightVisibility(GpuLight light, Surface s, vec3 l) {
+    return 1.0;
+}
+
 // 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range
-// window and the cone: finite, at most 1e8). The diffuse factor f and the specular factor s
+// window, the cone and the visibility V: finite, at most 1e8). The diffuse factor f and the specular factor s
 // become bands for the toon model.
 void addDirectLight(vec3 l, vec3 intensity, float scale, Surface s, GpuMaterial m,
                     inout LightingTerms terms) {
@@ -222,7 +230,13 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
     vec3 l = travelDirection(from_light, d, s.normal);
     float scale = falloff * rangeWindow(light.position_range.w, d);
     if (kind == GBR_LIGHT_SPOT) scale *= spotCone(light, l);
-    addDirectLight(l, intensity, scale, s, m, terms);
+    addDirectLight(l, intensity, scale * lightVisibility(light, s, l), s, m, terms);
+}
+
+// A directional light: its direction of travel and intensity, times V.
+void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    vec3 l = light.direction_one_minus_cos_cutoff.xyz;
+    addDirectLight(l, light.intensity_exponent.rgb, lightVisibility(light, s, l), s, m, terms);
 }
 
 // 1 when p lies inside light `index`'s reach sphere, else 0: outside it the light adds exactly
@@ -282,8 +296,7 @@ void addLight(uint index, Surface s, GpuMaterial m, inout LightingTerms terms) {
     GpuLight light = lightAt(index);
 #ifdef GBR_HAS_DIRECTIONAL
     if (index < lightsEnd(GBR_LIGHT_DIRECTIONAL)) {
-        addDirectLight(light.direction_one_minus_cos_cutoff.xyz, light.intensity_exponent.rgb,
-                       1.0, s, m, terms);
+        addDirectionalLight(light, s, m, terms);
         return;
     }
 #endif
@@ -308,8 +321,7 @@ LightingTerms shadeAllLights(Surface s) {
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
     for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
-        addDirectLight(lightAt(i).direction_one_minus_cos_cutoff.xyz,
-                       lightAt(i).intensity_exponent.rgb, 1.0, s, m, terms);
+        addDirectionalLight(lightAt(i), s, m, terms);
 #endif
 #ifdef GBR_HAS_POINT
     addReachingLights(GBR_LIGHT_POINT, s, m, terms);

@@ -805,7 +805,7 @@ TEST(ShadingParity, AddLocalLightMatchesEndToEndForOneLight) {
         scene.eye = glm::dvec3(kEye);
         scene.cutoff = kCutoff;
         reference::LightingTerms terms;
-        reference::addLocalLight(light, spot ? LightType::Spot : LightType::Point, s, m, scene, terms);
+        reference::addLocalLight(light, spot ? LightType::Spot : LightType::Point, s, m, scene, reference::kNoShadows, terms);
         // Where each gate stands, to tell a case on a threshold.
         const glm::dvec3 from_light = s.position - light.position;
         double d = glm::length(from_light);

@@ -1,0 +1,73 @@
+# The shadow options of SPEC 1 and 4.5 on the command line (docs/shadows.md): the scene key's
+# errors, --shadows and --shadow-budget, the one warning of a GL command until GL shadow maps
+# exist, --explain's shadows line, and gbr reference's shadowed.X and --layers.
+source "$(dirname "$0")/lib.sh" "$@"
+
+SIZE=(--size 64x36)
+# A floor, a cube above it and a spot over the cube that casts a shadow (light 1); light 0 does not.
+cat >"$WORK/shadow.json" <<'JSON'
+{ "format": "gbr-scene/1",
+  "camera": { "position": [0, 4, 4], "target": [0, 0, 0] },
+  "lights": [ { "type": "directional", "direction": [0, -1, -0.2], "intensity": [0.2, 0.2, 0.2] },
+              { "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "cutoff_deg": 50,
+                "shadow": { "map_size": 1024 } } ],
+  "objects": [ { "mesh": "plane", "scale": [6, 1, 6] },
+               { "mesh": "cube", "translate": [0, 1, 0], "scale": [0.6, 0.1, 0.6] } ] }
+JSON
+sed 's/, *"shadow": { "map_size": 1024 }//' "$WORK/shadow.json" >"$WORK/plain.json"
+grep -q shadow "$WORK/plain.json" && fail "plain.json still has a shadow key"
+
+WARNING="light 1 casts a shadow in the reference only; GL shadow maps are not built yet"
+expect_exit 0 "render of a scene with a shadowed light" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/gl.exr"
+[[ "$(grep -c "warning: $WARNING" "$WORK/err.txt")" == 1 ]] && pass "it warns exactly once" ||
+    { fail "the warning is not printed exactly once"; sed 's/^/  | /' "$WORK/err.txt"; }
+expect_exit 0 "dump warns too" -- "$GBR" dump "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/dump.exr"
+expect_stderr "warning: $WARNING" "dump: the warning"
+expect_exit 0 "--explain" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/gl2.exr" --explain --quiet
+expect_stdout "^shadows: $WARNING" "--explain's shadows line names the light"
+expect_exit 0 "--shadows off" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/off.exr" --shadows off --explain
+expect_stdout "^shadows: no light casts one" "--shadows off: no light casts"
+grep -q "casts a shadow" "$WORK/err.txt" && fail "--shadows off still warns" || pass "--shadows off: no warning"
+expect_exit 0 "--shadows on over a scene without keys" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/on.exr" --shadows on
+expect_stderr "warning: lights 0 and 1 cast shadows in the reference only; GL shadow maps are not built yet" \
+    "--shadows on: every light casts, and the warning names them"
+expect_exit 0 "--shadow-budget 64" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 64 --quiet
+expect_exit 2 "--shadow-budget -1 refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget -1
+expect_exit 2 "--shadows maybe refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadows maybe
+# GL has no shadow maps yet: the shadowed scene's image is the unshadowed one, bit for bit.
+expect_exit 0 "GL: shadowed scene = plain scene" -- "$GBR" diff "$WORK/gl.exr" "$WORK/off.exr" --max-abs 0
+
+# A bad shadow key: its path and problem, exit 2.
+sed 's/"map_size": 1024/"map_size": 1000/' "$WORK/shadow.json" >"$WORK/bad.json"
+expect_exit 2 "map_size 1000 refused" -- "$GBR" render "$WORK/bad.json" "${SIZE[@]}" -o "$WORK/b.exr"
+expect_stderr "bad.json: lights\[1\]\.shadow\.map_size: must be a power of two" "the message names the path"
+sed 's/"map_size": 1024/"map_sise": 1024/' "$WORK/shadow.json" >"$WORK/bad.json"
+expect_exit 2 "unknown key in shadow refused" -- "$GBR" info "$WORK/bad.json"
+expect_stderr "lights\[1\]\.shadow\.map_sise" "the unknown key's path"
+
+# The reference: exact shadow rays. Its image differs from the unshadowed one where the cube
+# shadows the floor, and it carries shadowed.X.
+expect_exit 0 "reference, shadowed" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/ref.exr" --quiet
+expect_exit 0 "reference, --shadows off" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/ref-off.exr" --quiet --shadows off
+expect_exit 1 "the shadow darkens the reference" -- "$GBR" diff "$WORK/ref.exr" "$WORK/ref-off.exr" --max-abs 1e-3
+expect_exit 0 "reference --layers=all" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/all.exr" --quiet --layers=all
+expect_exit 0 "reference --layers shadowed,Z" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/two.exr" --quiet --layers shadowed,Z
+expect_exit 2 "reference --layers bogus" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/x.exr" --layers bogus
+expect_stderr "--layers: unknown layer 'bogus'" "the unknown layer is named"
+if command -v exrheader >/dev/null 2>&1; then
+    channels() { exrheader "$1" | sed -n 's/^ \+\([A-Za-z.]*\), \+32-bit floating-point.*/\1/p' | tr '\n' ' '; }
+    got="$(channels "$WORK/ref.exr")"
+    [[ "$got" == "A B G R ambient.B ambient.G ambient.R diffuse.B diffuse.G diffuse.R emission.B emission.G emission.R object primitive shadowed.X specular.B specular.G specular.R " ]] &&
+        pass "the default reference output adds shadowed.X" || fail "default reference channels: $got"
+    got="$(channels "$WORK/ref-off.exr")"
+    [[ "$got" != *shadowed* ]] && pass "no shadowed.X without a shadow-casting light" || fail "--shadows off channels: $got"
+    got="$(channels "$WORK/all.exr")"
+    for ch in N.X P.Z Z material object primitive shadowed.X diffuse.R; do
+        [[ " $got" == *" $ch "* ]] && pass "--layers=all writes $ch" || fail "--layers=all lacks $ch: $got"
+    done
+    got="$(channels "$WORK/two.exr")"
+    [[ "$got" == "A B G R Z shadowed.X " ]] && pass "--layers shadowed,Z writes those beside RGBA" || fail "--layers shadowed,Z: $got"
+else
+    echo "exrheader not installed: the channel lists are not checked (package openexr)"
+fi
+finish
