@@ -9,8 +9,7 @@ cat >"$WORK/shadow.json" <<'JSON'
 { "format": "gbr-scene/1",
   "camera": { "position": [0, 4, 4], "target": [0, 0, 0] },
   "lights": [ { "type": "directional", "direction": [0, -1, -0.2], "intensity": [0.2, 0.2, 0.2] },
-              { "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "cutoff_deg": 50,
-                "shadow": { "map_size": 1024 } } ],
+              { "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "shadow": { "map_size": 1024 } } ],
   "objects": [ { "mesh": "plane", "scale": [6, 1, 6] },
                { "mesh": "cube", "translate": [0, 1, 0], "scale": [0.6, 0.1, 0.6] } ] }
 JSON
@@ -51,6 +50,8 @@ expect_exit 0 "reference, shadowed" -- "$GBR" reference "$WORK/shadow.json" "${S
 expect_exit 0 "reference, --shadows off" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/ref-off.exr" --quiet --shadows off
 expect_exit 1 "the shadow darkens the reference" -- "$GBR" diff "$WORK/ref.exr" "$WORK/ref-off.exr" --max-abs 1e-3
 expect_exit 0 "reference --layers=all" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/all.exr" --quiet --layers=all
+expect_exit 0 "reference, a bare --layers" -- "$GBR" reference "$WORK/shadow.json" --layers "${SIZE[@]}" -o "$WORK/bare.exr" --quiet
+cmp -s "$WORK/bare.exr" "$WORK/all.exr" && pass "a bare --layers is --layers=all" || fail "a bare --layers differs from --layers=all"
 expect_exit 0 "reference --layers shadowed,Z" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/two.exr" --quiet --layers shadowed,Z
 expect_exit 2 "reference --layers bogus" -- "$GBR" reference "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/x.exr" --layers bogus
 expect_stderr "--layers: unknown layer 'bogus'" "the unknown layer is named"

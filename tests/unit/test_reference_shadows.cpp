@@ -124,7 +124,9 @@ Tally classify(const Scene& scene, const std::function<Expected(const glm::dvec3
                 ++t.misclassified;
             }
             // V multiplies the diffuse and specular terms; the ambient is never shadowed.
-            if (p.shadowed == 1) EXPECT_EQ(p.diffuse, glm::dvec3(0.0));
+            if (p.shadowed == 1) {
+                EXPECT_EQ(p.diffuse, glm::dvec3(0.0));
+            }
             EXPECT_GT(p.ambient.r, 0.0);
         }
     return t;
@@ -221,7 +223,7 @@ TEST(ReferenceShadows, UnoccludedPlaneHasNoShadowedPixelUpTo80Degrees) {
         }
 }
 
-TEST(ReferenceShadows, BlendedSurfaceCastsNoShadowButReceivesOne) {
+TEST(ReferenceShadows, BlendedSurfaceCastsNoShadow) {
     const Rect square{-0.5, 0.5, -0.5, 0.5, 1.0};
     const Light light = directionalShadow({1.5, -1.0, 0.0});
     auto scene = [&](double opacity) {
@@ -263,8 +265,9 @@ TEST(ReferenceShadows, BlendedSurfaceReceivesShadows) {
     };
     ReferenceOptions options;
     options.progress = false;
-    auto shadowed = ReferenceRenderer::make(scene(true), options);
-    auto unshadowed = ReferenceRenderer::make(scene(false), options);
+    const Scene with = scene(true), without = scene(false);  // the renderers borrow them
+    auto shadowed = ReferenceRenderer::make(with, options);
+    auto unshadowed = ReferenceRenderer::make(without, options);
     ASSERT_TRUE(shadowed && unshadowed);
     // Pixel centres: (74, 44) at x = -0.31, z = -0.03 (in the roof's shadow on the pane; the
     // floor below it is lit); (85, 44) at x = 0.28 (outside it, floor lit too).
@@ -298,7 +301,7 @@ TEST(ReferenceShadows, MaskedOccluderCastsOnlyWhereAlphaPasses) {
         return rectShadow(kept, q, 1.0);
     });
     EXPECT_EQ(t.misclassified, 0);
-    EXPECT_GT(t.shadowed, 150);
+    EXPECT_GT(t.shadowed, 100);  // 0.8 x 0.8 m: about 207 pixels, 132 of them outside the band
     EXPECT_GT(cut_region, 100) << "the cut-out half's would-be shadow is tested, and found lit";
 }
 
