@@ -80,7 +80,16 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
         command.add_option("--shadow-budget", o.shadow_budget_mb,
                            "memory for GL shadow maps in MB (SPEC 4.5; GL shadow maps are not built yet, so it "
                            "bounds nothing yet: shadows are exact in gbr reference only)")
-            ->check(CLI::Range(0, 1 << 20))
+            // Not CLI::Range: its "INT in [0 - 1048576]" would take the place of the type and default in --help.
+            ->check(CLI::Validator(
+                [](std::string& value) {
+                    const bool digits = !value.empty() && value.size() <= 7 &&
+                                        std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+                    return digits && std::stol(value) <= (1L << 20)
+                               ? std::string()
+                               : "must be a whole number of MB in 0..1048576, got '" + value + "'";
+                },
+                "", "shadow-budget"))
             ->capture_default_str();
     }
     if (set.explain)

@@ -26,8 +26,8 @@ public:
             ->capture_default_str();
         layers_option_ = command_->add_option(
             "--layers", layers_,
-            "write, beside R G B A, the exact layers of SPEC 8: alone (or =all) every one of " + layerList() +
-                "; or a comma-separated subset");
+            "write, beside R G B A, the layers of SPEC 8 it computes exactly (alone or =all: every one); "
+            "comma-separated: " + layerList());
         layers_option_->expected(0, 1);
         command_->add_option("--threads", threads_, "worker threads (0 = all cores)")->capture_default_str();
         command_->add_flag("--half", half_, "half-float colour channels");

@@ -32,6 +32,7 @@ expect_stderr "warning: lights 0 and 1 cast shadows in the reference only; GL sh
     "--shadows on: every light casts, and the warning names them"
 expect_exit 0 "--shadow-budget 64" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 64 --quiet
 expect_exit 2 "--shadow-budget -1 refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget -1
+expect_stderr "must be a whole number of MB in 0..1048576, got .-1." "--shadow-budget -1: the message says the range"
 expect_exit 2 "--shadows maybe refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadows maybe
 # GL has no shadow maps yet: the shadowed scene's image is the unshadowed one, bit for bit.
 expect_exit 0 "GL: shadowed scene = plain scene" -- "$GBR" diff "$WORK/gl.exr" "$WORK/off.exr" --max-abs 0
