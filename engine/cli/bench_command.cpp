@@ -16,8 +16,8 @@
 #include "scene/camera_choice.h"
 #include "scene/light_generator.h"
 #include "scene/scene_loader.h"
-#include "util/file_read.h"
 #include "scene/shadow_mode.h"
+#include "util/file_read.h"
 #include "util/resources.h"
 
 #include <nlohmann/json.hpp>
