@@ -222,14 +222,20 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
     return scene;
 }
 
+Result<void> checkCutoff(double cutoff) {
+    if (std::isfinite(cutoff) && cutoff >= 0.0) return {};
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", cutoff);
+    return badInput(std::string("--cutoff: must be a finite number >= 0, got ") + got);
+}
+
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     RenderOptions r;
     if (auto strategy = strategyFromName(o.lighting)) r.strategy = *strategy;
     else return badInput("--lighting " + o.lighting + ": unknown strategy (available: auto, forward, deferred-naive, volumes, tiled, clustered)");
     if (o.gbuffer == "compact") r.gbuffer = GBufferLayoutKind::Compact;
     else if (o.gbuffer != "full") return badInput("--gbuffer " + o.gbuffer + ": unknown layout (available: full, compact)");
-    if (!(o.cutoff >= 0.0) || o.cutoff > 1e30)
-        return badInput("--cutoff: must be a finite number >= 0");
+    if (auto ok = checkCutoff(o.cutoff); !ok) return std::unexpected(ok.error());
     r.cutoff = o.cutoff;
     r.tile_size = o.tile_size;
     return r;

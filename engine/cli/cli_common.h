@@ -67,6 +67,9 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
 
 Result<RenderOptions> renderOptionsFrom(const CommonOptions& options);
 
+// --cutoff EPS: a finite number >= 0; the message repeats what was given ("got nan").
+Result<void> checkCutoff(double cutoff);
+
 // --exposure X|auto (SPEC 1): X, a finite number > 0, replaces the scene's exposure when the
 // scene is loaded (loadSceneForCommand); `auto` is decided on the rendered frame by
 // applyAutoExposure. A bad value is BadInput.

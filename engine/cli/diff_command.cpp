@@ -75,21 +75,24 @@ public:
     int run() override {
         for (const auto& [name, value] : {std::pair{"--max-abs", max_abs_}, std::pair{"--min-psnr", min_psnr_}})
             if (value && std::isnan(*value)) return report(Error{ExitCode::BadInput, std::string(name) + ": must be a number, got nan"});
-        if (!std::isfinite(exposure_) || !(exposure_ > 0.0))
-            return report(Error{ExitCode::BadInput, "--exposure: must be a finite number > 0"});
+        if (!std::isfinite(exposure_) || !(exposure_ > 0.0)) {
+            char got[32];
+            std::snprintf(got, sizeof got, "%g", exposure_);
+            return report(Error{ExitCode::BadInput, std::string("--exposure: must be a finite number > 0, got ") + got});
+        }
         auto a = loadChannels(a_);
         if (!a) return report(a.error());
         auto b = loadChannels(b_);
         if (!b) return report(b.error());
-        warnOnMixedKinds();
         MetricsOptions options;
         options.tonemap = {tonemapFromName(tonemap_), exposure_};
+        options.label_a = a_;
+        options.label_b = b_;
+        // The messages name the files themselves; the warning about what the numbers measure
+        // only once there are numbers.
         auto metrics = compareImages(*a, *b, options);
-        if (!metrics) {
-            Error e = metrics.error();
-            e.message = "A = " + a_ + ", B = " + b_ + ": " + e.message;
-            return report(e);
-        }
+        if (!metrics) return report(metrics.error());
+        warnOnMixedKinds();
         const std::vector<ThresholdCheck> checks = checkThresholds(*metrics, max_abs_, min_psnr_);
         bool passed = true;
         for (const ThresholdCheck& c : checks) passed &= c.passed;

@@ -33,7 +33,7 @@ public:
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR")
             return badInput(output_ + ": the reference writes EXR only (linear float)");
-        if (!(options_.cutoff >= 0.0)) return badInput("--cutoff: must be >= 0");
+        if (auto ok = checkCutoff(options_.cutoff); !ok) return ok;
         if (threads_ < 0) return badInput("--threads: must be >= 0");
         auto scene = loadSceneForCommand(scene_path_, options_);
         if (!scene) return std::unexpected(scene.error());

@@ -1,5 +1,7 @@
 #include "image/metrics.h"
 
+#include "image/channel_names.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -49,7 +51,7 @@ Result<View> viewOf(const ChannelImage& image, const std::string& label) {
                             std::to_string(channel.values.size()) + " values, expected " +
                             std::to_string(count));
     View view{image.width, image.height, plane("R"), plane("G"), plane("B"),
-              plane("A"), plane("object"), plane("primitive")};
+              plane("A"), plane(kObjectChannel), plane(kPrimitiveChannel)};
     for (auto [p, name] : {std::pair{view.r, "R"}, {view.g, "G"}, {view.b, "B"}})
         if (!p) return badInput(label + ": has no " + std::string(name) + " channel to compare");
     return view;
@@ -74,9 +76,10 @@ NonFiniteCounts countNonFinite(const View& v) {
 
 Result<ImageMetrics> compareViews(const View& a, const View& b, const MetricsOptions& options) {
     if (a.width != b.width || a.height != b.height)
-        return badInput(options.label_a + " and " + options.label_b + ": sizes differ: " +
-                        std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
-                        std::to_string(b.width) + "x" + std::to_string(b.height));
+        return badInput("cannot compare images of different sizes: " + options.label_a + " is " +
+                        std::to_string(a.width) + "x" + std::to_string(a.height) + ", " +
+                        options.label_b + " is " + std::to_string(b.width) + "x" +
+                        std::to_string(b.height));
     ImageMetrics m;
     m.width = a.width;
     m.height = a.height;

@@ -10,7 +10,9 @@
 
 #include <cctype>
 #include <cmath>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 namespace gbr::scene_json {
 namespace {
@@ -81,7 +83,11 @@ Result<int> readMaterialRef(const Node& node, const MaterialIndex& materials) {
     if (!material || material->json().is_null()) return -1;
     GBR_TRY_ASSIGN(const std::string name, readString(*material));
     auto it = materials.find(name);
-    if (it == materials.end()) return material->error("unknown material '" + name + "'");
+    if (it == materials.end()) {
+        std::vector<std::string_view> names;
+        for (const auto& entry : materials) names.push_back(entry.first);
+        return material->error("unknown material '" + name + "'" + didYouMean(nearestName(name, names)));
+    }
     return it->second;
 }
 
@@ -137,8 +143,11 @@ Result<void> readObject(const Node& object, std::size_t i, const ParseContext& c
     }
     if (hasGltfExtension(mesh))
         return readGltfObject(object, mesh_node, mesh, context, materials, object_index, scene);
-    return mesh_node.error("unknown primitive '" + mesh +
-                           "' (expected plane, cube, sphere, cylinder, torus, or a .gltf/.glb path)");
+    static constexpr std::string_view kPrimitives[] = {"plane", "cube", "sphere", "cylinder", "torus"};
+    const std::string_view nearest = nearestName(mesh, kPrimitives);
+    return mesh_node.error("unknown primitive '" + mesh + "' (" +
+                           (nearest.empty() ? "" : "did you mean '" + std::string(nearest) + "'? ") +
+                           "expected plane, cube, sphere, cylinder, torus, or a .gltf/.glb path)");
 }
 
 }  // namespace

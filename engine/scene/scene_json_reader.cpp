@@ -17,6 +17,15 @@ bool isPlainKey(std::string_view key) {
     });
 }
 
+char lower(char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; }
+
+std::string lowered(std::string_view text) {
+    std::string out(text);
+    for (char& c : out) c = lower(c);
+    return out;
+}
+
+// Levenshtein distance, ignoring case (a capital is a slip, not a different word).
 std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -24,7 +33,7 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
         std::size_t diagonal = row[0];
         row[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t substitute = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+            const std::size_t substitute = diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
             diagonal = row[j];
             row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitute});
         }
@@ -42,6 +51,38 @@ std::string joinKeys(std::span<const std::string_view> keys) {
 }
 
 }  // namespace
+
+std::string_view nearestName(std::string_view given, std::span<const std::string_view> candidates) {
+    const std::string key = lowered(given);
+    // 1. The same name in another case ("Sphere").
+    for (std::string_view candidate : candidates)
+        if (lowered(candidate) == key) return candidate;
+    // 2. A part of a name, or a name with something added ("fov" for "fov_y_deg",
+    //    "intensity_rgb" for "intensity"): the closest such one. Three letters at least, so
+    //    that "a" does not match every name with an a in it.
+    constexpr std::size_t kMinPart = 3;
+    std::string_view nearest;
+    std::size_t best = std::string_view::npos;
+    for (std::string_view candidate : candidates) {
+        const std::string name = lowered(candidate);
+        const bool part = (key.size() >= kMinPart && name.find(key) != std::string::npos) ||
+                          (name.size() >= kMinPart && key.find(name) != std::string::npos);
+        const std::size_t distance = editDistance(key, name);
+        if (part && distance < best) best = distance, nearest = candidate;
+    }
+    if (!nearest.empty()) return nearest;
+    // 3. A typo: within a third of the name's letters.
+    best = key.size() / 3 + 2;
+    for (std::string_view candidate : candidates) {
+        const std::size_t distance = editDistance(key, candidate);
+        if (distance < best) best = distance, nearest = candidate;
+    }
+    return nearest;
+}
+
+std::string didYouMean(std::string_view nearest) {
+    return nearest.empty() ? std::string() : " (did you mean '" + std::string(nearest) + "'?)";
+}
 
 void ProblemList::add(const Error& error) {
     if (reported_.size() < kMaxReported) reported_.push_back(error);
@@ -142,15 +183,9 @@ Result<void> checkObject(const Node& node, std::span<const std::string_view> all
         return node.error("expected an object, got " + describeType(node.json()));
     for (const auto& [key, value] : node.json().items()) {
         if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-        std::string problem = "unknown key";
-        std::string_view nearest;
-        std::size_t best = key.size() / 3 + 1;  // a typo, not a different word
-        for (std::string_view candidate : allowed) {
-            const std::size_t distance = editDistance(key, candidate);
-            if (distance <= best) best = distance, nearest = candidate;
-        }
-        if (!nearest.empty()) problem += " (did you mean '" + std::string(nearest) + "'?)";
-        else problem += " (expected one of: " + joinKeys(allowed) + ")";
+        const std::string_view nearest = nearestName(key, allowed);
+        const std::string problem = "unknown key" + (nearest.empty() ? " (expected one of: " + joinKeys(allowed) + ")"
+                                                                     : didYouMean(nearest));
         return errorAt(node.file(), node.childPath(key), problem);
     }
     return {};

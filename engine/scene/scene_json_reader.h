@@ -106,6 +106,13 @@ std::string describeType(const Json& value);
 std::string formatNumber(double value);
 std::string formatVec3(const glm::dvec3& value);
 
+// The candidate a user most likely meant by `given`, or empty: the same name in another case,
+// else the closest name that contains `given` or is contained in it (3 letters at least),
+// else the closest within an edit distance of a third of `given`'s length (case ignored).
+std::string_view nearestName(std::string_view given, std::span<const std::string_view> candidates);
+// " (did you mean 'NEAREST'?)", or "" when `nearest` is empty.
+std::string didYouMean(std::string_view nearest);
+
 // `node` must be an object whose keys are all in `allowed`; a stray key is reported with
 // the nearest allowed spelling when there is one.
 Result<void> checkObject(const Node& node, std::span<const std::string_view> allowed);

@@ -40,7 +40,15 @@ expect_exit 2 "unknown --tonemap" -- "$GBR" diff --tonemap filmic "$WORK/showcas
 expect_stderr "^gbr: error: --tonemap: 'filmic' is not one of clamp, reinhard, aces" "unknown tonemap named"
 for bad in 0 -1 inf; do
     expect_exit 2 "--exposure $bad" -- "$GBR" diff --exposure "$bad" "$WORK/showcase.exr" "$WORK/ambient.exr"
+    expect_stderr "^gbr: error: --exposure: must be a finite number > 0, got $bad$" "--exposure $bad repeated"
 done
+
+# Different sizes: one line naming both files with their sizes, and no warning about what the
+# (absent) numbers would measure, even for a PNG against an EXR.
+"$GBR" render "$S/showcase.json" --size 32x18 -o "$WORK/small.exr" -q || fail "render small.exr"
+expect_exit 2 "different sizes" -- "$GBR" diff "$WORK/showcase.png" "$WORK/small.exr"
+[[ "$(cat "$WORK/err.txt")" == "gbr: error: cannot compare images of different sizes: $WORK/showcase.png is 48x27, $WORK/small.exr is 32x18" ]] &&
+    pass "different sizes: one line naming both files and sizes" || { fail "different sizes said:"; sed 's/^/  | /' "$WORK/err.txt"; }
 
 # A PNG against an EXR: a warning naming both; two EXRs or two PNGs: none.
 expect_exit 0 "PNG against EXR" -- "$GBR" diff "$WORK/showcase.png" "$WORK/showcase.exr"

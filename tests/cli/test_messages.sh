@@ -14,9 +14,16 @@ expect_usage() {
         fail "$what: CLI11 wording left: $(cat "$WORK/err.txt")"; else pass "$what: no CLI11 wording"; fi
     [[ $(wc -l < "$WORK/err.txt") == 1 ]] && pass "$what: one line" || fail "$what: $(wc -l < "$WORK/err.txt") lines"
 }
+printf '{ "format": "gbr-scene/1", "camera": { "fov": 60 } }' > "$WORK/fov.json"
+printf '{ "format": "gbr-scene/1", "objects": [ { "mesh": "Sphere" } ] }' > "$WORK/Sphere.json"
 expect_usage "option given twice" "--output: given 2 times; give it once \(see gbr render --help\)" -- render -o a.png -o b.png
 expect_usage "option without its value" "--size: needs a value after it" -- render --size
 expect_usage "number expected" "--cutoff: expected a number, got 'abc'" -- render --cutoff abc
+expect_usage "--cutoff nan" "--cutoff: must be a finite number >= 0, got nan" -- render --cutoff nan -o "$WORK/nan.png"
+expect_usage "--cutoff -1" "--cutoff: must be a finite number >= 0, got -1" -- render --cutoff -1 -o "$WORK/nan.png"
+expect_usage "--cutoff inf (reference)" "--cutoff: must be a finite number >= 0, got inf" -- reference --cutoff inf -o "$WORK/nan.exr"
+expect_usage "misspelt key" ".*camera\.fov: unknown key \(did you mean 'fov_y_deg'\?\)" -- render "$WORK/fov.json" -o "$WORK/fov.png"
+expect_usage "capitalised primitive" ".*objects\[0\]\.mesh: unknown primitive 'Sphere' \(did you mean 'sphere'\? expected" -- render "$WORK/Sphere.json" -o "$WORK/fov.png"
 expect_usage "integer expected" "--threads: expected an integer, got 'x' \(see gbr reference --help\)" -- reference --threads x
 expect_usage "value not among the choices" "--backend: 'vulkan' is not one of auto, egl, osmesa" -- render --backend vulkan
 expect_usage "unknown strategy" "--lighting: 'volume' is not one of auto, forward, deferred-naive, volumes, tiled, clustered" -- render --lighting volume

@@ -346,7 +346,7 @@ TEST(SceneJsonMessages, ExactText) {
     EXPECT_EQ(errorOf(R"("materials": {"wood": {"k_diffuse": "0.6"}})"),
               "scene.json: materials.wood.k_diffuse: expected a number, got string");
     EXPECT_EQ(errorOf(R"("objects": [{"mesh": "cube"}, {"mesh": "sphre"}])"),
-              "scene.json: objects[1].mesh: unknown primitive 'sphre' (expected plane, cube, sphere, "
+              "scene.json: objects[1].mesh: unknown primitive 'sphre' (did you mean 'sphere'? expected plane, cube, sphere, "
               "cylinder, torus, or a .gltf/.glb path)");
     EXPECT_EQ(errorOf(R"("objects": [{"mesh": "cube", "scal": [1, 1, 1]}])"),
               "scene.json: objects[0].scal: unknown key (did you mean 'scale'?)");
@@ -361,6 +361,29 @@ TEST(SceneJsonMessages, ExactText) {
               "scene.json: lights[0].position: required key is missing");
     EXPECT_EQ(errorOf(R"("image": {"width": 20000})"),
               "scene.json: image.width: must be an integer in 1..16384, got 20000");
+}
+
+// "Did you mean": the same name in another case first, then a name that contains what was
+// typed (or is contained in it), then a typo. Before, by edit distance alone, "fov" (2 edits
+// from "far", 6 from "fov_y_deg") suggested 'far', and a primitive name got no suggestion.
+TEST(SceneJsonMessages, DidYouMeanPrefersCaseThenPartsThenTypos) {
+    using scene_json::nearestName;
+    const std::vector<std::string_view> camera = {"position", "target", "direction", "up",
+                                                  "fov_y_deg", "near", "far"};
+    EXPECT_EQ(nearestName("fov", camera), "fov_y_deg");
+    EXPECT_EQ(nearestName("FOV_Y", camera), "fov_y_deg");
+    EXPECT_EQ(nearestName("camera_position", camera), "position");
+    EXPECT_EQ(nearestName("fra", camera), "far");  // a typo, no part
+    EXPECT_EQ(nearestName("zoom", camera), "");    // nothing near: no guess
+    EXPECT_EQ(nearestName("u", camera), "up");     // 1 edit of a 1-letter key is a typo
+    const std::vector<std::string_view> primitives = {"plane", "cube", "sphere", "cylinder", "torus"};
+    EXPECT_EQ(nearestName("Sphere", primitives), "sphere");
+    EXPECT_EQ(nearestName("SPHERE", primitives), "sphere");
+    EXPECT_EQ(nearestName("spheres", primitives), "sphere");
+    EXPECT_EQ(nearestName("teapot", primitives), "");
+    EXPECT_EQ(nearestName("e", primitives), "");  // too short to be a part of anything
+    EXPECT_EQ(errorOf(R"("materials": {"wood": {}}, "objects": [{"mesh": "cube", "material": "Wood"}])"),
+              "scene.json: objects[0].material: unknown material 'Wood' (did you mean 'wood'?)");
 }
 
 TEST(SceneJsonMessages, DeepNestingIsRefused) {
@@ -442,7 +465,7 @@ const Rejection kRejections[] = {
     {R"("camera": {"near": 0})", "camera.near: must be > 0, got 0"},
     {R"("camera": {"near": 10, "far": 5})", "camera.far: far (5) must be greater than near (10)"},
     {R"("camera": {"far": "forever"})", "camera.far: expected a number or \"infinite\", got 'forever'"},
-    {R"("camera": {"fov": 60})", "camera.fov: unknown key"},
+    {R"("camera": {"fov": 60})", "camera.fov: unknown key (did you mean 'fov_y_deg'?)"},
     // materials
     {R"("materials": {"default": {}})", "materials.default: 'default' is the built-in default material"},
     {R"("materials": {"m": 3})", "materials.m: expected an object, got number"},
@@ -511,7 +534,9 @@ const Rejection kRejections[] = {
     // objects
     {R"("objects": [{"material": "x"}])", "objects[0].mesh: required key is missing"},
     {R"("objects": [{"mesh": 3}])", "objects[0].mesh: expected a string, got number"},
-    {R"("objects": [{"mesh": "Cube"}])", "objects[0].mesh: unknown primitive 'Cube'"},
+    {R"("objects": [{"mesh": "Cube"}])", "objects[0].mesh: unknown primitive 'Cube' (did you mean 'cube'?"},
+    {R"("objects": [{"mesh": "Sphere"}])", "objects[0].mesh: unknown primitive 'Sphere' (did you mean 'sphere'?"},
+    {R"("objects": [{"mesh": "teapot"}])", "objects[0].mesh: unknown primitive 'teapot' (expected plane"},
     {R"("objects": [{"mesh": "model.obj"}])", "objects[0].mesh: unknown primitive 'model.obj'"},
     {R"("objects": [{"mesh": "sphere", "segments": 2}])", "objects[0].segments: must be an integer in 3..1024, got 2"},
     {R"("objects": [{"mesh": "torus", "segments": 1025}])", "objects[0].segments: must be an integer in 3..1024, got 1025"},
