@@ -30,6 +30,12 @@ struct PassState {
     // No near/far clipping, depth clamped to [0, 1] instead (the light volumes: a proxy that
     // crosses the near or far plane still covers every pixel it holds).
     bool depth_clamp = false;
+    // Polygon offset in units of the depth buffer's resolution (glPolygonOffset(0, units)),
+    // 0 = off. The transparency pass pushes its surfaces back by a few units so that one lying
+    // in an opaque surface's plane is behind it everywhere, as the reference decides such
+    // ties, instead of in front wherever its depth happens to round nearer (docs/accuracy.md,
+    // "Coplanar hits").
+    float depth_offset_units = 0.0f;
     int viewport_width = 0;
     int viewport_height = 0;
 };
@@ -56,6 +62,12 @@ inline void applyPassState(const PassState& s) {
     }
     if (s.depth_clamp) glEnable(GL_DEPTH_CLAMP);
     else glDisable(GL_DEPTH_CLAMP);
+    if (s.depth_offset_units != 0.0f) {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(0.0f, s.depth_offset_units);
+    } else {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
     applyFaceCulling(FaceCulling::None);  // per draw, by the passes that draw meshes
     glFrontFace(GL_CCW);
     glViewport(0, 0, s.viewport_width, s.viewport_height);

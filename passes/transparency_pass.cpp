@@ -12,6 +12,13 @@
 #include <span>
 
 namespace gbr {
+namespace {
+// In units of the depth buffer's resolution at the surface (2^(e - 23) for a 32-bit float
+// depth of exponent e): 8 x 2^-23 = 9.5e-7 of the depth, SPEC 4.1's position precision
+// (1e-6), which the reference applies to the same test (hiddenByOpaque); above the rounding of
+// two planes' interpolated depths (docs/accuracy.md, "Coplanar hits").
+constexpr float kCoplanarDepthOffsetUnits = 8.0f;
+}  // namespace
 
 double viewDepth(const glm::dmat4& model_view, const glm::dvec3& local) {
     return -(model_view * glm::dvec4(local, 1.0)).z;
@@ -125,8 +132,11 @@ void addTransparencyPass(PassGraph& graph, const FrameContext& frame) {
         auto fb = res.framebuffer({resource::kBlendedRadiance}, kDepthAttachment);
         if (!fb) return std::unexpected(fb.error());
         (*fb)->bind();
-        // Tested against the opaque depth, never written.
+        // Tested against the opaque depth, never written; pushed back (smaller depth, reversed-Z)
+        // by kCoplanarDepthOffsetUnits so that a transparent face in an opaque one's plane fails
+        // the test everywhere, not wherever its interpolated depth rounds nearer.
         applyPassState({.depth_test = true, .depth_func = GL_GREATER, .depth_write = false, .blend_over = true,
+                        .depth_offset_units = -kCoplanarDepthOffsetUnits,
                         .viewport_width = res.width(), .viewport_height = res.height()});
         (*program)->use();
         for (std::size_t k = 0; k < order.size(); ++k)

@@ -44,15 +44,37 @@ struct BvhHit {
 std::optional<BvhHit> intersectTriangle(const Ray& ray, const BvhTriangle& triangle,
                                         double t_min, double t_max);
 
+// Coplanar surfaces meet a ray at one distance up to rounding (a box resting on a floor, a
+// decal in a wall): which one rounds nearer is noise, pixel by pixel. Two hits within
+// tieWindow of each other are therefore one distance, and a fixed rule picks between them
+// (docs/accuracy.md, "Coplanar hits"): the window is far above the double rounding of the
+// intersection (~1e-15 t) and far below what a 32-bit float depth buffer resolves
+// (~1.2e-7 t), so only surfaces that no renderer can order are tied, and GL and the
+// reference order all others alike.
+inline constexpr double kTieRelative = 1e-9;
+inline double tieWindow(double t) { return kTieRelative * std::max(1.0, std::abs(t)); }
+inline bool sameDistance(double a, double b) {
+    return std::abs(a - b) <= tieWindow(std::max(std::abs(a), std::abs(b)));
+}
+
+// Among tied hits the one drawn first wins, as a depth test that fails on equal depth
+// resolves an exact tie: the lower instance (scene order), then the lower triangle.
+inline bool precedes(const BvhHit& a, const BvhTriangle& ta, const BvhHit& b, const BvhTriangle& tb) {
+    if (!sameDistance(a.t, b.t)) return a.t < b.t;
+    return ta.instance != tb.instance ? ta.instance < tb.instance : ta.triangle < tb.triangle;
+}
+
 class Bvh {
 public:
     Bvh() = default;
     // Triangles with a non-finite vertex or zero area can never be hit and are dropped.
     static Bvh build(std::vector<BvhTriangle> triangles);
 
-    // The nearest hit with t in [t_min, t_max] that `accept(const BvhHit&) -> bool` keeps.
-    // The filter rejects what the ray passes through (back faces of single-sided materials,
-    // alpha-masked texels, transparent surfaces when looking for the opaque one).
+    // The nearest hit with t in [t_min, t_max] that `accept(const BvhHit&) -> bool` keeps,
+    // hits within tieWindow of each other ordered by `precedes` (so the result does not depend
+    // on rounding or on the traversal order). The filter rejects what the ray passes through
+    // (back faces of single-sided materials, alpha-masked texels, transparent surfaces when
+    // looking for the opaque one).
     template <class Accept>
     std::optional<BvhHit> nearestHit(const Ray& ray, double t_min, double t_max,
                                      Accept&& accept) const;
@@ -136,6 +158,7 @@ std::optional<BvhHit> Bvh::nearestHit(const Ray& ray, double t_min, double t_max
                                       Accept&& accept) const {
     std::optional<BvhHit> best;
     if (nodes_.empty() || !(t_min <= t_max)) return best;
+    const double t_limit = t_max;
     const RayBox rb = prepare(ray);
     constexpr double kMiss = std::numeric_limits<double>::infinity();
     // Each pending node keeps its entry distance, so nodes behind a hit found meanwhile are
@@ -154,11 +177,13 @@ std::optional<BvhHit> Bvh::nearestHit(const Ray& ray, double t_min, double t_max
         if (node.count > 0) {
             for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
                 auto hit = intersectTriangle(ray, triangles_[k], t_min, t_max);
-                if (!hit || (best && hit->t >= best->t)) continue;
+                if (!hit) continue;
                 hit->primitive = k;
+                if (best && !precedes(*hit, triangles_[k], *best, triangles_[best->primitive])) continue;
                 if (!accept(*hit)) continue;
                 best = hit;
-                t_max = hit->t;
+                // Farther hits can no longer win, tied ones still can.
+                t_max = std::min(t_limit, hit->t + tieWindow(hit->t));
             }
             continue;
         }

@@ -1,5 +1,6 @@
 #include "reference/reference_renderer.h"
 
+#include "image/channel_names.h"
 #include "reference/camera_rays.h"
 #include "reference/hit_surface.h"
 #include "reference/message.h"
@@ -33,13 +34,21 @@ struct TransparentHit {
 // through a shared edge (Möller–Trumbore's inclusive edges may report both, where the
 // rasterizer's fill rule draws one): keep only the first.
 bool sameSurface(const Bvh& bvh, const TransparentHit& a, const TransparentHit& b) {
-    if (a.instance != b.instance) return false;
-    if (std::abs(a.hit.t - b.hit.t) > 1e-9 * std::max(1.0, std::abs(a.hit.t))) return false;
+    if (a.instance != b.instance || !sameDistance(a.hit.t, b.hit.t)) return false;
     auto unitNormal = [&bvh](const BvhHit& h) {
         const BvhTriangle& t = bvh.triangles()[h.primitive];
         return glm::normalize(glm::cross(t.v1 - t.v0, t.v2 - t.v0));
     };
     return glm::dot(unitNormal(a.hit), unitNormal(b.hit)) > 1.0 - 1e-9;
+}
+
+// A transparent surface must lie more than SPEC 4.1's position precision, kOnThePoint (1 + t),
+// in front of the opaque hit to be seen; the GL transparency pass pushes its surfaces back by
+// the same share of the depth (kCoplanarDepthOffsetUnits, 8 x 2^-23 = 9.5e-7). Closer than
+// that (a glass box resting on the floor) both sides put it behind, at every pixel, where the
+// last bits of each depth used to decide (docs/accuracy.md, "Coplanar hits").
+bool hiddenByOpaque(double t, double t_opaque) {
+    return t >= t_opaque - kOnThePoint * (1.0 + t_opaque);
 }
 
 class PixelTracer {
@@ -89,12 +98,13 @@ public:
 
 private:
     // Transparent surfaces strictly in front of the opaque hit (the depth test), back to
-    // front with "over", each lit by the same equations as an opaque surface.
+    // front with "over", each lit by the same equations as an opaque surface; one within
+    // position precision of the opaque hit is behind it (hiddenByOpaque).
     void composite(const Ray& ray, double t_min, double t_limit, bool limit_is_opaque,
                    ReferencePixel& out, std::vector<TransparentHit>& hits) const {
         hits.clear();
         geometry_.bvh.forEachHit(ray, t_min, t_limit, [&](const BvhHit& h) {
-            if (limit_is_opaque && h.t >= t_limit) return;
+            if (limit_is_opaque && hiddenByOpaque(h.t, t_limit)) return;
             if (classifyHit(geometry_, camera_, ray, h) != HitKind::Transparent) return;
             hits.push_back({h, geometry_.bvh.triangles()[h.primitive].instance});
         });
@@ -137,8 +147,8 @@ struct ChannelSet {
         }
         if (options.ids) {
             ids_first = channels.size();
-            add("object");
-            add("primitive");
+            add(kObjectChannel);
+            add(kPrimitiveChannel);
         }
     }
 

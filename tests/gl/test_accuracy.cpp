@@ -127,8 +127,8 @@ ChannelImage toChannelImage(const FrameResult& gl, const FrameResult& ids) {
     for (std::size_t p = 0; p < n; ++p)
         for (int c = 0; c < 4; ++c) out.channels[c].values[p] = gl.radiance.pixels[p * 4 + c];
     if (ids.object_ids.size() == n && ids.primitive_ids.size() == n) {
-        out.channels.push_back({"object", ids.object_ids});
-        out.channels.push_back({"primitive", ids.primitive_ids});
+        out.channels.push_back({"object.X", ids.object_ids});
+        out.channels.push_back({"primitive.X", ids.primitive_ids});
     }
     return out;
 }
@@ -144,8 +144,8 @@ std::vector<float>& channel(ChannelImage& image, const std::string& name) {
 // Marks every pixel whose object (in either image) the filter rejects as background in both,
 // so compareImages measures only the objects kept.
 void keepObjects(ChannelImage& a, ChannelImage& b, const std::function<bool(int)>& keep) {
-    std::vector<float>& oa = channel(a, "object");
-    std::vector<float>& ob = channel(b, "object");
+    std::vector<float>& oa = channel(a, "object.X");
+    std::vector<float>& ob = channel(b, "object.X");
     for (std::size_t p = 0; p < oa.size(); ++p) {
         if (keep(int(oa[p])) && keep(int(ob[p]))) continue;
         oa[p] = ob[p] = -1.0f;
@@ -189,10 +189,10 @@ void print(const Measurement& m, const char* part) {
 
 // The first pixels whose visible triangle differs, for the failure message.
 std::string coverageMismatches(const ChannelImage& a, const ChannelImage& b, int limit = 12) {
-    const ImageChannel* oa = a.find("object");
-    const ImageChannel* pa = a.find("primitive");
-    const ImageChannel* ob = b.find("object");
-    const ImageChannel* pb = b.find("primitive");
+    const ImageChannel* oa = a.find("object.X");
+    const ImageChannel* pa = a.find("primitive.X");
+    const ImageChannel* ob = b.find("object.X");
+    const ImageChannel* pb = b.find("primitive.X");
     if (!oa || !pa || !ob || !pb) return "no ids";
     std::ostringstream out;
     int shown = 0;
@@ -208,8 +208,8 @@ std::string coverageMismatches(const ChannelImage& a, const ChannelImage& b, int
 // Pixels where either image sees a surface and the visible object differs, over the pixels
 // where either sees a surface.
 double objectMismatchShare(const ChannelImage& a, const ChannelImage& b) {
-    const ImageChannel* oa = a.find("object");
-    const ImageChannel* ob = b.find("object");
+    const ImageChannel* oa = a.find("object.X");
+    const ImageChannel* ob = b.find("object.X");
     if (!oa || !ob) return 1.0;
     std::size_t surface = 0, differ = 0;
     for (std::size_t p = 0; p < oa->values.size(); ++p) {
@@ -435,7 +435,7 @@ TEST(Accuracy, AlphaMaskedVertexColours) {
         auto ref = renderReference(scene, {.progress = false, .terms = false});
         if (!ref) return std::size_t(0);
         std::size_t n = 0;
-        for (float o : ref->find("object")->values) n += o == 1.0f;
+        for (float o : ref->find("object.X")->values) n += o == 1.0f;
         return n;
     };
     Scene unmasked = s;
@@ -567,17 +567,24 @@ TEST(Accuracy, GltfDamagedHelmet) {
 // being added), at 160x90 (all of them are 16:9), under the untextured bounds: none samples a
 // texture (the test fails and asks for bounds if one does).
 //
-// Transparent surfaces: KNOWN DISCREPANCY, not hidden by a bound. Under toon-glass.json's
-// glass (a double-sided sphere and cube, opacity 0.35) GL and the reference differ by up to
-// 0.084 (8% of the peak; 193 pixels over 1/255 at 480x270) with or without the outline, while
-// the same scene without the glass agrees to 1.2e-7. The glass cube's bottom face lies in the
-// floor's plane (coplanar hits, issue 23 item 12): lifted by 1 cm, the whole image agrees to
-// 2.1e-4 max abs, 0 pixels over 1/255. Until item 12 decides coplanar hits alike on both
-// sides, pixels where a transparent surface changes the reference's colour
-// (the reference with and without the transparent instances) are therefore measured apart:
-// printed ("under transparency"), not bounded, and left out of the opaque metrics, which keep
-// the untextured bounds. The outline check below covers them all the same.
-//
+// Transparent surfaces: the pixels a transparent surface changes in the reference (the
+// reference with and without the transparent instances) are measured apart, under their own
+// bounds below, and left out of the opaque metrics, which keep the untextured bounds. Under
+// toon-glass.json's glass (a double-sided sphere and cube, opacity 0.35) the cube's bottom
+// face lies in the floor's plane: before issue 23 item 12 the reference composited it
+// wherever its t rounded below the floor's (salt-and-pepper) and GL wherever its depth did (a
+// triangle of the face), 0.084 apart (8% of the peak; 611 pixels under glass at 160x90, 193
+// over 1/255 at 480x270). Both now put a transparent surface within SPEC 4.1's position
+// precision of the opaque one behind it (docs/accuracy.md, "Coplanar hits").
+// What remains is the glass's own float shading against the reference's double: measured
+// 1.2e-6 max abs at 160x90 (0.084 before); 5e-4 leaves room for a pixel like the one where
+// `gbr diff` at 480x270 finds the largest difference, 2.1e-4, inside the sphere.
+constexpr double kUnderTransparencyMaxAbs = 5e-4;
+// Pixels under transparency whose colour differs by more than 1/255 (one 8-bit step at
+// exposure 1): the coplanar case made 193 at 480x270; none is expected, one or two allowed
+// for a sphere pixel whose float and double shading straddle an outline threshold.
+constexpr std::size_t kMaxUnderTransparencyOver8Bit = 2;
+
 // The toon outline (SPEC 4.2) is applied by the GL pass for deferred-naive and by the
 // reference from its own distances and normals by the same rule (util/outline_rule.h,
 // reference/outline.h); forward draws no outline (the plan warns), so forward is compared
@@ -636,26 +643,31 @@ TEST_P(SceneFileAccuracy, AgreesWithItsReference) {
             for (int c = 0; c < 3; ++c)
                 under_transparency[p] = under_transparency[p] || bare->channels[c].values[p] != r.reference.channels[c].values[p];
         double worst = 0.0;
-        std::size_t worst_p = 0, count = 0;
+        std::size_t worst_p = 0, count = 0, over_8bit = 0;
         for (std::size_t p = 0; p < under_transparency.size(); ++p) {
             if (!under_transparency[p]) continue;
             ++count;
-            for (int c = 0; c < 3; ++c) {
-                const double d = std::abs(double(r.gl[1].second.channels[c].values[p]) - r.reference.channels[c].values[p]);
-                if (d > worst) worst = d, worst_p = p;
-            }
+            double pixel_worst = 0.0;
+            for (int c = 0; c < 3; ++c)
+                pixel_worst = std::max(pixel_worst, std::abs(double(r.gl[1].second.channels[c].values[p]) -
+                                                             r.reference.channels[c].values[p]));
+            over_8bit += pixel_worst > 1.0 / 255.0;
+            if (pixel_worst > worst) worst = pixel_worst, worst_p = p;
         }
-        std::printf("[accuracy] %-26s under transparency (not bounded, a known discrepancy): %zu pixels, "
-                    "max abs %.3e at (%zu, %zu): gl %.6g %.6g %.6g ref %.6g %.6g %.6g\n",
-                    name.c_str(), count, worst, worst_p % scene.image.width, worst_p / scene.image.width,
+        std::printf("[accuracy] %-26s under transparency: %zu pixels, %zu over 1/255 (bound %zu), "
+                    "max abs %.3e (bound %.0e) at (%zu, %zu): gl %.6g %.6g %.6g ref %.6g %.6g %.6g\n",
+                    name.c_str(), count, over_8bit, kMaxUnderTransparencyOver8Bit, worst, kUnderTransparencyMaxAbs,
+                    worst_p % scene.image.width, worst_p / scene.image.width,
                     r.gl[1].second.channels[0].values[worst_p], r.gl[1].second.channels[1].values[worst_p],
                     r.gl[1].second.channels[2].values[worst_p], r.reference.channels[0].values[worst_p],
                     r.reference.channels[1].values[worst_p], r.reference.channels[2].values[worst_p]);
+        EXPECT_LE(over_8bit, kMaxUnderTransparencyOver8Bit) << name << ": pixels under transparency over 1/255";
+        EXPECT_LE(worst, kUnderTransparencyMaxAbs) << name << ": under transparency";
     }
     // Left out of the opaque metrics: ids -1 on both sides of every comparison.
     auto dropUnderTransparency = [&](ChannelImage& a, ChannelImage& b) {
-        std::vector<float>& oa = channel(a, "object");
-        std::vector<float>& ob = channel(b, "object");
+        std::vector<float>& oa = channel(a, "object.X");
+        std::vector<float>& ob = channel(b, "object.X");
         for (std::size_t p = 0; p < oa.size(); ++p)
             if (under_transparency[p]) oa[p] = ob[p] = -1.0f;
     };
@@ -669,8 +681,8 @@ TEST_P(SceneFileAccuracy, AgreesWithItsReference) {
         const glm::vec3 colour(scene.image.outline->color);
         ChannelImage& gl = r.gl[1].second;  // deferred-naive, with the outline pass
         ChannelImage& ref = r.reference;
-        std::vector<float>& ogl = channel(gl, "object");
-        std::vector<float>& oref = channel(ref, "object");
+        std::vector<float>& ogl = channel(gl, "object.X");
+        std::vector<float>& oref = channel(ref, "object.X");
         for (std::size_t p = 0; p < ogl.size(); ++p) {
             const bool in_gl = isOutlineColour(gl, p, colour), in_ref = isOutlineColour(ref, p, colour);
             outline_pixels += in_ref;

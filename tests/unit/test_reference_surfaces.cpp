@@ -278,6 +278,61 @@ TEST(ReferenceSurfaces, TransparentQuadSeenThroughItsDiagonalCountsOnce) {
     }
 }
 
+// Coplanar hits (issue 23 item 12): a glass box resting on a floor, a decal in it. The
+// surfaces meet each ray at one distance up to the last bits of t, which differ pixel by
+// pixel; before the tie rule the reference took whichever rounded nearer (salt-and-pepper
+// speckles under toon-glass.json's cube). Now hits within bvh.h's tieWindow are one
+// distance: the lower instance wins among opaque ones, and a transparent surface tied with
+// the opaque one (within position precision, 1e-6 (1 + t)) is behind it, at every pixel.
+// Surfaces 1e-4 apart (outside both windows: ~7e-6 and ~7e-9 here) are ordered by distance.
+TEST(ReferenceSurfaces, CoplanarHitsResolveTheSameWayAtEveryPixel) {
+    auto sceneWith = [](double opaque_lift, double glass_lift, bool decals) {
+        Scene s = emptyScene();
+        s.image.width = 64;
+        s.image.height = 48;
+        s.camera.projection = Projection::Perspective;
+        s.camera.position = {0.3, 2.2, 6.5};
+        s.camera.forward = glm::normalize(glm::dvec3(-0.3, -2.2, -6.5));
+        s.camera.up = {0.0, 1.0, 0.0};
+        s.camera.fov_y_deg = 30.0;
+        s.materials.push_back(material({0.2, 0.6, 0.3}));  // 1: floor
+        s.materials.push_back(material({0.9, 0.2, 0.1}));  // 2: an opaque decal
+        Material glass = material({0.7, 0.9, 1.0});
+        glass.opacity = 0.35;
+        glass.double_sided = true;
+        s.materials.push_back(glass);  // 3
+        s.meshes.push_back(quadMesh(0.0, -6.0, 6.0, -6.0, 6.0, 1));
+        s.instances.push_back(Instance{.mesh = 0, .object = 0});
+        if (decals) {
+            s.meshes.push_back(quadMesh(opaque_lift, -1.3, 0.1, -0.9, 1.1, 2));
+            s.instances.push_back(Instance{.mesh = 1, .object = 1});
+            s.meshes.push_back(quadMesh(glass_lift, 0.2, 1.7, -0.7, 1.3, 3, true));
+            s.instances.push_back(Instance{.mesh = 2, .object = 2});
+        }
+        return s;
+    };
+    const auto floor_only = renderReference(sceneWith(0.0, 0.0, false), {.progress = false, .terms = false});
+    const auto tied = renderReference(sceneWith(0.0, 0.0, true), {.progress = false, .terms = false});
+    const auto apart = renderReference(sceneWith(1e-4, 1e-4, true), {.progress = false, .terms = false});
+    ASSERT_TRUE(floor_only && tied && apart);
+    const auto& object_floor = channel(*floor_only, "object.X").values;
+    const auto& object_tied = channel(*tied, "object.X").values;
+    const auto& object_apart = channel(*apart, "object.X").values;
+    std::size_t speckles = 0, decal_pixels = 0, glass_pixels = 0;
+    for (std::size_t p = 0; p < object_tied.size(); ++p) {
+        // Tied: the floor (instance 0) wins everywhere, and the glass adds nothing.
+        bool same = object_tied[p] == object_floor[p];
+        for (int c = 0; c < 4; ++c) same = same && tied->channels[c].values[p] == floor_only->channels[c].values[p];
+        speckles += !same;
+        // 1e-4 above the floor: the decal and the glass are seen wherever they are.
+        decal_pixels += object_apart[p] == 1.0f;
+        glass_pixels += object_apart[p] == 0.0f && apart->channels[0].values[p] != floor_only->channels[0].values[p];
+    }
+    EXPECT_EQ(speckles, 0u) << "pixels where a tied decal or glass showed through the floor";
+    EXPECT_GT(decal_pixels, 100u);
+    EXPECT_GT(glass_pixels, 100u);
+}
+
 TEST(ReferenceSurfaces, NearAndFarClip) {
     Scene s = emptyScene();
     addQuad(s, material({0.5, 0.5, 0.5}), 0.0, 1);  // depth 5
@@ -301,8 +356,8 @@ TEST(ReferenceSurfaces, ObjectAndPrimitiveChannels) {
     s.instances.push_back(Instance{.mesh = 0, .object = 7});
     auto image = renderReference(s, ReferenceOptions{.threads = 3, .progress = false});
     ASSERT_TRUE(image) << image.error().message;
-    const auto& object = channel(*image, "object").values;
-    const auto& primitive = channel(*image, "primitive").values;
+    const auto& object = channel(*image, "object.X").values;
+    const auto& primitive = channel(*image, "primitive.X").values;
     // Triangle 0 = (x0,z0),(x1,z1),(x1,z0) holds the points with z + 1 < x + 2, triangle 1
     // those with z + 1 > x + 2; pixels (0, 0) and (1, 1) lie on the diagonal and may be either.
     EXPECT_EQ(object[0 * 4 + 1], 7.0f);  // (-0.5, -0.5): z + 1 = 0.5 < x + 2 = 1.5 -> tri 0
@@ -333,7 +388,7 @@ TEST(ReferenceSurfaces, ImageChannelsAndLayout) {
     const std::vector<std::string> expected{
         "R", "G", "B", "A", "ambient.R", "ambient.G", "ambient.B", "diffuse.R", "diffuse.G",
         "diffuse.B", "specular.R", "specular.G", "specular.B", "emission.R", "emission.G",
-        "emission.B", "object", "primitive"};
+        "emission.B", "object.X", "primitive.X"};
     EXPECT_EQ(names, expected);
     EXPECT_EQ(full->string_attributes.at("gbr.renderer"), "reference");
 
@@ -399,7 +454,7 @@ TEST(ReferenceSurfaces, PerspectiveCameraOrientation) {
     s.instances.push_back(Instance{.mesh = 0, .object = 5});
     auto image = renderReference(s, ReferenceOptions{.progress = false});
     ASSERT_TRUE(image);
-    const auto& object = channel(*image, "object").values;
+    const auto& object = channel(*image, "object.X").values;
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 8; ++i)
             EXPECT_EQ(object[j * 8 + i], i == 0 && j == 0 ? 5.0f : -1.0f) << i << "," << j;
