@@ -7,12 +7,12 @@
 namespace gbr {
 
 void FrameResources::update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
-                            const glm::dvec3& background, double cutoff) {
+                            double environment, const glm::dvec3& background, double cutoff) {
     FrameUniforms u{};
     u.projection = glm::mat4(view.projection);
     u.inverse_projection = glm::mat4(glm::inverse(view.projection));
     for (std::size_t k = 0; k < kLightKindCount; ++k) u.light_ranges[int(k)] = lights.ends[k];
-    u.ambient = glm::vec4(glm::vec3(ambient), 0.0f);
+    u.ambient = glm::vec4(glm::vec3(ambient), saturatedFloat(environment));
     u.viewport = glm::vec4(float(view.width), float(view.height), 1.0f / float(view.width),
                            1.0f / float(view.height));
     u.background = glm::vec4(glm::vec3(background), 0.0f);

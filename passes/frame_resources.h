@@ -18,8 +18,9 @@ namespace gbr {
 
 class FrameResources {
 public:
+    // `environment`: Scene::environment, the I_env metals reflect (0 outside the default rig).
     void update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
-                const glm::dvec3& background, double cutoff);
+                double environment, const glm::dvec3& background, double cutoff);
     // Binds the uniforms and the counters (frame-wide) and imports the tables into `pool`.
     void bind(const SceneResources& scene, TargetPool& pool) const;
     // The pixel-light pairs the lighting shaders counted this frame (zeroed by update()).

@@ -41,7 +41,7 @@ struct FrameUniforms {
     glm::mat4 projection;
     glm::mat4 inverse_projection;
     glm::uvec4 light_ranges;  // the end of each kind's run (LightList::ends); unused entries 0
-    glm::vec4 ambient;
+    glm::vec4 ambient;        // rgb I_a; w I_env (Scene::environment)
     glm::vec4 viewport;       // width, height, 1/width, 1/height
     glm::vec4 background;
     glm::vec4 params;         // x: cutoff EPS; y: 1 for orthographic cameras

@@ -27,6 +27,7 @@ ShadingLight prepareLight(const Light& light) {
 ShadingScene prepareShadingScene(const Scene& scene, double cutoff) {
     ShadingScene out;
     out.ambient = scene.ambient;
+    out.environment = scene.environment;
     out.cutoff = cutoff;
     out.eye = scene.camera.position;
     for (const LightKind& kind : kLightKinds) {
@@ -168,9 +169,16 @@ void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const 
     addLocalLight(light, kind, s, m, scene, terms);
 }
 
-LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient) {
+glm::dvec3 environmentTerm(const Surface& s, double environment) {
+    return saturatedProduct(glm::dvec3(environment),
+                            std::clamp(s.metallic_roughness.x, 0.0, 1.0) * s.diffuse_color);
+}
+
+LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient,
+                         double environment) {
     LightingTerms terms;
     terms.ambient = saturatedProduct(ambient, s.diffuse_color * m.k_ambient);
+    if (environment > 0.0) terms.ambient += environmentTerm(s, environment);
     terms.diffuse = glm::dvec3(0.0);
     terms.specular = glm::dvec3(0.0);
     terms.emission = s.emission;
@@ -179,7 +187,7 @@ LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::
 
 LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene) {
     const ShadingMaterial m = surfaceMaterial(s);
-    LightingTerms terms = unlitTerms(s, m, scene.ambient);
+    LightingTerms terms = unlitTerms(s, m, scene.ambient, scene.environment);
     for (unsigned i = scene.begin(LightType::Directional); i < scene.end(LightType::Directional); ++i)
         addDirectLight(scene.lights[i].direction, scene.lights[i].intensity, 1.0, s, m, terms);
     for (unsigned i = scene.begin(LightType::Point); i < scene.end(LightType::Point); ++i)

@@ -41,6 +41,7 @@ struct ShadingScene {
     unsigned end(LightType kind) const { return light_ends[kindIndex(kind)]; }
     LightType kindAt(unsigned index) const;  // the kind whose run holds light `index`
     glm::dvec3 ambient{0.0};
+    double environment = 0.0;  // I_env for metals (Scene::environment); 0 = none
     double cutoff = 0.0;  // EPS of 4.4; 0 = exact
     glm::dvec3 eye{0.0};  // the camera position, e of 4.1's on-the-point rule
 };
@@ -119,8 +120,11 @@ void addLocalLight(const ShadingLight& light, LightType kind, const Surface& s, 
 // Light `index` of scene.lights, its kind given by the run it lies in (ShadingScene::kindAt).
 void addLight(unsigned index, const Surface& s, const ShadingMaterial& m, const ShadingScene& scene,
               LightingTerms& terms);
-// Ambient and emission: the terms that need no light.
-LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient);
+// The default rig's environment reflected by a metal, m I_env C_dif (docs/gltf.md).
+glm::dvec3 environmentTerm(const Surface& s, double environment);
+// Ambient (with environmentTerm) and emission: the terms that need no light.
+LightingTerms unlitTerms(const Surface& s, const ShadingMaterial& m, const glm::dvec3& ambient,
+                         double environment);
 // Every light of the scene.
 LightingTerms shadeAllLights(const Surface& s, const ShadingScene& scene);
 glm::dvec3 totalRadiance(const LightingTerms& t);

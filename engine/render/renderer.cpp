@@ -129,7 +129,8 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
     if (auto ok = pool_.allocate(*graph, input.image.width, input.image.height); !ok)
         return std::unexpected(ok.error());
     result.target_bytes = pool_.allocatedBytes();
-    frame_buffers_.update(f.plan.lights, f.view, scene.ambient, input.image.background, options.cutoff);
+    frame_buffers_.update(f.plan.lights, f.view, scene.ambient, scene.environment, input.image.background,
+                          options.cutoff);
     frame_buffers_.bind(*resources_, pool_);
     pool_.importTable(resource::kLightCells, light_lists_.cells);
     pool_.importTable(resource::kLightIndices, light_lists_.indices);

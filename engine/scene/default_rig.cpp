@@ -25,6 +25,7 @@ void applyDefaultRig(Scene& scene) {
         scene.lights.push_back(light);
     }
     scene.ambient = glm::dvec3(kDefaultRigAmbient);
+    scene.environment = kDefaultRigEnvironment;
     scene.default_lights = true;
 }
 

@@ -32,6 +32,14 @@ inline constexpr std::array<RigLight, 3> kDefaultRig{{
 // Scene ambient of the rig: with a glTF material's k_ambient 0.1 it adds 0.15 x base colour,
 // so a surface facing away from every light stays at ~40% sRGB for a light grey.
 inline constexpr double kDefaultRigAmbient = 1.5;
+// The rig's environment for metals (Scene::environment): a metal has no diffuse term, so
+// under directional lights alone it shows only its highlights and the ambient 0.15 x base
+// colour (DamagedHelmet's median sRGB value 0.20 against 0.5-0.7 for dielectric models). A
+// uniform environment of radiance I_env reflected by a metal gives I_env x F0 = I_env x base
+// colour (what image-based lighting gives a rough metal), here m x I_env x C_dif: 0.5 puts a
+// metal near a dielectric of the same colour under the rig's lights (docs/gltf.md,
+// "Metals under the rig"). Dielectrics (m = 0) are unchanged.
+inline constexpr double kDefaultRigEnvironment = 0.5;
 // The background of a glTF rendered as a scene: a neutral dark grey (linear; 0.247 in sRGB,
 // 63 of 255), lighter than black so dark parts and silhouettes stay visible, darker than
 // almost every lit surface. A scene file's background stays as written.

@@ -327,6 +327,7 @@ struct SceneSizes {
           camera(s.camera),
           image(s.image),
           ambient(s.ambient),
+          environment(s.environment),
           framing_camera(s.framing_camera),
           default_lights(s.default_lights) {}
     void restore(Scene& s) const {
@@ -342,6 +343,7 @@ struct SceneSizes {
         s.camera = camera;
         s.image = image;
         s.ambient = ambient;
+        s.environment = environment;
         s.framing_camera = framing_camera;
         s.default_lights = default_lights;
     }
@@ -350,6 +352,7 @@ struct SceneSizes {
     Camera camera;
     ImageSettings image;
     glm::dvec3 ambient;
+    double environment;
     bool framing_camera, default_lights;
 };
 

@@ -213,6 +213,10 @@ struct Scene {
     ImageSettings image;
     Camera camera;
     glm::dvec3 ambient{0.0};
+    // I_env, the radiance of a uniform environment that metals reflect through their base
+    // colour (m I_env C_dif, in the ambient term): the default rig's kDefaultRigEnvironment,
+    // 0 everywhere else (a scene file has no way to set it; docs/gltf.md).
+    double environment = 0.0;
     std::vector<Material> materials;  // materials[0] is always the default material
     std::vector<Light> lights;        // generators already expanded
     std::vector<LightGenerator> generators;  // the `generate` entries behind some of `lights`

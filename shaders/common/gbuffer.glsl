@@ -191,7 +191,8 @@ bool readGBuffer(ivec2 pixel, out Surface s) {
 #else
     s.diffuse_color = decodeColor(uvec3(albedo_metallic.r | (albedo_metallic.g << 8),
                                         albedo_metallic.b | (albedo_metallic.a << 8), normal_material.w), 65535.0);
-    s.metallic_roughness = vec2(0.0, 1.0);  // unused: no material samples them per pixel
+    // No material samples them per pixel: the material's factors (environmentTerm reads metallic).
+    s.metallic_roughness = materialAt(s.material).metallic_roughness.xy;
 #endif
 #ifdef GBR_HAS_EMISSIVE_TEXTURE
     s.emission = materialAt(s.material).emission_toon_bands.rgb *

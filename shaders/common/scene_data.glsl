@@ -61,7 +61,7 @@ layout(std140, binding = GBR_BINDING_FRAME) uniform FrameUniforms {
     mat4 u_projection;          // view -> clip (reversed-Z)
     mat4 u_inverse_projection;
     uvec4 u_light_ranges;       // the end of each kind's run: [GBR_LIGHT_DIRECTIONAL] directional, ...
-    vec4 u_ambient;             // rgb scene ambient I_a
+    vec4 u_ambient;             // rgb scene ambient I_a; w: I_env, the environment metals reflect (0 = none)
     vec4 u_viewport;            // width, height, 1/width, 1/height
     vec4 u_background;          // rgb background
     vec4 u_params;              // x: light cutoff EPS of 4.4 (0 = exact); y: 1 for orthographic cameras

@@ -51,13 +51,11 @@ constexpr double kMaxCentreOffset = 0.02;
 constexpr double kMinMedian = 0.35;
 
 // Below kMinMedian for a reason outside the framing and the lights, stated, printed, and not
-// asserted. DamagedHelmet: mostly metal (its metallicRoughness texture, sampled per pixel,
-// averages metallic 0.64), and docs/gltf.md's rule leaves a metal little diffuse; Phong's
-// specular shows only where a light's mirror direction meets the eye, so without an
-// environment to reflect most of the helmet stays dark (median 0.21 at 192x108).
-const std::map<std::string, std::string> kDimForAnotherReason = {
-    {"DamagedHelmet", "mostly metal: little diffuse and no environment to reflect"},
-};
+// asserted: none since the rig's environment for metals (docs/gltf.md, "Metals under the
+// rig"). DamagedHelmet, mostly metal (its metallicRoughness texture averages metallic 0.64),
+// was exempt: with no diffuse term and Phong's highlights only where a light's mirror
+// direction meets the eye, its median was 0.21 at 192x108; it must now pass like the others.
+const std::map<std::string, std::string> kDimForAnotherReason = {};
 
 struct Look {
     double fill = 0, centre = 0, median = 0;
