@@ -3,6 +3,9 @@
 # Idempotent: a machine that already has them only pays for one dpkg query.
 # --fuzz adds the toolchain of scripts/fuzz.sh (clang 16 with libFuzzer and the sanitizer
 # runtimes, llvm-symbolizer for readable reports).
+# --blender (or GBR_BLENDER=1) adds Blender (Debian 12: 3.4.1, ~88 MB to download), which
+# tests/cli/test_blender_layers.sh needs to check that Blender lists every layer of a dump;
+# without it that test is skipped (docs/hardening.md). CI does not install it.
 set -euo pipefail
 
 PACKAGES=(
@@ -19,10 +22,12 @@ PACKAGES=(
 )
 
 FUZZ_PACKAGES=(clang-16 libclang-rt-16-dev llvm-16)
+[[ "${GBR_BLENDER:-0}" == 1 ]] && PACKAGES+=(blender)
 for arg in "$@"; do
   case "$arg" in
     --fuzz) PACKAGES+=("${FUZZ_PACKAGES[@]}") ;;
-    *) echo "install-deps: unknown option $arg (known: --fuzz)" >&2; exit 2 ;;
+    --blender) PACKAGES+=(blender) ;;
+    *) echo "install-deps: unknown option $arg (known: --fuzz, --blender)" >&2; exit 2 ;;
   esac
 done
 

@@ -1,5 +1,6 @@
 #include "image/image.h"
 
+#include "image/channel_names.h"
 #include "image/image_limits.h"
 
 #include <array>
@@ -19,7 +20,7 @@ const ImageChannel* ChannelImage::find(const std::string& name) const {
 
 bool keepsFloatInHalfMode(const std::string& channel_name) {
     static constexpr std::array<std::string_view, 8> kFloatOnly = {
-        "Z", "P.X", "P.Y", "P.Z", "material", "object", "primitive", "lights"};
+        "Z", "P.X", "P.Y", "P.Z", kMaterialChannel, kObjectChannel, kPrimitiveChannel, kLightsChannel};
     for (std::string_view name : kFloatOnly)
         if (channel_name == name) return true;
     return false;

@@ -37,7 +37,7 @@ struct ImageRGBA8 {
     std::vector<std::uint8_t> pixels;  // width * height * 4
 };
 
-// One named float channel of a multi-channel EXR ("R", "albedo.R", "Z", "object", ...).
+// One named float channel of a multi-channel EXR ("R", "albedo.R", "Z", "object.X", ...).
 struct ImageChannel {
     std::string name;
     std::vector<float> values;  // width * height, rows top to bottom

@@ -1,5 +1,7 @@
 #include "render/frame_image.h"
 
+#include "image/channel_names.h"
+
 namespace gbr {
 
 ChannelImage frameChannels(const FrameReadback& frame) {
@@ -11,8 +13,8 @@ ChannelImage frameChannels(const FrameReadback& frame) {
     for (std::size_t p = 0; p < n; ++p)
         for (std::size_t c = 0; c < 4; ++c) out.channels[c].values[p] = frame.radiance.pixels[p * 4 + c];
     if (frame.object_ids.size() == n && frame.primitive_ids.size() == n) {
-        out.channels.push_back({"object", frame.object_ids});
-        out.channels.push_back({"primitive", frame.primitive_ids});
+        out.channels.push_back({kObjectChannel, frame.object_ids});
+        out.channels.push_back({kPrimitiveChannel, frame.primitive_ids});
     }
     return out;
 }

@@ -1,5 +1,7 @@
 #include "render/gbuffer_dump.h"
 
+#include "image/channel_names.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -94,12 +96,15 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
     if (wanted(layers, "material")) {
         std::vector<float> material(4 * n);
         for (std::size_t i = 0; i < n; ++i) material[4 * i] = d.world_normal[4 * i + 3];
-        addFromRgba(out, material, surface, {"material"}, -1.0f);
+        addFromRgba(out, material, surface, {kMaterialChannel}, -1.0f);
     }
-    if (wanted(layers, "object")) out.channels.push_back({"object", frame.object_ids});
-    if (wanted(layers, "primitive")) out.channels.push_back({"primitive", frame.primitive_ids});
-    for (const DumpTerm& t : kDumpTerms)
-        if (!t.colour && wanted(layers, t.layer)) addFromRgba(out, d.*t.values, surface, {t.layer}, 0.0f);
+    if (wanted(layers, "object")) out.channels.push_back({kObjectChannel, frame.object_ids});
+    if (wanted(layers, "primitive")) out.channels.push_back({kPrimitiveChannel, frame.primitive_ids});
+    for (const DumpTerm& t : kDumpTerms) {
+        if (t.colour || !wanted(layers, t.layer)) continue;
+        const std::string name = singleChannelName(t.layer);
+        addFromRgba(out, d.*t.values, surface, {name.c_str()}, 0.0f);
+    }
 
     // OpenEXR's standard attributes (ImfStandardAttributes.h) use RenderMan conventions:
     // worldToCamera maps into a camera space looking along +z, worldToNDC maps the visible

@@ -17,7 +17,7 @@ expect_exit 0 "dump of the showcase" -- "$GBR" dump --quiet "${SIZE[@]}" -o "$WO
 # exrheader: every layer.channel, FLOAT, the camera matrices and gbr's own attributes.
 exrheader "$WORK/dump.exr" >"$WORK/header.txt" 2>&1 || fail "exrheader cannot read the dump"
 for ch in R G B A albedo.R albedo.G albedo.B N.X N.Y N.Z P.X P.Y P.Z Z ambient.R diffuse.G \
-          specular.B emission.R material object primitive lights; do
+          specular.B emission.R material.X object.X primitive.X lights.X; do
     grep -qE "^ +$ch, +32-bit floating-point" "$WORK/header.txt" && pass "exrheader lists $ch as float" ||
         fail "exrheader does not list $ch as 32-bit float"
 done
@@ -33,7 +33,7 @@ grep -qE "^gbr.version \(type string\): \"[0-9]+\.[0-9]+\.[0-9]+\"" "$WORK/heade
 oiiotool --info -v "$WORK/dump.exr" >"$WORK/info.txt" 2>&1 || fail "oiiotool --info cannot read the dump"
 grep -q "30 channel" "$WORK/info.txt" && pass "oiiotool counts 30 channels" ||
     { fail "oiiotool does not count 30 channels"; head -5 "$WORK/info.txt" | sed 's/^/  | /'; }
-for name in albedo.R N.X P.Z Z ambient.G specular.B material lights worldToCamera worldToNDC; do
+for name in albedo.R N.X P.Z Z ambient.G specular.B material.X lights.X worldToCamera worldToNDC; do
     grep -qF "$name" "$WORK/info.txt" && pass "oiiotool --info -v shows $name" || fail "oiiotool --info -v lacks $name"
 done
 

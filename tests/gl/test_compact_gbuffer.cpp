@@ -143,8 +143,8 @@ Targets measure(const Scene& scene, const ChannelImage& reference, GBufferLayout
         return t;
     }
     t.metrics = *metrics;
-    const ImageChannel* ro = reference.find("object");
-    const ImageChannel* rp = reference.find("primitive");
+    const ImageChannel* ro = reference.find("object.X");
+    const ImageChannel* rp = reference.find("primitive.X");
     for (std::size_t p = 0; p < frame.object_ids.size(); ++p) {
         if (frame.object_ids[p] < 0 || frame.object_ids[p] != ro->values[p] || frame.primitive_ids[p] != rp->values[p])
             continue;

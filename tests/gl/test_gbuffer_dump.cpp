@@ -61,7 +61,7 @@ const std::vector<std::string>& specChannels() {
         "R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B", "N.X", "N.Y", "N.Z",
         "P.X", "P.Y", "P.Z", "Z", "ambient.R", "ambient.G", "ambient.B", "diffuse.R",
         "diffuse.G", "diffuse.B", "specular.R", "specular.G", "specular.B", "emission.R",
-        "emission.G", "emission.B", "material", "object", "primitive", "lights"};
+        "emission.G", "emission.B", "material.X", "object.X", "primitive.X", "lights.X"};
     return kNames;
 }
 
@@ -312,7 +312,7 @@ TEST(GBufferDump, HalfFileKeepsFloatOnlyWhereHalfCannotHoldTheValues) {
     EXPECT_TRUE(report->clean()) << "nothing in this scene exceeds the half range";
     const auto types = channelTypesInFile(file);
     EXPECT_EQ(types.size(), specChannels().size());
-    const std::set<std::string> kept_float = {"Z", "P.X", "P.Y", "P.Z", "material", "object", "primitive", "lights"};
+    const std::set<std::string> kept_float = {"Z", "P.X", "P.Y", "P.Z", "material.X", "object.X", "primitive.X", "lights.X"};
     for (const std::string& name : specChannels()) {
         ASSERT_TRUE(types.count(name)) << "file lacks " << name;
         EXPECT_EQ(keepsFloatInHalfMode(name), kept_float.count(name) == 1) << name;
@@ -470,9 +470,9 @@ TEST(GBufferDump, PositionsLieOnThePixelRayAtTheDepthOfZ) {
 
 TEST(GBufferDump, IdsNameTheSurfaceTheRayMeets) {
     const DumpRender& d = sceneDump();
-    const auto& material = channel(d.image, "material");
-    const auto& object = channel(d.image, "object");
-    const auto& primitive = channel(d.image, "primitive");
+    const auto& material = channel(d.image, "material.X");
+    const auto& object = channel(d.image, "object.X");
+    const auto& primitive = channel(d.image, "primitive.X");
     int checked = 0;
     std::set<int> objects_seen;
     for (int j = 0; j < kHeight; ++j)
@@ -503,9 +503,9 @@ TEST(GBufferDump, BackgroundHasInfiniteDepthAndNoIds) {
             ++background;
             const float z = channel(d.image, "Z")[k];
             ASSERT_TRUE(std::isinf(z) && z > 0) << "pixel " << i << "," << j << " Z = " << z;
-            for (const char* id : {"material", "object", "primitive"})
+            for (const char* id : {"material.X", "object.X", "primitive.X"})
                 ASSERT_EQ(channel(d.image, id)[k], -1.0f) << id << " at " << i << "," << j;
-            ASSERT_EQ(channel(d.image, "lights")[k], 0.0f) << "background is never lit";
+            ASSERT_EQ(channel(d.image, "lights.X")[k], 0.0f) << "background is never lit";
             ASSERT_EQ(channel(d.image, "A")[k], 0.0f);
             for (int c = 0; c < 3; ++c)
                 ASSERT_FLOAT_EQ(channel(d.image, std::string(1, "RGB"[c]))[k], float(d.scene.image.background[c]));
@@ -519,14 +519,14 @@ TEST(GBufferDump, LightsChannelCountsTheLightsKeptByCulling) {
     ASSERT_EQ(kept, 3u) << "the zero light and the light behind the camera are culled";
     ASSERT_EQ(d.frame.plan.lights.total, d.scene.lights.size());
     ASSERT_EQ(d.frame.plan.strategy, LightingStrategy::DeferredNaive);
-    const auto& lights = channel(d.image, "lights");
+    const auto& lights = channel(d.image, "lights.X");
     for (std::size_t k = 0; k < lights.size(); ++k)
         ASSERT_EQ(lights[k], isSurface(d.image, k) ? float(kept) : 0.0f) << "pixel " << k;
 }
 
 TEST(GBufferDump, AlbedoIsTheMaterialColour) {
     const DumpRender& d = sceneDump();
-    const auto& material = channel(d.image, "material");
+    const auto& material = channel(d.image, "material.X");
     for (std::size_t k = 0; k < material.size(); ++k) {
         if (!isSurface(d.image, k)) {
             ASSERT_EQ(vec3At(d.image, "albedo", "RGB", k), glm::dvec3(0.0));
@@ -542,7 +542,7 @@ TEST(GBufferDump, LayersRestrictTheChannels) {
     const DumpRender d = renderDump(dumpScene(), {"Z", "albedo", "lights"});
     std::set<std::string> names;
     for (const ImageChannel& c : d.image.channels) names.insert(c.name);
-    EXPECT_EQ(names, (std::set<std::string>{"albedo.R", "albedo.G", "albedo.B", "Z", "lights"}));
+    EXPECT_EQ(names, (std::set<std::string>{"albedo.R", "albedo.G", "albedo.B", "Z", "lights.X"}));
     // The values are those of the full dump.
     for (const ImageChannel& c : d.image.channels)
         EXPECT_EQ(std::memcmp(c.values.data(), channel(sceneDump().image, c.name).data(), c.values.size() * sizeof(float)), 0)
@@ -612,7 +612,7 @@ TEST(GBufferDumpCommand, LayersOptionRestrictsTheFile) {
     ASSERT_TRUE(back) << back.error().message;
     std::set<std::string> names;
     for (const ImageChannel& c : back->channels) names.insert(c.name);
-    EXPECT_EQ(names, (std::set<std::string>{"N.X", "N.Y", "N.Z", "Z", "object"}));
+    EXPECT_EQ(names, (std::set<std::string>{"N.X", "N.Y", "N.Z", "Z", "object.X"}));
 }
 
 TEST(GBufferDumpCommand, UnknownLayerIsBadUsage) {

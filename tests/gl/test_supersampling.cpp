@@ -54,8 +54,8 @@ struct SampleAgreement {
 };
 SampleAgreement compareSamples(const FrameResult& gl_large, const ChannelImage& ref_large, int n) {
     const int width = gl_large.radiance.width / n, height = gl_large.radiance.height / n;
-    const ImageChannel* ro = ref_large.find("object");
-    const ImageChannel* rp = ref_large.find("primitive");
+    const ImageChannel* ro = ref_large.find("object.X");
+    const ImageChannel* rp = ref_large.find("primitive.X");
     SampleAgreement a;
     a.triangle_differs.assign(std::size_t(width) * height, 0);
     a.coverage_differs.assign(std::size_t(width) * height, 0);
@@ -139,8 +139,8 @@ void checkScene(const std::string& file, int n) {
         EXPECT_FALSE(with_ids.object_ids.empty()) << "the comparison needs the frame's triangle ids";
         ChannelImage a = frameChannels(with_ids);
         ChannelImage b = *reference;
-        std::vector<float>& oa = channel(a, "object");
-        std::vector<float>& ob = channel(b, "object");
+        std::vector<float>& oa = channel(a, "object.X");
+        std::vector<float>& ob = channel(b, "object.X");
         excluded = 0;
         for (std::size_t p = 0; p < oa.size(); ++p)
             if (agree.triangle_differs[p] > 0) {

@@ -279,7 +279,7 @@ TEST(Transparency, AgreesWithTheCpuReference) {
     const auto* G = ref->find("G");
     const auto* B = ref->find("B");
     const auto* A = ref->find("A");
-    const auto* object = ref->find("object");
+    const auto* object = ref->find("object.X");
     ASSERT_TRUE(R && G && B && A && object);
     // Both sample each pixel at its centre, so even the transparent silhouettes agree; only
     // pixels whose opaque surface differs (a centre exactly on an edge, where the fill rule

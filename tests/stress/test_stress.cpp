@@ -87,8 +87,8 @@ ChannelImage toChannels(const FrameResult& frame, const FrameResult& ids) {
     for (std::size_t p = 0; p < n; ++p)
         for (int c = 0; c < 4; ++c) out.channels[c].values[p] = frame.radiance.pixels[p * 4 + c];
     if (ids.object_ids.size() == n && ids.primitive_ids.size() == n) {
-        out.channels.push_back({"object", ids.object_ids});
-        out.channels.push_back({"primitive", ids.primitive_ids});
+        out.channels.push_back({"object.X", ids.object_ids});
+        out.channels.push_back({"primitive.X", ids.primitive_ids});
     }
     return out;
 }

@@ -243,8 +243,8 @@ ChannelImage dumpLike() {
         {"R", {1.0f, 0.25f, 0.5f, 0.125f}},  {"G", {0.0f, 0.25f, 0.5f, 0.125f}},
         {"B", {0.0f, 0.25f, 0.5f, 0.125f}},  {"A", {1.0f, 1.0f, 1.0f, 0.0f}},
         {"albedo.R", {0.1f, 0.2f, 0.3f, 0.4f}}, {"Z", {1234.567f, 2.5f, 3.25f, kInf}},
-        {"P.X", {10000.123f, 0.0f, 0.0f, 0.0f}}, {"object", {0.0f, 1.0f, 4097.0f, -1.0f}},
-        {"primitive", {0.0f, 70001.0f, 2.0f, -1.0f}},
+        {"P.X", {10000.123f, 0.0f, 0.0f, 0.0f}}, {"object.X", {0.0f, 1.0f, 4097.0f, -1.0f}},
+        {"primitive.X", {0.0f, 70001.0f, 2.0f, -1.0f}},
     };
     image.string_attributes = {{"gbr:scene", "scenes/showcase.json"}, {"gbr:version", "0.1.0"}};
     std::vector<float> view(16);
@@ -282,11 +282,11 @@ TEST_F(ImageIo, ExrChannelsHalfKeepsIdsDepthAndPositionsFloat) {
     const Imf::ChannelList& list = exr.header().channels();
     EXPECT_EQ(list.findChannel("albedo.R")->type, Imf::HALF);
     EXPECT_EQ(list.findChannel("R")->type, Imf::HALF);
-    for (const char* name : {"Z", "P.X", "object", "primitive"})
+    for (const char* name : {"Z", "P.X", "object.X", "primitive.X"})
         EXPECT_EQ(list.findChannel(name)->type, Imf::FLOAT) << name;
     auto read = readExrChannels(file("dump.exr"));
     ASSERT_TRUE(read) << read.error().message;
-    for (const char* name : {"Z", "P.X", "object", "primitive"})
+    for (const char* name : {"Z", "P.X", "object.X", "primitive.X"})
         EXPECT_EQ(read->find(name)->values, image.find(name)->values) << name;
     EXPECT_NEAR(read->find("albedo.R")->values[0], 0.1f, 1e-4);
 }

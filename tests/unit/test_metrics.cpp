@@ -130,13 +130,13 @@ TEST(Metrics, TriangleIdsMeasureCoverageMismatchApart) {
     // Either-sees pixels: 3; differing: 2 -> share 2/3. Only pixel 0 is compared.
     auto a = channels(4, 1, {{"R", {0.5f, 5.0f, 0.0f, 0.0f}}, {"G", {0.5f, 5.0f, 0.0f, 0.0f}},
                              {"B", {0.5f, 5.0f, 0.0f, 0.0f}},
-                             {"object", {0.0f, 0.0f, -1.0f, -1.0f}},
-                             {"primitive", {0.0f, 1.0f, -1.0f, -1.0f}}});
+                             {"object.X", {0.0f, 0.0f, -1.0f, -1.0f}},
+                             {"primitive.X", {0.0f, 1.0f, -1.0f, -1.0f}}});
     auto b = channels(4, 1, {{"R", {0.25f, 0.5f, 3.0f, 0.0f}}, {"G", {0.5f, 0.5f, 3.0f, 0.0f}},
                              {"B", {0.5f, 0.5f, 3.0f, 0.0f}},
                              {"A", {1.0f, 1.0f, 1.0f, 1.0f}},  // object wins over alpha
-                             {"object", {0.0f, 0.0f, 0.0f, -1.0f}},
-                             {"primitive", {0.0f, 2.0f, 3.0f, -1.0f}}});
+                             {"object.X", {0.0f, 0.0f, 0.0f, -1.0f}},
+                             {"primitive.X", {0.0f, 2.0f, 3.0f, -1.0f}}});
     auto m = compareImages(a, b);
     ASSERT_TRUE(m) << m.error().message;
     EXPECT_TRUE(m->has_triangle_ids);

@@ -191,7 +191,7 @@ TEST(ReferenceOutline, CubeOnFloorIsOutlinedAtItsEdgesOnly) {
     plain.image.outline.reset();
     const Rendered without = renderOrFail(plain);
     int cube_outline = 0, floor_outline = 0, cube = 0;
-    auto id = [&](int i, int j) { return int(r.at("object", i, j)); };
+    auto id = [&](int i, int j) { return int(r.at("object.X", i, j)); };
     for (int j = 0; j < r.h; ++j)
         for (int i = 0; i < r.w; ++i) {
             const std::string where = std::to_string(i) + "," + std::to_string(j);

@@ -1,5 +1,6 @@
 // gbr-scene/1 parsing (SPEC 2): defaults, every validation rule, message format, transforms,
 // the energy rule, textures and files.
+#include "scene/scene_json_reader.h"
 #include "scene/scene_loader.h"
 
 #include <gtest/gtest.h>

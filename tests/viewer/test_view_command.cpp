@@ -124,11 +124,11 @@ DumpPixel dumpPixel(const ChannelImage& dump, std::size_t i) {
     p.normal = rgb("N.", "X", "Y", "Z");
     p.position = rgb("P.", "X", "Y", "Z");
     p.z = at("Z");
-    p.material = at("material");
+    p.material = at("material.X");
     p.ambient = rgb("ambient.", "R", "G", "B");
     p.diffuse = rgb("diffuse.", "R", "G", "B");
     p.specular = rgb("specular.", "R", "G", "B");
-    p.lights = at("lights");
+    p.lights = at("lights.X");
     return p;
 }
 
