@@ -290,10 +290,10 @@ void addLight(uint index, Surface s, GpuMaterial m, inout LightingTerms terms) {
     addLocalLight(light, lightKindAt(index), s, m, terms);
 }
 
-// The default rig's environment reflected by a metal, m I_env C_dif with I_env = u_ambient.w
-// (0 outside the rig; docs/gltf.md, "Metals under the rig").
-vec3 environmentTerm(Surface s) {
-    return saturatedProduct(vec3(u_ambient.w), clamp(s.metallic_roughness.x, 0.0, 1.0) * s.diffuse_color);
+// The default rig's environment reflected by a metal, m I_env C_dif; unlitTerms passes
+// I_env = u_ambient.w (0 outside the rig; docs/gltf.md, "Metals under the rig").
+vec3 environmentTerm(Surface s, float environment) {
+    return saturatedProduct(vec3(environment), clamp(s.metallic_roughness.x, 0.0, 1.0) * s.diffuse_color);
 }
 
 // Ambient (with environmentTerm) and emission: the terms that need no light. The ambient is
@@ -302,7 +302,7 @@ LightingTerms unlitTerms(Surface s, GpuMaterial m) {
     LightingTerms terms;
     terms.ambient = saturatedProduct(min(u_ambient.rgb, vec3(GBR_MAX_FLOAT)),
                                      s.diffuse_color * m.specular_color_k_ambient.w);
-    if (u_ambient.w > 0.0) terms.ambient += environmentTerm(s);
+    if (u_ambient.w > 0.0) terms.ambient += environmentTerm(s, u_ambient.w);
     terms.diffuse = vec3(0.0);
     terms.specular = vec3(0.0);
     terms.emission = s.emission;

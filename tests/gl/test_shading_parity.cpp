@@ -72,6 +72,7 @@ constexpr float kCutoff = 1e-3f;
     X(ADD_LOCAL_LIGHT)          \
     X(FINITE_RADIANCE)          \
     X(WITH_METALLIC_ROUGHNESS)  \
+    X(ENVIRONMENT_TERM)         \
     X(OCT_DECODE)               \
     X(OCT_ENCODE)               \
     X(ENCODE_COLOR)             \
@@ -193,6 +194,10 @@ void main() {
                                               a[0].rgb, a[1].xy);
         r0.xyz = m.specular_color_k_ambient.rgb;
         r1.xyz = m.k_diffuse_specular_shininess_model.xyz;
+    } else if (u_function == PARITY_ENVIRONMENT_TERM) {
+        Surface s = surfaceFrom(vec3(0.0), vec3(0.0, 1.0, 0.0), vec3(0.0, 1.0, 0.0), a[0].rgb);
+        s.metallic_roughness = a[1].xy;
+        r0.xyz = environmentTerm(s, a[1].z);
     } else if (u_function == PARITY_OCT_DECODE) {
         r0.xyz = octDecode(uvec2(a[0].xy));
     } else if (u_function == PARITY_OCT_ENCODE) {
@@ -890,6 +895,36 @@ TEST(ShadingParity, WithMetallicRoughnessMatchesTheCppRule) {
         return i;
     };
     expectParity(Fn::WITH_METALLIC_ROUGHNESS, "withMetallicRoughness", t);
+}
+
+// environmentTerm (the default rig's environment reflected by a metal, m I_env C_dif) against
+// reference::environmentTerm: 4 u relative (two products, one clamp), exactly 0 for m <= 0 and
+// I_env = 0, FLT_MAX where the product passes it.
+TEST(ShadingParity, EnvironmentTermMatchesTheReference) {
+    ParityTable t;
+    const glm::vec3 bases[] = {{1, 1, 1}, {0.9f, 0.5f, 0.1f}, {0, 0, 0}, {0.04f, 0.3f, 0.7f}};
+    for (const glm::vec3& base : bases)
+        for (float metallic : {0.0f, 0.3f, 1.0f, 1.5f, -0.5f})
+            for (float environment : {0.0f, 0.5f, 1.0f, 1e38f, FLT_MAX})
+                t.cases.push_back(in({base, 0}, {metallic, 1.0f, environment, 0}));
+    t.judge = [](const Inputs& i, const Outputs& o) {
+        reference::Surface s;
+        s.diffuse_color = d3(i[0]);
+        s.metallic_roughness = {i[1].x, i[1].y};
+        const glm::dvec3 ref = reference::environmentTerm(s, i[1].z);
+        const glm::dvec3 gl = floats3(o[0]);
+        Verdict v;
+        for (int c = 0; c < 3; ++c) {
+            const double want = asGlValue(ref[c]);
+            v.add(want == 0.0 ? (gl[c] == 0.0 ? 0.0 : kInf) : excessOf(gl[c], want, 4 * kU, 0.0));
+        }
+        return v;
+    };
+    t.perturb = [](Inputs i) {
+        i[1].x = i[1].x * 1.01f + 0.01f;
+        return i;
+    };
+    expectParity(Fn::ENVIRONMENT_TERM, "environmentTerm", t);
 }
 
 // The compact G-buffer's octahedral decode in double, from gbuffer.glsl's formula: the engine

@@ -204,8 +204,8 @@ TEST(Metrics, BadInputsAreErrorsNamingTheImages) {
     auto size = compareImages(flat(2, 2, 0.0f), flat(2, 3, 0.0f), options);
     ASSERT_FALSE(size);
     EXPECT_EQ(size.error().code, ExitCode::BadInput);
-    EXPECT_NE(size.error().message.find("gpu.exr"), std::string::npos);
-    EXPECT_NE(size.error().message.find("2x2 vs 2x3"), std::string::npos);
+    EXPECT_EQ(size.error().message,
+              "cannot compare images of different sizes: gpu.exr is 2x2, ref.exr is 2x3");
     auto missing = compareImages(channels(1, 1, {{"R", {0.0f}}, {"G", {0.0f}}}),
                                  channels(1, 1, {{"R", {0.0f}}, {"G", {0.0f}}, {"B", {0.0f}}}),
                                  options);
