@@ -10,7 +10,7 @@ option(GBR_BUILD_TESTS "Build the test suite" ON)
 option(GBR_WERROR "Treat compiler warnings as errors" OFF)
 set(GBR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(GBR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only: the `fuzz` preset)" OFF)
-option(GBR_UNITY "Compile each of gbr's libraries as a few unity files (the release, ci, ci-release and fuzz presets: one build, no incremental work)" OFF)
+option(GBR_UNITY "Compile each of gbr's libraries as a few unity files (the ci and fuzz presets: one clean build each)" OFF)
 option(GBR_TEST_PCH "Compile the test files' common headers (gtest, glm, the standard library) once, as one precompiled header (the `ci` preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 23)
@@ -130,9 +130,11 @@ function(gbr_module name dir)
   if(GBR_UNITY)
     # Eight source files per unity file parse the shared headers (nlohmann-json, tinygltf,
     # CLI11, glm, the standard library) once instead of eight times: about half the CPU time
-    # of a clean build of these libraries (docs/hardening.md). Presets for one-off builds use
-    # it; the incremental dev build does not, so it still catches a file that compiles only
-    # with what an earlier file of its batch included.
+    # of a clean build of these libraries (docs/hardening.md). Only the sanitized CI builds
+    # use it: the shipped Release build stays one object per file (unity files let GCC fold
+    # some libm calls at compile time, and the many-lights image moved by 1.4e-6 relative),
+    # and the dev build still catches a file that compiles only with what an earlier file of
+    # its batch included.
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
 endfunction()

@@ -43,7 +43,7 @@ public:
         const std::string ext = std::filesystem::path(output_).extension().string();
         if (ext != ".exr" && ext != ".EXR")
             return badInput(output_ + ": the reference writes EXR only (linear float)");
-        if (!(options_.cutoff >= 0.0)) return badInput("--cutoff: must be >= 0");
+        if (auto ok = checkCutoff(options_.cutoff); !ok) return ok;
         if (threads_ < 0) return badInput("--threads: must be >= 0");
         auto wanted = wantedLayers();
         if (!wanted) return std::unexpected(wanted.error());

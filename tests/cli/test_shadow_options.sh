@@ -59,12 +59,12 @@ expect_stderr "--layers: unknown layer 'bogus'" "the unknown layer is named"
 if command -v exrheader >/dev/null 2>&1; then
     channels() { exrheader "$1" | sed -n 's/^ \+\([A-Za-z.]*\), \+32-bit floating-point.*/\1/p' | tr '\n' ' '; }
     got="$(channels "$WORK/ref.exr")"
-    [[ "$got" == "A B G R ambient.B ambient.G ambient.R diffuse.B diffuse.G diffuse.R emission.B emission.G emission.R object primitive shadowed.X specular.B specular.G specular.R " ]] &&
+    [[ "$got" == "A B G R ambient.B ambient.G ambient.R diffuse.B diffuse.G diffuse.R emission.B emission.G emission.R object.X primitive.X shadowed.X specular.B specular.G specular.R " ]] &&
         pass "the default reference output adds shadowed.X" || fail "default reference channels: $got"
     got="$(channels "$WORK/ref-off.exr")"
     [[ "$got" != *shadowed* ]] && pass "no shadowed.X without a shadow-casting light" || fail "--shadows off channels: $got"
     got="$(channels "$WORK/all.exr")"
-    for ch in N.X P.Z Z material object primitive shadowed.X diffuse.R; do
+    for ch in N.X P.Z Z material.X object.X primitive.X shadowed.X diffuse.R; do
         [[ " $got" == *" $ch "* ]] && pass "--layers=all writes $ch" || fail "--layers=all lacks $ch: $got"
     done
     got="$(channels "$WORK/two.exr")"
