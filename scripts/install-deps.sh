@@ -10,6 +10,9 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config git
+  # the CI presets' generator: it compiles a library's files while the one it links against
+  # is still building, where Make builds one target at a time (docs/hardening.md)
+  ninja-build
   # GL: headers, EGL (glvnd), OSMesa, Mesa's llvmpipe driver, the glad 2 loader generator
   libgl-dev libegl-dev libegl1-mesa-dev libosmesa6-dev libgl1-mesa-dri python3-glad
   # libraries
