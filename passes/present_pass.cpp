@@ -1,27 +1,10 @@
 #include "passes/present_pass.h"
 
 #include "passes/frame_context.h"
+#include "passes/read_pixels.h"
 #include "passes/target_pool.h"
 
-#include <cstring>
-
 namespace gbr {
-
-namespace {
-
-// The bound read framebuffer's colour, rows flipped to top-down (GL rows are bottom-up).
-ImageRGBA8 readDisplayPixels(int width, int height) {
-    ImageRGBA8 image{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height) * 4)};
-    std::vector<std::uint8_t> bottom_up(image.pixels.size());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-    const std::size_t row = std::size_t(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::memcpy(&image.pixels[std::size_t(y) * row], &bottom_up[std::size_t(height - 1 - y) * row], row);
-    return image;
-}
-
-}  // namespace
 
 void addPresentPass(PassGraph& graph, const FrameContext& frame, ImageRGBA8& display) {
     const bool to_window = frame.options.display && frame.options.display->to_window;
@@ -57,7 +40,7 @@ void addPresentPass(PassGraph& graph, const FrameContext& frame, ImageRGBA8& dis
                 glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
                 glNamedFramebufferReadBuffer(source, GL_COLOR_ATTACHMENT0);
             }
-            display = readDisplayPixels(w, h);
+            display = ImageRGBA8{w, h, readFramebufferRgba8TopDown(w, h)};
         }
         return {};
     };

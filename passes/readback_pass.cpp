@@ -3,18 +3,16 @@
 #include "frame/gbuffer_layout.h"
 #include "passes/frame_context.h"
 #include "passes/lighting_strategies.h"
+#include "passes/read_pixels.h"
 #include "passes/target_pool.h"
 
-#include <algorithm>
 #include <cstddef>
 
 namespace gbr {
 
 namespace {
 
-// GL rows are bottom-up; every gbr output is top-down. One frame-sized buffer, its rows
-// swapped in place: a second buffer and a copy cost more than the read itself, mostly in page
-// faults of fresh memory (docs/benchmarks.md, "The readback").
+// One frame-sized buffer, its rows flipped in place (passes/read_pixels.h says why).
 template <class T>
 std::vector<T> readTopDown(const gl::Texture2D& texture, GLenum format, GLenum type, int components) {
     const int width = texture.width(), height = texture.height();
@@ -22,10 +20,7 @@ std::vector<T> readTopDown(const gl::Texture2D& texture, GLenum format, GLenum t
     std::vector<T> pixels(row * std::size_t(height));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTextureImage(texture.id(), 0, format, type, GLsizei(pixels.size() * sizeof(T)), pixels.data());
-    for (int y = 0; y < height / 2; ++y)
-        std::swap_ranges(pixels.begin() + std::ptrdiff_t(std::size_t(y) * row),
-                         pixels.begin() + std::ptrdiff_t(std::size_t(y + 1) * row),
-                         pixels.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row));
+    flipRowsInPlace(pixels, row, height);
     return pixels;
 }
 

@@ -49,6 +49,10 @@ struct Config {
     }
 };
 
+// The pass whose time is the readback column: with no window, the present pass reads the
+// tonemapped 8-bit image back (passes/present_pass.h).
+constexpr std::string_view kReadbackPass = "present";
+
 struct Row {
     std::size_t index = 0;  // in the whole row set: light count after light count, config after config
     std::string strategy;
@@ -58,8 +62,9 @@ struct Row {
     std::size_t lights = 0;
     bool skipped = false;
     std::string note;
-    double median_ms = 0, min_ms = 0, max_ms = 0;
-    std::map<std::string, double> pass_ms;  // medians
+    double median_ms = 0, min_ms = 0, max_ms = 0;  // frames to the tonemapped image in GL memory
+    double readback_ms = 0;                  // median: that image read back to the CPU (SPEC 9)
+    std::map<std::string, double> pass_ms;  // medians, the readback apart
     std::uint64_t evaluated = 0, oracle = 0;
     int gbuffer_bytes = 0;
     std::size_t target_bytes = 0;
@@ -354,11 +359,17 @@ private:
     // --budget-s: when it, times the frames the row needs, exceeds the budget, the row stops
     // there, skipped with that measurement as its note.
     Result<void> timeFrames(const Scene& scene, const RenderOptions& o, std::size_t n, Row& row) {
-        std::vector<double> frame_ms;
+        std::vector<double> frame_ms, readback_ms;
         std::map<std::string, std::vector<double>> pass_ms;
         const int frames = plan_.warmup + plan_.frames;
+        // SPEC 9: a frame ends with the tonemapped image in GL memory, as a viewer frame does
+        // (the tonemap pass into the 8-bit display target); the present pass, with no window,
+        // reads those 8-bit pixels back (a quarter of the float radiance's bytes), and is
+        // timed as the readback column, not as part of the frame.
+        RenderOptions timed = o;
+        timed.display = DisplayOutput{.view = DisplayView::Final, .to_window = false, .capture = true};
         for (int k = 0; k < frames; ++k) {
-            auto frame = renderer_.renderFrame(frameInputOf(scene), o);
+            auto frame = renderer_.renderFrame(frameInputOf(scene), timed);
             if (!frame) return std::unexpected(frame.error());
             if (o.strategy == LightingStrategy::Auto) row.auto_choice = strategyName(frame->plan.strategy);
             if (k == 0) {
@@ -376,8 +387,13 @@ private:
                 }
             }
             if (k < plan_.warmup) continue;
-            frame_ms.push_back(frame->total_ms);
-            for (const PassTiming& t : frame->timings) pass_ms[t.pass].push_back(t.ms);
+            double readback = 0.0;
+            for (const PassTiming& t : frame->timings) {
+                if (t.pass == kReadbackPass) readback += t.ms;
+                else pass_ms[t.pass].push_back(t.ms);
+            }
+            frame_ms.push_back(frame->total_ms - readback);
+            readback_ms.push_back(readback);
             row.evaluated = frame->pixel_light_pairs;
             row.gbuffer_bytes = frame->plan.gbuffer_bytes_per_pixel;
             row.target_bytes = frame->target_bytes;
@@ -385,6 +401,7 @@ private:
         row.median_ms = median(frame_ms);
         row.min_ms = *std::min_element(frame_ms.begin(), frame_ms.end());
         row.max_ms = *std::max_element(frame_ms.begin(), frame_ms.end());
+        row.readback_ms = median(readback_ms);
         for (const auto& [pass, v] : pass_ms) row.pass_ms[pass] = median(v);
         measured_[row.label][n] = row.median_ms;
         return {};
@@ -648,8 +665,8 @@ private:
     }
 
     void printTable(const std::vector<Row>& rows) const {
-        std::printf("%-32s %8s %10s %10s %10s %7s %14s %14s %6s", "strategy/layout/cutoff", "lights", "median_ms",
-                    "min_ms", "max_ms", "max/min", "evaluated", "oracle", "eff");
+        std::printf("%-32s %8s %10s %10s %10s %7s %11s %14s %14s %6s", "strategy/layout/cutoff", "lights",
+                    "median_ms", "min_ms", "max_ms", "max/min", "readback_ms", "evaluated", "oracle", "eff");
         if (error_) std::printf(" %10s %8s", "rel_rmse", "psnr_db");
         std::printf("  %s\n", "passes (median ms)");
         std::size_t noisy = 0;
@@ -660,8 +677,8 @@ private:
                 continue;
             }
             noisy += r.noisy();
-            std::printf("%-32s %8zu %10.1f %10.1f %10.1f %7.2f %14llu %14llu %6.3f", label.c_str(), r.lights,
-                        r.median_ms, r.min_ms, r.max_ms, r.spread(), (unsigned long long)r.evaluated,
+            std::printf("%-32s %8zu %10.1f %10.1f %10.1f %7.2f %11.2f %14llu %14llu %6.3f", label.c_str(), r.lights,
+                        r.median_ms, r.min_ms, r.max_ms, r.spread(), r.readback_ms, (unsigned long long)r.evaluated,
                         (unsigned long long)r.oracle, efficiency(r));
             if (error_ && r.error) std::printf(" %10.3g %8.1f", r.error->relative_rmse, r.error->psnr_db);
             else if (error_) std::printf(" %10s %8s", "-", "-");
@@ -698,7 +715,7 @@ private:
             nlohmann::json row = {{"index", r.index}, {"strategy", r.strategy}, {"layout", r.layout},
                                   {"cutoff", r.cutoff}, {"label", r.label}, {"lights", r.lights},
                                   {"skipped", r.skipped}, {"note", r.note}, {"median_ms", r.median_ms},
-                                  {"min_ms", r.min_ms}, {"max_ms", r.max_ms}, {"max_over_min", r.spread()},
+                                  {"min_ms", r.min_ms}, {"max_ms", r.max_ms}, {"max_over_min", r.spread()}, {"readback_ms", r.readback_ms},
                                   {"noisy", r.noisy()}, {"pass_ms", r.pass_ms}, {"evaluated_pairs", r.evaluated},
                                   {"oracle_pairs", r.oracle}, {"efficiency", efficiency(r)},
                                   {"gbuffer_bytes_per_pixel", r.gbuffer_bytes}, {"gl_target_bytes", r.target_bytes},

@@ -30,7 +30,7 @@ std::string passList(const nlohmann::json& pass_ms) {
 }  // namespace
 
 std::string benchCsv(const nlohmann::json& rows) {
-    std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,noisy,evaluated_pairs,oracle_pairs,"
+    std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,readback_ms,noisy,evaluated_pairs,oracle_pairs,"
                       "efficiency,gbuffer_bytes_per_pixel,target_bytes,auto_choice,relative_rmse,max_abs,psnr_db,"
                       "pixels_over_one_step,passes\n";
     for (const nlohmann::json& r : rows) {
@@ -40,11 +40,11 @@ std::string benchCsv(const nlohmann::json& rows) {
                           numberOr(e.at("relative_rmse"), std::nan("")), e.at("max_abs").get<double>(),
                           numberOr(e.at("psnr_db"), HUGE_VAL), e.at("pixels_over_one_step").get<std::size_t>());
         char line[768];
-        std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%d,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
+        std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%.3f,%d,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
                       r.at("strategy").get<std::string>().c_str(), r.at("layout").get<std::string>().c_str(),
                       r.at("cutoff").get<double>(), r.at("lights").get<std::size_t>(), r.at("skipped").get<bool>() ? 1 : 0,
                       r.at("median_ms").get<double>(), r.at("min_ms").get<double>(), r.at("max_ms").get<double>(),
-                      r.at("noisy").get<bool>() ? 1 : 0, r.at("evaluated_pairs").get<unsigned long long>(),
+                      r.value("readback_ms", 0.0), r.at("noisy").get<bool>() ? 1 : 0, r.at("evaluated_pairs").get<unsigned long long>(),
                       r.at("oracle_pairs").get<unsigned long long>(), r.at("efficiency").get<double>(),
                       r.at("gbuffer_bytes_per_pixel").get<int>(), r.at("gl_target_bytes").get<std::size_t>(),
                       r.at("auto_choice").get<std::string>().c_str(), error_fields, passList(r.at("pass_ms")).c_str());

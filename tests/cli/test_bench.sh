@@ -18,6 +18,10 @@ for r in rows:
     assert r["evaluated_pairs"] >= r["oracle_pairs"] > 0, r
     assert r["median_ms"] > 0 and r["min_ms"] <= r["median_ms"] <= r["max_ms"], r
     assert r["auto_choice"] in ("forward", "deferred-naive", "volumes", "tiled", "clustered"), r
+    # SPEC 9: the frame ends with the tonemapped image in GL memory; its readback is a column
+    # of its own, not one of the frame's passes.
+    assert "tonemap" in r["pass_ms"] and "present" not in r["pass_ms"] and "readback" not in r["pass_ms"], r
+    assert r["readback_ms"] > 0, r
 PY
 [[ "$(head -1 "$WORK/b/bench.csv")" == strategy,layout,cutoff,lights,* ]] && pass "csv header" || fail "csv header"
 

@@ -18,7 +18,7 @@ import csv, json, sys
 work = sys.argv[1]
 load = lambda d: json.load(open("%s/%s/bench.json" % (work, d)))
 whole, merged = load("whole"), load("merged")
-TIMING = {"median_ms", "min_ms", "max_ms", "max_over_min", "noisy", "pass_ms", "note"}
+TIMING = {"median_ms", "min_ms", "max_ms", "max_over_min", "readback_ms", "noisy", "pass_ms", "note"}
 strip = lambda rows: [{k: v for k, v in r.items() if k not in TIMING} for r in rows]
 assert len(whole["rows"]) == 8, len(whole["rows"])
 assert strip(merged["rows"]) == strip(whole["rows"]), (strip(merged["rows"]), strip(whole["rows"]))
@@ -28,7 +28,7 @@ for k in (1, 2, 3):
     assert [r["index"] for r in load("s%d" % k)["rows"]] == [i for i in range(8) if i % 3 == k - 1], k
 # The CSV is written from the same rows: equal outside the timing columns.
 read = lambda d: list(csv.DictReader(open("%s/%s/bench.csv" % (work, d))))
-CSV_TIMING = {"median_ms", "min_ms", "max_ms", "noisy", "passes"}
+CSV_TIMING = {"median_ms", "min_ms", "max_ms", "readback_ms", "noisy", "passes"}
 cut = lambda rows: [{k: v for k, v in r.items() if k not in CSV_TIMING} for r in rows]
 assert cut(read("merged")) == cut(read("whole"))
 assert len(read("merged")) == 8
