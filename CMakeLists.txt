@@ -11,6 +11,7 @@ option(GBR_WERROR "Treat compiler warnings as errors" OFF)
 set(GBR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(GBR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only: the `fuzz` preset)" OFF)
 option(GBR_UNITY "Compile each of gbr's libraries as a few unity files (the ci and fuzz presets: one clean build each)" OFF)
+set(GBR_UNOPTIMIZED_MODULES "" CACHE STRING "gbr's libraries compiled at -O0 whatever the build type (the `ci` preset: the glue code, which compiles 2-3x faster so and where the tests spend little time)")
 option(GBR_TEST_PCH "Compile the test files' common headers (gtest, glm, the standard library) once, as one precompiled header (the `ci` preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 23)
@@ -189,6 +190,18 @@ gbr_module(gbr_cli engine/cli)
 target_link_libraries(gbr_cli PUBLIC gbr_render gbr_viewer gbr_reference CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 # gbr bench draws its plots with scripts/plot_bench.py from the source tree.
 target_compile_definitions(gbr_cli PRIVATE GBR_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
+
+# The sanitized CI build compiles the glue modules (command line, frame planning, passes,
+# renderer, viewer) at -O0: with ASan they compile 2-3x faster than at -O1 (gbr_cli's CLI11
+# and JSON code 164 s of CPU at -O1, 59 s at -O0), and the tests spend their time in GL and
+# in the modules that stay optimised (the reference, lighting, images, scene loading;
+# docs/hardening.md has the measurements).
+foreach(module IN LISTS GBR_UNOPTIMIZED_MODULES)
+  if(NOT TARGET ${module})
+    message(FATAL_ERROR "GBR_UNOPTIMIZED_MODULES: no module named '${module}'")
+  endif()
+  target_compile_options(${module} PRIVATE -O0)
+endforeach()
 
 add_executable(gbr engine/cli/main.cpp)
 target_link_libraries(gbr PRIVATE gbr_cli)
