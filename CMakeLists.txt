@@ -131,8 +131,9 @@ function(gbr_module name dir)
   if(GBR_UNITY)
     # Eight source files per unity file parse the shared headers (nlohmann-json, tinygltf,
     # CLI11, glm, the standard library) once instead of eight times: about half the CPU time
-    # of a clean build of these libraries (docs/hardening.md). Only the sanitized CI builds
-    # use it: the shipped Release build stays one object per file (unity files let GCC fold
+    # of a clean build of these libraries (docs/hardening.md). Only CI's builds use it (the
+    # sanitized suite, the fuzzers, and the -O3 build whose warnings and showcase render CI
+    # checks): the shipped Release build stays one object per file (unity files let GCC fold
     # some libm calls at compile time, and the many-lights image moved by 1.4e-6 relative),
     # and the dev build still catches a file that compiles only with what an earlier file of
     # its batch included.

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The shipped build, checked on its own (scripts/test.sh's `release` stage): gbr alone in
+# The optimised build, checked on its own (scripts/test.sh's `release` stage): gbr alone in
 # Release (-O3, the `ci-release` preset, warnings as errors: some warnings appear only with
-# the optimiser's analysis), then what the sanitized suite cannot check with it:
+# the optimiser's analysis; compiled as unity files, 177 s of CPU against 400 s one file at a
+# time, docs/hardening.md), then what the sanitized suite cannot check with it:
 #  - the address-space limits of tests/cli/test_memory_limits.sh (`ulimit -v` cannot hold
 #    ASan's shadow memory, so the suite skips them);
-#  - README command 1's render of the built-in showcase, from the binary users run.
+#  - README command 1's render of the built-in showcase, from an optimised binary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SOURCE_DIR="$PWD"
