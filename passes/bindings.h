@@ -22,7 +22,9 @@ namespace gbr::binding {
     X(kUnitLightReachTable, "GBR_UNIT_LIGHT_REACH_TABLE", 11)                      \
     X(kUnitMaterialTable, "GBR_UNIT_MATERIAL_TABLE", 12)                           \
     X(kUnitLightCells, "GBR_UNIT_LIGHT_CELLS", 13)                                 \
-    X(kUnitLightIndices, "GBR_UNIT_LIGHT_INDICES", 14)
+    X(kUnitLightIndices, "GBR_UNIT_LIGHT_INDICES", 14)                             \
+    X(kUnitShadowRecords, "GBR_UNIT_SHADOW_RECORDS", 5)                            \
+    X(kUnitShadowMaps, "GBR_UNIT_SHADOW_MAPS", 15)
 
 #define GBR_BINDING_CONSTANT(constant, define, value) inline constexpr unsigned constant = value;
 GBR_BUFFER_BINDINGS(GBR_BINDING_CONSTANT)

@@ -19,7 +19,8 @@ void setSurfaceTexture(const SceneResources& scene, const gl::Program& program, 
 }  // namespace
 
 std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
-                        const gl::Program& program, const SurfaceDraw& d, const gl::Buffer* indices) {
+                        const gl::Program& program, const SurfaceDraw& d, const gl::Buffer* indices,
+                        FaceCulling single_sided) {
     // Composed in double so large world coordinates cancel before the cast (4.3): model-view
     // places the vertex for the rasteriser, model-shading for the lighting (frame/view.h).
     const glm::dmat4 model_view = view.view * d.transform;
@@ -42,7 +43,7 @@ std::size_t drawSurface(const SceneResources& scene, const ViewSetup& view,
                       binding::kUnitEmissiveTexture);
     setSurfaceTexture(scene, program, "u_metallic_roughness_texture_uv", "u_metallic_roughness_uv_transform",
                       d.metallic_roughness_texture, binding::kUnitMetallicRoughnessTexture);
-    applyFaceCulling(d.double_sided ? FaceCulling::None : FaceCulling::Back);
+    applyFaceCulling(d.double_sided ? FaceCulling::None : single_sided);
     glFrontFace(d.flip_winding ? GL_CW : GL_CCW);
     const GpuMesh& mesh = scene.meshes[std::size_t(d.mesh)];
     mesh.vertex_array.bind();
@@ -60,12 +61,12 @@ void resetSurfaceState() {
 }
 
 std::size_t drawSurfaces(const SceneResources& scene, const ViewSetup& view,
-                         const gl::Program& program, SurfaceSet set) {
+                         const gl::Program& program, SurfaceSet set, FaceCulling single_sided) {
     program.use();
     std::size_t triangles = 0;
     for (const SurfaceDraw& d : scene.draws) {
         if (d.transparent != (set == SurfaceSet::Transparent)) continue;
-        triangles += drawSurface(scene, view, program, d);
+        triangles += drawSurface(scene, view, program, d, nullptr, single_sided);
     }
     resetSurfaceState();
     return triangles;

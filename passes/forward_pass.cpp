@@ -5,6 +5,7 @@
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
 #include "passes/pass_state.h"
+#include "passes/shadow_pass.h"
 #include "passes/target_pool.h"
 
 namespace gbr {
@@ -19,12 +20,14 @@ void addForwardOpaquePass(PassGraph& graph, const FrameContext& frame, std::uint
         .reason = "strategy forward: every opaque fragment loops over all lights",
     };
     pass.creates.push_back({kDepthAttachment, TextureDesc{PixelFormat::Depth32F}});
+    addShadowReads(pass.reads, frame);
     pass.execute = [&frame, &shaded_fragments](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
         features.write_ids = false;
         features.write_terms = false;
         auto program = frame.programs->get("geometry.vert", "forward.frag", features);
         if (!program) return std::unexpected(program.error());
+        bindShadowMaps(res, frame);
         auto fb = res.framebuffer({resource::kRadiance}, kDepthAttachment);
         if (!fb) return std::unexpected(fb.error());
         const gl::Framebuffer& target = **fb;

@@ -7,6 +7,7 @@
 #include "passes/lighting_strategies.h"
 #include "passes/outline_pass.h"
 #include "passes/readback_pass.h"
+#include "passes/shadow_pass.h"
 #include "passes/transparency_pass.h"
 // gbr view: the frame ends on the GPU.
 #include "passes/debug_view_pass.h"
@@ -27,10 +28,12 @@ Result<PassGraph> buildFrameGraph(const FrameContext& frame, const FrameOutputs&
     // which light-culling modifies.
     graph.addInput(kLightCells, true);
     graph.addInput(kLightIndices, true);
+    graph.addInput(kShadowRecords, !frame.plan.shadow_maps.empty(), "no light casts a shadow");
     graph.addInput(kTransparentSurfaces, frame.plan.transparent_draws > 0 || frame.options.disable_skips,
                    "no transparent material");
     graph.addInput(kOutlineRequest, frame.image.outline.has_value(), "no outline requested");
 
+    addShadowPass(graph, frame);
     addGeometryPass(graph, frame);
     addLightingStrategyPasses(graph, frame, outputs);
     addTransparencyPass(graph, frame);

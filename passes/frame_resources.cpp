@@ -7,7 +7,8 @@
 namespace gbr {
 
 void FrameResources::update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
-                            double environment, const glm::dvec3& background, double cutoff) {
+                            double environment, const glm::dvec3& background, double cutoff,
+                            const std::vector<glm::vec4>& shadow_records) {
     FrameUniforms u{};
     u.projection = glm::mat4(view.projection);
     u.inverse_projection = glm::mat4(glm::inverse(view.projection));
@@ -24,6 +25,10 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
     lights_.upload("light list", GL_RGBA32F, lights.lights.data(), lights.lights.size() * sizeof(GpuLight));
     reach_.upload("light reach spheres", GL_RGBA32F, lights.reach_spheres.data(),
                   lights.reach_spheres.size() * sizeof(glm::vec4));
+    has_shadow_records_ = !shadow_records.empty();
+    if (has_shadow_records_)
+        shadow_records_.upload("shadow map records", GL_RGBA32F, shadow_records.data(),
+                               shadow_records.size() * sizeof(glm::vec4));
     const std::uint32_t zero[2] = {0, 0};
     if (!counters_) counters_ = gl::Buffer::create("pixel-light pair counters", sizeof zero, nullptr, true);
     counters_.update(0, sizeof zero, zero);
@@ -39,6 +44,7 @@ void FrameResources::bind(const SceneResources& scene, TargetPool& pool) const {
     pool.importTable(resource::kLights, lights_);
     pool.importTable(resource::kLightReach, reach_);
     pool.importTable(resource::kMaterials, scene.materials);
+    if (has_shadow_records_) pool.importTable(resource::kShadowRecords, shadow_records_);
     uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
     counters_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kCounters);
 }

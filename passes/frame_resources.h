@@ -20,7 +20,8 @@ class FrameResources {
 public:
     // `environment`: Scene::environment, the I_env metals reflect (0 outside the default rig).
     void update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
-                double environment, const glm::dvec3& background, double cutoff);
+                double environment, const glm::dvec3& background, double cutoff,
+                const std::vector<glm::vec4>& shadow_records = {});
     // Binds the uniforms and the counters (frame-wide) and imports the tables into `pool`.
     void bind(const SceneResources& scene, TargetPool& pool) const;
     // The pixel-light pairs the lighting shaders counted this frame (zeroed by update()).
@@ -29,6 +30,8 @@ public:
 private:
     gl::BufferTexture lights_;  // LightList::lights as RGBA32F texels, 4 per light
     gl::BufferTexture reach_;   // LightList::reach_spheres, 1 texel per light
+    gl::BufferTexture shadow_records_;  // ShadowPlan::records (frame/shadow_plan.h); empty: none
+    bool has_shadow_records_ = false;
     gl::Buffer uniforms_;
     gl::Buffer counters_;
 };

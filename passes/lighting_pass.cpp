@@ -5,6 +5,7 @@
 #include "passes/bindings.h"
 #include "passes/draw_fullscreen.h"
 #include "passes/pass_state.h"
+#include "passes/shadow_pass.h"
 #include "passes/target_pool.h"
 
 #include <stdexcept>
@@ -30,6 +31,7 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
     reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
+    addShadowReads(reads, frame);
     if (light_lists > 0) {
         reads.push_back(resource::kCulledLightCells);
         reads.push_back(resource::kCulledLightIndices);
@@ -69,6 +71,7 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         features.write_terms = terms && res.has(resource::kTerms);
         auto program = frame.programs->get("fullscreen.vert", "deferred_lighting.frag", features);
         if (!program) return std::unexpected(program.error());
+        bindShadowMaps(res, frame);
         std::vector<std::string> colors = {resource::kRadiance};
         if (features.write_terms) colors.push_back(resource::kTerms);
         // No depth attachment: the G-buffer decode samples the depth (coverage, and the compact

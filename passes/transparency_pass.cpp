@@ -4,6 +4,7 @@
 #include "passes/frame_context.h"
 #include "passes/lighting_strategies.h"
 #include "passes/pass_state.h"
+#include "passes/shadow_pass.h"
 #include "passes/target_pool.h"
 
 #include <algorithm>
@@ -104,12 +105,14 @@ void addTransparencyPass(PassGraph& graph, const FrameContext& frame) {
                                   ", sorted back to front, blended over"
                             : "forced on with nothing to draw (RenderOptions::disable_skips)",
     };
+    addShadowReads(pass.reads, frame);
     pass.execute = [&frame](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
         features.write_ids = false;    // transparent surfaces have no G-buffer entry
         features.write_terms = false;  // the dump's terms are those of the opaque surface (SPEC 7)
         auto program = frame.programs->get("geometry.vert", "transparent.frag", features);
         if (!program) return std::unexpected(program.error());
+        bindShadowMaps(res, frame);
         const Scene& scene = frame.scene;
         const SceneResources& resources = *frame.resources;
         const std::vector<std::size_t> order = transparentDrawOrder(scene, resources.draws, frame.view.view);

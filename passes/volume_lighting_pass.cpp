@@ -6,6 +6,7 @@
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
 #include "passes/pass_state.h"
+#include "passes/shadow_pass.h"
 #include "passes/target_pool.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -74,6 +75,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
     for (const GBufferAttachment& a : present)
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or copied
     reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
+    addShadowReads(reads, frame);
     const bool terms = frame.options.dump;
     auto draws = std::make_shared<const VolumeDraws>(volumeDraws(frame.plan.lights, frame.view.projection));
     auto vertices = std::make_shared<const std::vector<glm::vec4>>(proxyVertices());
@@ -107,6 +109,7 @@ void addLightVolumePass(PassGraph& graph, const FrameContext& frame) {
         features.write_terms = frame.options.dump && res.has(resource::kTerms);
         auto program = frame.programs->get("light_volume.vert", "light_volume.frag", features);
         if (!program) return std::unexpected(program.error());
+        bindShadowMaps(res, frame);
         const int w = res.width(), h = res.height();
         // The depth test needs the G-buffer depth as an attachment while the decode samples it:
         // a copy avoids the feedback loop.

@@ -11,7 +11,8 @@
 
 layout(location = 0) out vec4 o_radiance;
 #ifdef GBR_WRITE_TERMS
-// gbr dump: the four terms of 4.2 and the number of lights evaluated, from the same
+// gbr dump: the four terms of 4.2, the number of lights evaluated and (y) the number of
+// shadow-casting lights that reach the pixel but are occluded, from the same
 // evaluation as the radiance, so their sum is the pixel by construction.
 layout(location = 1) out vec4 o_ambient;
 layout(location = 2) out vec4 o_diffuse;
@@ -57,6 +58,10 @@ void main() {
     o_diffuse = vec4(finiteRadiance(terms.diffuse), 1.0);
     o_specular = vec4(finiteRadiance(terms.specular), 1.0);
     o_emission = vec4(finiteRadiance(terms.emission), 1.0);
+#ifdef GBR_HAS_SHADOWS
+    o_light_count = vec4(float(evaluated), float(g_shadowed_lights), 0.0, 1.0);  // y: shadowed (SPEC 7)
+#else
     o_light_count = vec4(float(evaluated), 0.0, 0.0, 1.0);
+#endif
 #endif
 }

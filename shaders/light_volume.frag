@@ -50,6 +50,10 @@ void main() {
     o_diffuse = vec4(terms.diffuse, 0.0);
     o_specular = vec4(terms.specular, 0.0);
     o_emission = vec4(0.0);
+#ifdef GBR_HAS_SHADOWS
+    o_light_count = vec4(1.0, float(g_shadowed_lights), 0.0, 0.0);  // y: shadowed (SPEC 7), summed by blending
+#else
     o_light_count = vec4(1.0, 0.0, 0.0, 0.0);
+#endif
 #endif
 }

@@ -110,6 +110,9 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
     f.write_terms = write_terms;
     decisions.push_back({"terms", write_terms,
                          write_terms ? "gbr dump reads the lighting terms" : "no dump reads the lighting terms"});
+    // Decided by planFrameShadows, once the maps are planned: a lookup without a map changes
+    // nothing, so disable_skips does not force it on.
+    decisions.push_back({"shadows", false, "no kept light casts a shadow"});
     return f;
 }
 
@@ -147,8 +150,17 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
         plan.warnings.push_back(w.str());
     }
     plan.shadow_casters = shadowCastingLights(scene);
-    if (!plan.shadow_casters.empty()) plan.warnings.push_back(referenceOnlyShadowsWarning(plan.shadow_casters));
     return plan;
+}
+
+void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const ViewSetup& view, const SceneBox& box) {
+    plan.shadow_maps = planShadowMaps(lights, plan.lights, view, box);
+    if (plan.shadow_maps.empty()) return;
+    plan.features.shadows = true;
+    const std::size_t n = plan.shadow_maps.maps.size();
+    for (ShaderPathDecision& d : plan.shader_paths)
+        if (d.name == "shadows")
+            d = {"shadows", true, std::to_string(n) + " kept light" + (n == 1 ? " casts a shadow" : "s cast shadows")};
 }
 
 void recordGraph(FramePlan& plan, const PassGraph& graph, int width, int height) {
@@ -256,9 +268,25 @@ std::string FramePlan::explain() const {
     out << "), "
         << lights.dropped_zero << " dropped for zero intensity, " << lights.dropped_outside
         << " dropped outside the view\n";
-    out << "shadows: "
-        << (shadow_casters.empty() ? std::string("no light casts one") : referenceOnlyShadowsWarning(shadow_casters))
-        << "\n";
+    out << "shadows: ";
+    if (shadow_casters.empty()) {
+        out << "no light casts one\n";
+    } else {
+        static const char* const kKindNames[] = {"spot, perspective", "point, cube", "directional, orthographic"};
+        const std::size_t n = shadow_maps.maps.size();
+        out << shadow_casters.size() << " light" << (shadow_casters.size() == 1 ? " casts" : "s cast") << " one, "
+            << n << " kept with a map";
+        if (n > 0)
+            out << " (" << shadow_maps.layers.size() << " layers of " << shadow_maps.array_size << " x "
+                << shadow_maps.array_size << " R32F, " << shadow_maps.bytes() << " B with the depth buffer)";
+        out << "\n";
+        for (const ShadowMap& m : shadow_maps.maps)
+            out << "  light " << m.scene_light << ": " << kKindNames[int(m.kind)] << " " << m.size << " x " << m.size
+                << (m.kind == ShadowMapKind::Cube ? " x 6 faces" : "") << ", "
+                << (m.filter == ShadowFilter::Hard ? std::string("hard")
+                                                   : "pcf " + std::to_string(m.taps) + " x " + std::to_string(m.taps))
+                << "\n";
+    }
     if (cutoff.eps > 0.0)
         out << "cutoff " << cutoff.eps << ": limits " << cutoff.limited_lights
             << " light" << (cutoff.limited_lights == 1 ? "" : "s")

@@ -9,11 +9,13 @@
 #include "frame/gbuffer_layout.h"
 #include "frame/pass_graph.h"
 #include "frame/shader_variant.h"
+#include "frame/shadow_plan.h"
 #include "lighting/cutoff_bound.h"
 #include "lighting/light_list.h"
 #include "scene/scene.h"
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -91,9 +93,11 @@ struct FramePlan {
     std::size_t triangles = 0;
     std::size_t transparent_draws = 0;
     std::vector<std::string> warnings;
-    // Scene::lights indices of the shadow-casting lights (SPEC 4.5): exact in the reference,
-    // not yet in GL (docs/shadows.md); --explain names them, and the warnings say so.
+    // Scene::lights indices of the shadow-casting lights (SPEC 4.5); --explain names them.
     std::vector<std::size_t> shadow_casters;
+    // The GL shadow maps of the kept shadow-casting lights (frame/shadow_plan.h), set by
+    // planFrameShadows.
+    ShadowPlan shadow_maps;
     std::string strategy_reason;  // why auto chose it, or "asked for"
 
     // Whether the named pass runs; an unknown name throws std::logic_error.
@@ -103,6 +107,10 @@ struct FramePlan {
 
 // The decisions that precede the graph: strategy, lights, variant, counts.
 FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightList lights);
+
+// Plans the shadow maps of the frame's kept lights (frame/shadow_plan.h) and compiles the
+// shadow lookup into the variant when there is one. `lights` are the frame's input lights.
+void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const ViewSetup& view, const SceneBox& box);
 
 // Copies what the compiled graph decided into the plan (passes, live resources, targets with
 // their bytes at a frame of width x height) and narrows the variant to what is live (ids and

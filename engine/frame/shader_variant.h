@@ -33,7 +33,8 @@ namespace gbr {
     X(metallic_roughness_textures, "GBR_HAS_METALLIC_ROUGHNESS_TEXTURE", "metallic-roughness-textures")    \
     X(write_ids, "GBR_WRITE_IDS", "ids")       /* the geometry pass writes object/primitive ids */          \
     X(write_terms, "GBR_WRITE_TERMS", "terms") /* lighting also writes its four terms (dumps) */            \
-    X(long_light_loops, "GBR_LONG_LIGHT_LOOPS", "long-light-loops")
+    X(long_light_loops, "GBR_LONG_LIGHT_LOOPS", "long-light-loops")                                    \
+    X(shadows, "GBR_HAS_SHADOWS", "shadows") /* some light of the frame has a shadow map (SPEC 4.5) */
 
 struct ShaderFeatures {
 #define GBR_SHADER_FEATURE_MEMBER(member, define, name) bool member = false;

@@ -40,8 +40,10 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
     std::array<std::vector<GpuLight>, kLightKindCount> by_type;
     std::array<std::vector<LightBounds>, kLightKindCount> bounds_by_type;
     std::array<std::vector<glm::vec4>, kLightKindCount> reach_by_type;
+    std::array<std::vector<std::uint32_t>, kLightKindCount> source_by_type;
     const glm::dmat3 rotation(view);
-    for (const Light& light : lights) {
+    for (std::size_t index = 0; index < lights.size(); ++index) {
+        const Light& light = lights[index];
         if (isZero(light.intensity) && !keep_zero_intensity) {
             ++list.dropped_zero;
             continue;
@@ -79,11 +81,13 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
         by_type[kindIndex(light.type)].push_back(g);
         bounds_by_type[kindIndex(light.type)].push_back(bounds);
         reach_by_type[kindIndex(light.type)].push_back(shaderReachSphere(shading_bounds));
+        source_by_type[kindIndex(light.type)].push_back(std::uint32_t(index));
     }
     for (std::size_t t = 0; t < kLightKindCount; ++t) {
         list.lights.insert(list.lights.end(), by_type[t].begin(), by_type[t].end());
         list.bounds.insert(list.bounds.end(), bounds_by_type[t].begin(), bounds_by_type[t].end());
         list.reach_spheres.insert(list.reach_spheres.end(), reach_by_type[t].begin(), reach_by_type[t].end());
+        list.source.insert(list.source.end(), source_by_type[t].begin(), source_by_type[t].end());
         list.ends[t] = std::uint32_t(list.lights.size());
     }
     return list;

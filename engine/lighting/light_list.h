@@ -35,6 +35,9 @@ struct LightList {
     // u_light_reach): each light's padded reach sphere in shading space as
     // lighting/light_bounds.h shaderReachSphere packs it. Same order as `lights`.
     std::vector<glm::vec4> reach_spheres;
+    // The index in buildLightList's `lights` each record came from, same order as `lights`:
+    // what the shadow maps read a light's world position, direction and map settings from.
+    std::vector<std::uint32_t> source;
     // One run per light kind, in kLightKinds' order (util/light_kinds.h): the lights of kind
     // k are [begin(k), end(k)); the shaders' u_light_ranges holds the ends.
     std::array<std::uint32_t, kLightKindCount> ends{};

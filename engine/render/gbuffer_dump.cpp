@@ -18,6 +18,7 @@ const std::vector<std::string>& dumpLayerNames() {
         for (const char* id : {"material", "object", "primitive"}) names.push_back(id);
         for (const DumpTerm& t : kDumpTerms)
             if (!t.colour) names.push_back(t.layer);
+        names.push_back("shadowed");  // only in frames with a shadow map (SPEC 7)
         return names;
     }();
     return kNames;
@@ -104,6 +105,14 @@ Result<ChannelImage> buildGBufferDump(const FrameResult& frame, const ViewSetup&
         if (t.colour || !wanted(layers, t.layer)) continue;
         const std::string name = singleChannelName(t.layer);
         addFromRgba(out, d.*t.values, surface, {name.c_str()}, 0.0f);
+    }
+    // SPEC 7's shadowed: the lighting shaders count it beside the evaluated lights (y of the
+    // light-count layer); written, like the reference's, when some light has a map.
+    if (!frame.plan.shadow_maps.empty() && wanted(layers, "shadowed")) {
+        std::vector<float> shadowed(4 * n);
+        for (std::size_t i = 0; i < n; ++i) shadowed[4 * i] = d.light_count[4 * i + 1];
+        const std::string name = singleChannelName("shadowed");
+        addFromRgba(out, shadowed, surface, {name.c_str()}, 0.0f);
     }
 
     // OpenEXR's standard attributes (ImfStandardAttributes.h) use RenderMan conventions:

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "frame/scene_box.h"
 #include "frame/shading_origin.h"
 #include "frame/view.h"
 #include "gl/debug_output.h"
@@ -41,6 +42,13 @@ PlannedFrame decide(const Scene& scene, std::span<const Box> mesh_bounds, const 
     f.view = makeViewSetup(input.camera, input.image.width, input.image.height);
     f.view.shading_origin = chooseShadingOrigin(scene, mesh_bounds, f.view);
     f.plan = decideFrame(scene, options, frameLights(input, f.view, options));
+    if (!f.plan.shadow_casters.empty()) {
+        // The box is needed only by directional maps; it walks every vertex.
+        const bool directional = std::any_of(input.lights.begin(), input.lights.end(), [](const Light& l) {
+            return l.shadow.casts && l.type == LightType::Directional;
+        });
+        planFrameShadows(f.plan, input.lights, f.view, directional ? sceneBox(scene) : SceneBox{});
+    }
     return f;
 }
 
@@ -130,7 +138,7 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         return std::unexpected(ok.error());
     result.target_bytes = pool_.allocatedBytes();
     frame_buffers_.update(f.plan.lights, f.view, scene.ambient, scene.environment, input.image.background,
-                          options.cutoff);
+                          options.cutoff, f.plan.shadow_maps.records);
     frame_buffers_.bind(*resources_, pool_);
     pool_.importTable(resource::kLightCells, light_lists_.cells);
     pool_.importTable(resource::kLightIndices, light_lists_.indices);

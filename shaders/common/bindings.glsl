@@ -13,5 +13,7 @@
 #define GBR_UNIT_MATERIAL_TABLE 12    // samplerBuffer: GpuMaterial[]
 #define GBR_UNIT_LIGHT_CELLS 13       // usamplerBuffer: (offset, count) per tile or cluster
 #define GBR_UNIT_LIGHT_INDICES 14     // usamplerBuffer: light indices, every list in cell order
+#define GBR_UNIT_SHADOW_RECORDS 5     // samplerBuffer: per shadow map, its lookup record
+#define GBR_UNIT_SHADOW_MAPS 15       // sampler2DArray: every shadow map's layers (R32F distances)
 #define GBR_BINDING_VOLUME_VERTICES 6  // SSBO: vec4 unit proxy meshes (strategy volumes)
 #define GBR_BINDING_VOLUME_INSTANCES 7 // SSBO: per light volume, model matrix and light index

@@ -178,12 +178,122 @@ vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
     return d > 0.0 ? from_light / d : -normal;
 }
 
-// V_L of SPEC 4.5 for a light travelling along l to s: the light record's extras.x names its
-// shadow map (-1: none). GL shadow maps are not built yet (docs/shadows.md), so every light is
-// visible here; the reference (engine/reference/shading.cpp) traces exact shadow rays. The
-// map lookup replaces this body; the callers already multiply it into the light's scale.
-float lightVisibility(GpuLight light, Surface s, vec3 l) {
+#ifdef GBR_HAS_SHADOWS
+// The shadow maps (passes/shadow_pass.h): one R32F 2D array of every map's layers, each map in
+// the lower-left `size` x `size` texels of its layers, and per map a record of
+// GBR_SHADOW_RECORD_TEXELS texels (engine/frame/shadow_plan.h, planShadowMaps):
+//   0..3 shading space -> the map's clip space (spot, directional), 4..7 shading space -> the
+//   light's space (the distances), 8: (kind, size, size / array side, first layer),
+//   9: (texel footprint factor, comparisons per side, near, 0). Kinds as ShadowMapKind.
+layout(binding = GBR_UNIT_SHADOW_RECORDS) uniform samplerBuffer u_shadow_records;
+layout(binding = GBR_UNIT_SHADOW_MAPS) uniform sampler2DArray u_shadow_maps;
+const int GBR_SHADOW_RECORD_TEXELS = 10;
+const float GBR_SHADOW_PERSPECTIVE = 0.0;
+const float GBR_SHADOW_CUBE = 1.0;
+const float GBR_SHADOW_ORTHOGRAPHIC = 2.0;
+
+// `shadowed` of SPEC 7 for the dump: the lights with I_e > 0 whose V < 0.5 at this pixel.
+uint g_shadowed_lights = 0u;
+
+mat4 shadowMatrix(int t) {
+    return mat4(texelFetch(u_shadow_records, t), texelFetch(u_shadow_records, t + 1),
+                texelFetch(u_shadow_records, t + 2), texelFetch(u_shadow_records, t + 3));
+}
+
+// A direction's face (0..5: +X -X +Y -Y +Z -Z) and its place on it in [0, 1]^2, by GL's table
+// of major axes (GL 4.5 core, table 8.19): the texel frame/view.h's cubeFaceView drew it in.
+vec2 cubeFaceCoordinates(vec3 d, out int face) {
+    vec3 a = abs(d);
+    float ma;
+    vec2 sc_tc;
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x >= 0.0 ? 0 : 1;
+        ma = a.x;
+        sc_tc = vec2(d.x >= 0.0 ? -d.z : d.z, -d.y);
+    } else if (a.y >= a.z) {
+        face = d.y >= 0.0 ? 2 : 3;
+        ma = a.y;
+        sc_tc = vec2(d.x, d.y >= 0.0 ? d.z : -d.z);
+    } else {
+        face = d.z >= 0.0 ? 4 : 5;
+        ma = a.z;
+        sc_tc = vec2(d.z >= 0.0 ? d.x : -d.x, -d.y);
+    }
+    return 0.5 * (sc_tc / ma + 1.0);
+}
+
+// V of one map at surface s for light travelling along l (docs/shadows.md, "Bias"): the
+// receiver moves along its normal (turned towards the light) by half a texel's footprint at
+// the receiver per (1 + kernel radius), and the comparison allows the depth a tilted plane
+// spans across the kernel (the slope term). `hard` compares once (V is 0 or 1); `pcf` averages
+// taps x taps comparisons centred on the receiver's texel.
+float shadowMapVisibility(int map, Surface s, vec3 l) {
+    int t = map * GBR_SHADOW_RECORD_TEXELS;
+    vec4 info = texelFetch(u_shadow_records, t + 8);
+    vec4 bias = texelFetch(u_shadow_records, t + 9);
+    mat4 to_light = shadowMatrix(t + 4);
+    float kind = info.x;
+    float size = info.y;
+    float taps = bias.y;
+    float radius = 0.5 * (taps - 1.0);
+    vec3 n = s.normal;
+    float cos_theta = dot(n, -l);
+    if (cos_theta < 0.0) {
+        n = -n;
+        cos_theta = -cos_theta;
+    }
+    cos_theta = max(cos_theta, 0.01);  // tan(theta) at most 100 (89.4 degrees)
+    float tan_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0)) / cos_theta;
+    vec3 q0 = (to_light * vec4(s.position, 1.0)).xyz;
+    vec3 aq = abs(q0);
+    float axial = kind == GBR_SHADOW_PERSPECTIVE ? -q0.z
+                : kind == GBR_SHADOW_CUBE        ? max(aq.x, max(aq.y, aq.z))
+                                                 : 1.0;
+    float footprint = bias.x * max(axial, 0.0);  // the texel's width at the receiver
+    vec3 p = s.position + n * (0.5 * (1.0 + radius) * footprint);
+    vec3 q = (to_light * vec4(p, 1.0)).xyz;
+    float distance = kind == GBR_SHADOW_ORTHOGRAPHIC ? -q.z : length(q);
+    // The slope term, and the float rounding of the stored and the computed distance.
+    float reference = distance - (radius + 0.7072) * footprint * tan_theta - 4e-6 * abs(distance);
+    vec2 uv;
+    int layer = int(info.w);
+    if (kind == GBR_SHADOW_CUBE) {
+        int face;
+        uv = cubeFaceCoordinates(q, face);
+        layer += face;
+    } else {
+        vec4 c = shadowMatrix(t) * vec4(p, 1.0);
+        if (c.w <= 0.0) return 1.0;  // behind a spot light: outside its cone
+        uv = 0.5 * (c.xy / c.w + 1.0);
+    }
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;  // outside the map
+    ivec2 centre = ivec2(min(floor(uv * size), vec2(size - 1.0)));
+    int r = int(radius);
+    int last = int(size) - 1;
+    float lit = 0.0;
+    for (int j = -r; j <= r; ++j)
+        for (int i = -r; i <= r; ++i) {
+            ivec2 c = clamp(centre + ivec2(i, j), ivec2(0), ivec2(last));
+            lit += reference <= texelFetch(u_shadow_maps, ivec3(c, layer), 0).r ? 1.0 : 0.0;
+        }
+    return lit / (taps * taps);
+}
+#endif
+
+// V_L of SPEC 4.5 for a light travelling along l to s, `reaches` when its I_e > 0 there: the
+// light record's extras.x names its shadow map (-1: none). Counts the occluded lights that
+// reach into `shadowed` (SPEC 7). The reference (engine/reference/shading.cpp) traces exact
+// shadow rays in its place.
+float lightVisibility(GpuLight light, Surface s, vec3 l, bool reaches) {
+#ifdef GBR_HAS_SHADOWS
+    int map = int(light.extras.x);
+    if (map < 0 || !reaches) return 1.0;
+    float v = shadowMapVisibility(map, s, l);
+    if (v < 0.5) ++g_shadowed_lights;
+    return v;
+#else
     return 1.0;
+#endif
 }
 
 // 4.2 for one light of intensity I travelling along l, scaled by `scale` (1 / D, the range
@@ -221,22 +331,34 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
                    inout LightingTerms terms) {
     vec3 from_light = s.position - light.position_range.xyz;
     float d = length(from_light);
-    if (lightOnThePoint(d, s.position)) d = 0.0;
+    bool on_the_point = lightOnThePoint(d, s.position);
+    if (on_the_point) d = 0.0;
+#ifndef GBR_HAS_SHADOWS
     else if (lightInThePlane(from_light, s.normal, s.position)) return;
+#endif
     float falloff = distanceFalloff(light.attenuation_one_minus_cos_inner.xyz, d);
     // 4.4: with a cutoff, the light is zero wherever max(intensity) / D(d) < EPS.
     vec3 intensity = light.intensity_exponent.rgb;
-    if (falloff * max(intensity.r, max(intensity.g, intensity.b)) < u_params.x) return;
+    float largest = max(intensity.r, max(intensity.g, intensity.b));
+    if (falloff * largest < u_params.x) return;
     vec3 l = travelDirection(from_light, d, s.normal);
     float scale = falloff * rangeWindow(light.position_range.w, d);
     if (kind == GBR_LIGHT_SPOT) scale *= spotCone(light, l);
-    addDirectLight(l, intensity, scale * lightVisibility(light, s, l), s, m, terms);
+    float v = lightVisibility(light, s, l, scale * largest > 0.0);
+#ifdef GBR_HAS_SHADOWS
+    // With shadows the in-plane gate follows the visibility, as in the reference: `shadowed`
+    // counts every light with I_e > 0, whichever side of the surface it is on (SPEC 7).
+    if (!on_the_point && lightInThePlane(from_light, s.normal, s.position)) return;
+#endif
+    addDirectLight(l, intensity, scale * v, s, m, terms);
 }
 
 // A directional light: its direction of travel and intensity, times V.
 void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms) {
     vec3 l = light.direction_one_minus_cos_cutoff.xyz;
-    addDirectLight(l, light.intensity_exponent.rgb, lightVisibility(light, s, l), s, m, terms);
+    vec3 intensity = light.intensity_exponent.rgb;
+    addDirectLight(l, intensity, lightVisibility(light, s, l, max(intensity.r, max(intensity.g, intensity.b)) > 0.0),
+                   s, m, terms);
 }
 
 // 1 when p lies inside light `index`'s reach sphere, else 0: outside it the light adds exactly

@@ -1,0 +1,122 @@
+#include "frame/shadow_plan.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gbr {
+
+namespace {
+
+// The widest spot cone a perspective map covers: tan(85 degrees) = 11.4 stretches a texel
+// 130 times from the axis to the edge; wider cones keep the map at 85 degrees and light
+// beyond it is unshadowed (docs/shadows.md).
+constexpr double kMaxSpotMapHalfAngleDeg = 85.0;
+
+// The near plane of a light's view: occluders nearer the light than this are not drawn.
+// Distances are stored as floats in a colour target, so the near plane only has to keep
+// the depth test's ordering, which reversed-Z float depth keeps down to tiny ratios.
+double lightNear(const glm::dvec3& light, const SceneBox& box) {
+    const double extent = box.empty ? 1.0 : glm::length(box.centre() - light) + box.radius();
+    return std::max(1e-6, 1e-5 * extent);
+}
+
+glm::dvec3 anyPerpendicular(const glm::dvec3& d) {
+    return std::abs(d.y) < 0.99 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+}
+
+void pushMatrix(std::vector<glm::vec4>& out, const glm::dmat4& m) {
+    for (int c = 0; c < 4; ++c) out.push_back(glm::vec4(m[c]));
+}
+
+}  // namespace
+
+std::size_t ShadowPlan::bytes() const {
+    const std::size_t texels = std::size_t(array_size) * std::size_t(array_size);
+    return texels * 4 * layers.size() + (layers.empty() ? 0 : texels * 4);
+}
+
+ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const ViewSetup& camera,
+                          const SceneBox& box) {
+    ShadowPlan plan;
+    const glm::dmat4 shading_to_world = glm::inverse(camera.worldToShading());
+    for (std::size_t i = 0; i < list.lights.size(); ++i) {
+        const std::size_t source = list.source[i];
+        const Light& light = lights[source];
+        if (!light.shadow.casts || !lightKind(light.type).shadows) continue;
+        ShadowMap map;
+        map.light = i;
+        map.scene_light = source;
+        map.size = light.shadow.map_size;
+        map.filter = light.shadow.filter;
+        map.taps = light.shadow.filter == ShadowFilter::Pcf ? light.shadow.pcf_taps : 1;
+        map.first_layer = int(plan.layers.size());
+        const int size = map.size;
+        // The texel's width at the receiver is footprint x (distance along the view axis) for
+        // the perspective kinds and footprint itself for the orthographic one.
+        double footprint = 0.0;
+        double near = 0.0;
+        glm::dmat4 clip(1.0);      // shading -> the map's clip space (perspective, orthographic)
+        glm::dmat4 to_light(1.0);  // shading -> the light's space, where the distances are
+        if (light.type == LightType::Point) {
+            map.kind = ShadowMapKind::Cube;
+            map.layers = 6;
+            near = lightNear(light.position, box);
+            for (int face = 0; face < 6; ++face)
+                plan.layers.push_back({cubeFaceView(light.position, face, size, near,
+                                                    std::numeric_limits<double>::infinity()),
+                                       size, false});
+            to_light = glm::translate(glm::dmat4(1.0), -light.position) * shading_to_world;
+            footprint = 2.0 / size;  // a 90-degree face: 2 |major axis| / size per texel
+        } else {
+            Camera view;
+            view.forward = light.direction;
+            view.up = anyPerpendicular(light.direction);
+            // One texel of margin on each side, so that the taps of a pixel at the edge of the
+            // cone or the scene still read the map.
+            const double margin = 1.0 + 2.0 / size;
+            if (light.type == LightType::Spot) {
+                map.kind = ShadowMapKind::Perspective;
+                const double half = std::min(light.cutoff_deg, kMaxSpotMapHalfAngleDeg);
+                const double t = std::tan(glm::radians(half)) * margin;
+                view.position = light.position;
+                view.fov_y_deg = 2.0 * glm::degrees(std::atan(t));
+                view.near = near = lightNear(light.position, box);
+                view.far = std::numeric_limits<double>::infinity();
+                footprint = 2.0 * t / size;
+            } else {
+                map.kind = ShadowMapKind::Orthographic;
+                const glm::dvec3 centre = box.empty ? glm::dvec3(0.0) : box.centre();
+                const double r = std::max(box.empty ? 1.0 : box.radius(), 1e-3);
+                const double back = 2.0 * r;
+                view.projection = Projection::Orthographic;
+                view.position = centre - light.direction * back;
+                view.ortho_half_height = r * margin;
+                view.near = near = back - r * margin;
+                view.far = back + r * margin;
+                footprint = 2.0 * r * margin / size;
+            }
+            const ViewSetup v = makeViewSetup(view, size, size);
+            plan.layers.push_back({v, size, map.kind == ShadowMapKind::Orthographic});
+            clip = v.projection * v.view * shading_to_world;
+            to_light = v.view * shading_to_world;
+        }
+        plan.array_size = std::max(plan.array_size, size);
+        const float index = float(plan.maps.size());
+        list.lights[i].extras.x = index;
+        pushMatrix(plan.records, clip);
+        pushMatrix(plan.records, to_light);
+        plan.records.push_back(glm::vec4(float(int(map.kind)), float(size), 0.0f, float(map.first_layer)));
+        plan.records.push_back(glm::vec4(float(footprint), float(map.taps), float(near), 0.0f));
+        plan.maps.push_back(map);
+    }
+    // Each map uses the lower-left size x size texels of its layers: its uv scale is known once
+    // the array's size is.
+    for (std::size_t m = 0; m < plan.maps.size(); ++m)
+        plan.records[m * kShadowRecordTexels + 8].z = float(plan.maps[m].size) / float(plan.array_size);
+    return plan;
+}
+
+}  // namespace gbr

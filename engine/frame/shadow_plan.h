@@ -1,0 +1,66 @@
+// The shadow maps of one frame (SPEC 4.5), decided before any GL call: which lights of the
+// culled light list get a map, each map's views (one for a spot or directional light, six
+// cube faces for a point light) and layers in the frame's one map array, and the records the
+// shaders look the maps up with (shaders/common/shading.glsl, lightVisibility). Plain data:
+// no GL. docs/shadows.md derives the bias the records carry.
+#pragma once
+
+#include "frame/scene_box.h"
+#include "frame/view.h"
+#include "lighting/light_list.h"
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace gbr {
+
+// How a map's texels are addressed and what distance they hold.
+enum class ShadowMapKind {
+    Perspective = 0,   // spot: one perspective view, radial distance from the light
+    Cube = 1,          // point: six 90-degree faces (GL's cube-map table), radial distance
+    Orthographic = 2,  // directional: one view fitted to the scene's box, distance along l
+};
+
+// One view drawn into one layer of the map array.
+struct ShadowMapLayer {
+    ViewSetup view;   // shading origin 0: the shader's v_position is the light's view space
+    int size = 0;     // texels per side drawn (the lower-left size x size of the layer)
+    bool axial = false;  // stores distance along the view axis (orthographic), else radial
+};
+
+struct ShadowMap {
+    std::size_t light = 0;        // index in the frame's LightList
+    std::size_t scene_light = 0;  // index in the frame's input lights (Scene::lights)
+    ShadowMapKind kind = ShadowMapKind::Perspective;
+    int size = 0;
+    ShadowFilter filter = ShadowFilter::Hard;
+    int taps = 1;  // comparisons per side: 1 for hard, pcf_taps for pcf
+    int first_layer = 0;
+    int layers = 1;
+};
+
+// Texels (RGBA32F) per map record in the shadow table; shaders/common/shading.glsl reads the
+// same layout (its GBR_SHADOW_RECORD_TEXELS; tests/gl/test_shadow_maps.cpp renders through it).
+inline constexpr int kShadowRecordTexels = 10;
+
+struct ShadowPlan {
+    std::vector<ShadowMap> maps;
+    std::vector<ShadowMapLayer> layers;
+    int array_size = 0;  // the array's side: the largest map's size
+    std::vector<glm::vec4> records;  // kShadowRecordTexels per map, in shading space
+    bool empty() const { return maps.empty(); }
+    std::size_t bytes() const;  // the map array's texels (R32F) and the depth buffer's
+};
+
+// Gives every shadow-casting light of `list` a map, writes its index into the record's
+// extras.x, and returns the plan. `lights` are the frame's input lights (list.source indexes
+// them), `camera` the frame's view (its shading space is the records'), `box` the scene's
+// bounds, which a directional light's map is fitted to.
+ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const ViewSetup& camera,
+                          const SceneBox& box);
+
+}  // namespace gbr
