@@ -16,7 +16,6 @@
 #include "scene/camera_choice.h"
 #include "scene/light_generator.h"
 #include "scene/scene_loader.h"
-#include "scene/shadow_mode.h"
 #include "util/file_read.h"
 #include "util/resources.h"
 
@@ -495,8 +494,6 @@ public:
         if (auto ok = prepareOutputFolder(); !ok) return ok;
         auto base = loadBenchScene();
         if (!base) return std::unexpected(base.error());
-        if (const std::string w = referenceOnlyShadowsWarning(shadowCastingLights(*base)); !w.empty())
-            printWarning(options_, w);
         if (!plan.own_lights && base->generators.empty())
             return badInput(scene_path_ + ": --lights sets the light count by rescaling the scene's light generators, "
                             "and it has none (its " + std::to_string(base->lights.size()) +

@@ -78,8 +78,8 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
             ->check(CLI::IsMember({"full", "compact"}))
             ->capture_default_str();
         command.add_option("--shadow-budget", o.shadow_budget_mb,
-                           "memory for GL shadow maps in MB (SPEC 4.5; GL shadow maps are not built yet, so it "
-                           "bounds nothing yet: shadows are exact in gbr reference only)")
+                           "memory for GL shadow maps in MB (SPEC 4.5; accepted, not enforced yet: --explain "
+                           "prints the maps' bytes)")
             // Not CLI::Range: its "INT in [0 - 1048576]" would take the place of the type and default in --help.
             ->check(CLI::Validator(
                 [](std::string& value) {

@@ -157,6 +157,15 @@ void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const View
     plan.shadow_maps = planShadowMaps(lights, plan.lights, view, box);
     if (plan.shadow_maps.empty()) return;
     plan.features.shadows = true;
+    // A perspective map covers a cone of at most 85 degrees (frame/shadow_plan.cpp).
+    std::vector<std::size_t> wide;
+    for (const ShadowMap& m : plan.shadow_maps.maps)
+        if (m.kind == ShadowMapKind::Perspective && lights[m.scene_light].cutoff_deg > kMaxSpotMapHalfAngleDeg)
+            wide.push_back(m.scene_light);
+    if (!wide.empty())
+        plan.warnings.push_back(namedLights(wide) + (wide.size() == 1 ? " has a cone" : " have cones") +
+                                " wider than a shadow map covers (85 degrees from the axis): light beyond 85 "
+                                "degrees casts no shadow");
     const std::size_t n = plan.shadow_maps.maps.size();
     for (ShaderPathDecision& d : plan.shader_paths)
         if (d.name == "shadows")
@@ -274,8 +283,8 @@ std::string FramePlan::explain() const {
     } else {
         static const char* const kKindNames[] = {"spot, perspective", "point, cube", "directional, orthographic"};
         const std::size_t n = shadow_maps.maps.size();
-        out << shadow_casters.size() << " light" << (shadow_casters.size() == 1 ? " casts" : "s cast") << " one, "
-            << n << " kept with a map";
+        out << namedLights(shadow_casters) << (shadow_casters.size() == 1 ? " casts" : " cast") << " one, " << n
+            << " kept with a map";
         if (n > 0)
             out << " (" << shadow_maps.layers.size() << " layers of " << shadow_maps.array_size << " x "
                 << shadow_maps.array_size << " R32F, " << shadow_maps.bytes() << " B with the depth buffer)";

@@ -10,11 +10,6 @@ namespace gbr {
 
 namespace {
 
-// The widest spot cone a perspective map covers: tan(85 degrees) = 11.4 stretches a texel
-// 130 times from the axis to the edge; wider cones keep the map at 85 degrees and light
-// beyond it is unshadowed (docs/shadows.md).
-constexpr double kMaxSpotMapHalfAngleDeg = 85.0;
-
 // The near plane of a light's view: occluders nearer the light than this are not drawn.
 // Distances are stored as floats in a colour target, so the near plane only has to keep
 // the depth test's ordering, which reversed-Z float depth keeps down to tiny ratios.

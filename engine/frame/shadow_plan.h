@@ -43,6 +43,11 @@ struct ShadowMap {
     int layers = 1;
 };
 
+// The widest spot cone a perspective map covers: at 85 degrees from the axis a texel is
+// 1 / cos^2 = 130 times wider than on the axis; wider cones keep the map at 85 degrees, light
+// beyond it casts no shadow, and the frame warns (docs/shadows.md).
+inline constexpr double kMaxSpotMapHalfAngleDeg = 85.0;
+
 // Texels (RGBA32F) per map record in the shadow table; shaders/common/shading.glsl reads the
 // same layout (its GBR_SHADOW_RECORD_TEXELS; tests/gl/test_shadow_maps.cpp renders through it).
 inline constexpr int kShadowRecordTexels = 10;

@@ -32,21 +32,19 @@ std::vector<std::size_t> shadowCastingLights(const Scene& scene) {
     return out;
 }
 
-std::string referenceOnlyShadowsWarning(const std::vector<std::size_t>& casters) {
-    if (casters.empty()) return "";
-    if (casters.size() == 1)
-        return "light " + std::to_string(casters[0]) +
-               " casts a shadow in the reference only; GL shadow maps are not built yet";
+std::string namedLights(const std::vector<std::size_t>& lights) {
+    if (lights.empty()) return "";
+    if (lights.size() == 1) return "light " + std::to_string(lights[0]);
     // A generator may make thousands: name the first few and count the rest.
     constexpr std::size_t kNamed = 8;
     std::string names;
-    const std::size_t named = std::min(casters.size(), kNamed);
+    const std::size_t named = std::min(lights.size(), kNamed);
     for (std::size_t i = 0; i < named; ++i) {
-        if (i > 0) names += i + 1 == named && named == casters.size() ? " and " : ", ";
-        names += std::to_string(casters[i]);
+        if (i > 0) names += i + 1 == named && named == lights.size() ? " and " : ", ";
+        names += std::to_string(lights[i]);
     }
-    if (named < casters.size()) names += " and " + std::to_string(casters.size() - named) + " more";
-    return "lights " + names + " cast shadows in the reference only; GL shadow maps are not built yet";
+    if (named < lights.size()) names += " and " + std::to_string(lights.size() - named) + " more";
+    return "lights " + names;
 }
 
 }  // namespace gbr

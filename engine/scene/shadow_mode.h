@@ -22,9 +22,8 @@ void applyShadowMode(Scene& scene, ShadowMode mode);
 // Indices into Scene::lights of the lights that cast shadows, in order.
 std::vector<std::size_t> shadowCastingLights(const Scene& scene);
 
-// Until the GL shadow maps exist (docs/shadows.md): "light 2 casts a shadow in the reference
-// only; GL shadow maps are not built yet" (or "lights 0, 2 and 5 cast shadows ..."), for the
-// lights `casters` names; "" when it names none. GL commands print it once, and --explain.
-std::string referenceOnlyShadowsWarning(const std::vector<std::size_t>& casters);
+// "light 2", "lights 0, 2 and 5", "lights 0, 1, ..., 7 and 2 more" (the first eight named):
+// how --explain and the warnings name lights; "" for none.
+std::string namedLights(const std::vector<std::size_t>& lights);
 
 }  // namespace gbr

@@ -1,6 +1,6 @@
 # The shadow options of SPEC 1 and 4.5 on the command line (docs/shadows.md): the scene key's
-# errors, --shadows and --shadow-budget, the one warning of a GL command until GL shadow maps
-# exist, --explain's shadows line, and gbr reference's shadowed.X and --layers.
+# errors, --shadows and --shadow-budget, the GL shadow-map pass and --explain's shadows line,
+# the dump's and gbr reference's shadowed.X and --layers.
 source "$(dirname "$0")/lib.sh" "$@"
 
 SIZE=(--size 64x36)
@@ -16,26 +16,24 @@ JSON
 sed 's/, *"shadow": { "map_size": 1024 }//' "$WORK/shadow.json" >"$WORK/plain.json"
 grep -q shadow "$WORK/plain.json" && fail "plain.json still has a shadow key"
 
-WARNING="light 1 casts a shadow in the reference only; GL shadow maps are not built yet"
 expect_exit 0 "render of a scene with a shadowed light" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/gl.exr"
-[[ "$(grep -c "warning: $WARNING" "$WORK/err.txt")" == 1 ]] && pass "it warns exactly once" ||
-    { fail "the warning is not printed exactly once"; sed 's/^/  | /' "$WORK/err.txt"; }
-expect_exit 0 "dump warns too" -- "$GBR" dump "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/dump.exr"
-expect_stderr "warning: $WARNING" "dump: the warning"
+grep -q "casts a shadow" "$WORK/err.txt" && fail "a GL render of a shadowed light warns" || pass "GL renders shadows: no warning"
+expect_exit 0 "dump of a scene with a shadowed light" -- "$GBR" dump "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/dump.exr"
 expect_exit 0 "--explain" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/gl2.exr" --explain --quiet
-expect_stdout "^shadows: $WARNING" "--explain's shadows line names the light"
+expect_stdout "^shadows: light 1 casts one, 1 kept with a map" "--explain's shadows line names the light"
+expect_stdout "^  light 1: spot, perspective 1024 x 1024, hard" "--explain lists its map"
+expect_stdout "run   shadow-maps" "the shadow-map pass runs"
 expect_exit 0 "--shadows off" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/off.exr" --shadows off --explain
 expect_stdout "^shadows: no light casts one" "--shadows off: no light casts"
-grep -q "casts a shadow" "$WORK/err.txt" && fail "--shadows off still warns" || pass "--shadows off: no warning"
-expect_exit 0 "--shadows on over a scene without keys" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/on.exr" --shadows on
-expect_stderr "warning: lights 0 and 1 cast shadows in the reference only; GL shadow maps are not built yet" \
-    "--shadows on: every light casts, and the warning names them"
+expect_stdout "skip  shadow-maps: no light casts a shadow" "--shadows off: the shadow-map pass is skipped"
+expect_exit 0 "--shadows on over a scene without keys" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/on.exr" --shadows on --explain
+expect_stdout "^shadows: lights 0 and 1 cast one, 2 kept with a map" "--shadows on: every light casts"
 expect_exit 0 "--shadow-budget 64" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 64 --quiet
 expect_exit 2 "--shadow-budget -1 refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget -1
 expect_stderr "must be a whole number of MB in 0..1048576, got .-1." "--shadow-budget -1: the message says the range"
 expect_exit 2 "--shadows maybe refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadows maybe
-# GL has no shadow maps yet: the shadowed scene's image is the unshadowed one, bit for bit.
-expect_exit 0 "GL: shadowed scene = plain scene" -- "$GBR" diff "$WORK/gl.exr" "$WORK/off.exr" --max-abs 0
+# The GL shadow darkens the floor under the cube.
+expect_exit 1 "GL: the shadow darkens the image" -- "$GBR" diff "$WORK/gl.exr" "$WORK/off.exr" --max-abs 1e-3
 
 # A bad shadow key: its path and problem, exit 2.
 sed 's/"map_size": 1024/"map_size": 1000/' "$WORK/shadow.json" >"$WORK/bad.json"
@@ -61,6 +59,8 @@ if command -v exrheader >/dev/null 2>&1; then
     got="$(channels "$WORK/ref.exr")"
     [[ "$got" == "A B G R ambient.B ambient.G ambient.R diffuse.B diffuse.G diffuse.R emission.B emission.G emission.R object.X primitive.X shadowed.X specular.B specular.G specular.R " ]] &&
         pass "the default reference output adds shadowed.X" || fail "default reference channels: $got"
+    got="$(channels "$WORK/dump.exr")"
+    [[ " $got" == *" shadowed.X "* ]] && pass "the GL dump writes shadowed.X" || fail "dump channels: $got"
     got="$(channels "$WORK/ref-off.exr")"
     [[ "$got" != *shadowed* ]] && pass "no shadowed.X without a shadow-casting light" || fail "--shadows off channels: $got"
     got="$(channels "$WORK/all.exr")"

@@ -102,15 +102,11 @@ TEST(SceneShadowKey, ShadowModeOverridesLightsAndGenerators) {
     EXPECT_FALSE(shadowModeFromName("yes").has_value());
 }
 
-TEST(SceneShadowKey, WarningNamesTheLights) {
-    EXPECT_EQ(referenceOnlyShadowsWarning({}), "");
-    EXPECT_EQ(referenceOnlyShadowsWarning({3}),
-              "light 3 casts a shadow in the reference only; GL shadow maps are not built yet");
-    EXPECT_EQ(referenceOnlyShadowsWarning({0, 2, 5}),
-              "lights 0, 2 and 5 cast shadows in the reference only; GL shadow maps are not built yet");
-    EXPECT_EQ(referenceOnlyShadowsWarning({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}),
-              "lights 0, 1, 2, 3, 4, 5, 6, 7 and 2 more cast shadows in the reference only; GL shadow maps are "
-              "not built yet");
+TEST(SceneShadowKey, NamedLightsNameTheFirstEight) {
+    EXPECT_EQ(namedLights({}), "");
+    EXPECT_EQ(namedLights({3}), "light 3");
+    EXPECT_EQ(namedLights({0, 2, 5}), "lights 0, 2 and 5");
+    EXPECT_EQ(namedLights({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}), "lights 0, 1, 2, 3, 4, 5, 6, 7 and 2 more");
 }
 
 }  // namespace
