@@ -28,6 +28,7 @@ struct FrameContext {
     const SceneResources* resources = nullptr;
     ProgramCache* programs = nullptr;
     const gl::VertexArray* fullscreen = nullptr;  // attribute-less, for fullscreen triangles
+    ShadowMapCache* shadow_cache = nullptr;       // what the persistent shadow maps hold
 };
 
 // What the passes hand back to the CPU. The graph builder gives each pass the member it
@@ -36,6 +37,7 @@ struct FrameOutputs {
     FrameReadback& readback;           // the readback pass (the present pass: display only)
     LightCullingResult& culling;       // light-culling; the lighting pass after it reads it
     std::uint64_t& forward_fragments;  // forward-opaque's occlusion query
+    ShadowPassStats& shadows;          // the shadow-map pass: what it re-rendered
 };
 
 }  // namespace gbr

@@ -33,7 +33,7 @@ Result<PassGraph> buildFrameGraph(const FrameContext& frame, const FrameOutputs&
                    "no transparent material");
     graph.addInput(kOutlineRequest, frame.image.outline.has_value(), "no outline requested");
 
-    addShadowPass(graph, frame);
+    addShadowPass(graph, frame, outputs.shadows);
     addGeometryPass(graph, frame);
     addLightingStrategyPasses(graph, frame, outputs);
     addTransparencyPass(graph, frame);

@@ -22,7 +22,7 @@ void bindShadowMaps(const PassResources& res, const FrameContext& frame) {
         glBindTextureUnit(binding::kUnitShadowMaps, 0);
 }
 
-void addShadowPass(PassGraph& graph, const FrameContext& frame) {
+void addShadowPass(PassGraph& graph, const FrameContext& frame, ShadowPassStats& stats) {
     const ShadowPlan& plan = frame.plan.shadow_maps;
     const bool any = !plan.empty();
     // A skipped pass still declares what it would make (1 x 1: never allocated).
@@ -40,14 +40,28 @@ void addShadowPass(PassGraph& graph, const FrameContext& frame) {
         .writes = {resource::kShadowMaps, resource::kShadowDepth},
         .creates = {{resource::kShadowMaps,
                      TextureDesc{.format = PixelFormat::R32F, .width = side, .height = side,
-                                 .kind = TextureKind::Texture2DArray, .layers = layers}},
+                                 .kind = TextureKind::Texture2DArray, .layers = layers,
+                                 .lifetime = Lifetime::Persistent}},
                     {resource::kShadowDepth, TextureDesc{.format = PixelFormat::Depth32F, .width = side, .height = side}}},
         .enabled = any,
         .reason = any ? what : frame.plan.shadow_casters.empty() ? "no light casts a shadow"
                                                                  : "no shadow-casting light is kept (all outside the view)",
     };
-    pass.execute = [&frame](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, &stats](PassResources& res) -> Result<void> {
         const ShadowPlan& maps = frame.plan.shadow_maps;
+        // The array's texels are an earlier frame's unless it was (re)allocated since.
+        std::vector<ShadowMapLayer>& drawn = frame.shadow_cache->drawn;
+        if (!res.contentsValid(resource::kShadowMaps)) drawn.clear();
+        std::vector<bool> draw(maps.layers.size());
+        for (std::size_t layer = 0; layer < maps.layers.size(); ++layer)
+            draw[layer] = layer >= drawn.size() || !sameShadowView(drawn[layer], maps.layers[layer]);
+        stats = {};
+        for (const ShadowMap& m : maps.maps) {
+            bool redrawn = false;
+            for (int l = m.first_layer; l < m.first_layer + m.layers; ++l) redrawn = redrawn || draw[std::size_t(l)];
+            stats.maps_rendered += redrawn;
+        }
+        drawn.resize(maps.layers.size());
         ShaderFeatures features = frame.plan.features;
         features.write_ids = false;
         features.write_terms = false;
@@ -58,6 +72,7 @@ void addShadowPass(PassGraph& graph, const FrameContext& frame) {
         const float farthest[4] = {std::numeric_limits<float>::max(), 0.0f, 0.0f, 0.0f};
         const float far_depth = 0.0f;  // reversed-Z
         for (std::size_t layer = 0; layer < maps.layers.size(); ++layer) {
+            if (!draw[layer]) continue;
             const ShadowMapLayer& l = maps.layers[layer];
             auto fb = res.framebuffer({AttachmentRef(resource::kShadowMaps, int(layer))},
                                       AttachmentRef(resource::kShadowDepth));
@@ -71,6 +86,8 @@ void addShadowPass(PassGraph& graph, const FrameContext& frame) {
             p.use();
             p.set("u_shadow_axial", l.axial ? 1 : 0);
             drawSurfaces(*frame.resources, l.view, p, SurfaceSet::Opaque, FaceCulling::None);
+            drawn[layer] = l;
+            ++stats.layers_rendered;
         }
         return {};
     };

@@ -18,7 +18,10 @@
 
 namespace gbr {
 
-void addShadowPass(PassGraph& graph, const FrameContext& frame);
+// The map array is Persistent: a layer whose view is the one it was last drawn with (the
+// frame's ShadowMapCache) keeps its texels, so a steady frame draws no map and a moving light
+// redraws only its own layers. `stats` gets what was drawn.
+void addShadowPass(PassGraph& graph, const FrameContext& frame, ShadowPassStats& stats);
 
 // The frame's shadow inputs (the map records and the map array) as reads, when it has maps.
 void addShadowReads(std::vector<std::string>& reads, const FrameContext& frame);

@@ -67,6 +67,12 @@ Result<void> writeStatsJson(const std::string& path, const GlInfo& gl, const Fra
                          {"average_per_occupied_cell", frame.culling.average_list},
                          {"max_per_cell", frame.culling.max_list}}},
         {"triangles", plan.triangles},
+        // SPEC 4.5: the maps of this frame and how many it re-rendered (the others were cached);
+        // their time is pass_ms' shadow-maps.
+        {"shadows", {{"maps", plan.shadow_maps.maps.size()},
+                     {"maps_rendered", frame.shadows.maps_rendered},
+                     {"layers_rendered", frame.shadows.layers_rendered},
+                     {"bytes", plan.shadow_maps.bytes()}}},
     };
     const std::string text = stats.dump(2) + "\n";
     return writeFileAtomically(path, text);

@@ -28,6 +28,11 @@ void pushMatrix(std::vector<glm::vec4>& out, const glm::dmat4& m) {
 
 }  // namespace
 
+bool sameShadowView(const ShadowMapLayer& a, const ShadowMapLayer& b) {
+    return a.size == b.size && a.axial == b.axial && a.view.view == b.view.view &&
+           a.view.projection == b.view.projection;
+}
+
 std::size_t ShadowPlan::bytes() const {
     const std::size_t texels = std::size_t(array_size) * std::size_t(array_size);
     return texels * 4 * layers.size() + (layers.empty() ? 0 : texels * 4);

@@ -65,6 +65,24 @@ struct ShadowPlan {
 // extras.x, and returns the plan. `lights` are the frame's input lights (list.source indexes
 // them), `camera` the frame's view (its shading space is the records'), `box` the scene's
 // bounds, which a directional light's map is fitted to.
+// Whether two layers show the same texels of the same scene: the same view, size and
+// distance (a light that did not move, or moved back).
+bool sameShadowView(const ShadowMapLayer& a, const ShadowMapLayer& b);
+
+// What the persistent map array holds, layer by layer, across frames (the renderer owns it):
+// the view each layer was last drawn with. A layer whose view is unchanged is not drawn again;
+// a new scene (setScene) clears it, since the geometry changed.
+struct ShadowMapCache {
+    std::vector<ShadowMapLayer> drawn;
+    void clear() { drawn.clear(); }
+};
+
+// What the shadow-map pass did this frame, for --stats.
+struct ShadowPassStats {
+    std::size_t maps_rendered = 0;    // maps with at least one layer drawn
+    std::size_t layers_rendered = 0;  // views drawn (6 per point light re-rendered)
+};
+
 ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const ViewSetup& camera,
                           const SceneBox& box);
 

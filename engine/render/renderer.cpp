@@ -94,7 +94,7 @@ Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& option
     // Planning runs no pass: the outputs only have to outlive the graph.
     FrameResult unused;
     LightCullingResult unused_culling;
-    auto graph = compileInto(f.plan, context, {unused, unused_culling, unused.forward_fragments});
+    auto graph = compileInto(f.plan, context, {unused, unused_culling, unused.forward_fragments, unused.shadows});
     if (!graph) return std::unexpected(graph.error());
     return std::move(f.plan);
 }
@@ -102,6 +102,7 @@ Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& option
 Result<void> Renderer::setScene(const Scene& scene) {
     const auto start = Clock::now();
     resources_.reset();  // release the previous scene's objects before uploading the next
+    shadow_cache_.clear();  // new geometry: every shadow map is drawn again
     scene_ = nullptr;
     auto uploaded = SceneResources::upload(scene);
     if (!uploaded) return std::unexpected(uploaded.error());
@@ -131,8 +132,9 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
 
     FrameResult result;
-    const FrameContext context{scene, f.view, input.image, f.plan, options, &*resources_, &programs_, &fullscreen_};
-    auto graph = compileInto(f.plan, context, {result, culling_, result.forward_fragments});
+    const FrameContext context{scene,      f.view,       input.image, f.plan,        options,
+                               &*resources_, &programs_, &fullscreen_, &shadow_cache_};
+    auto graph = compileInto(f.plan, context, {result, culling_, result.forward_fragments, result.shadows});
     if (!graph) return std::unexpected(graph.error());
     if (auto ok = pool_.allocate(*graph, input.image.width, input.image.height); !ok)
         return std::unexpected(ok.error());

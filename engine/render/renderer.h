@@ -45,6 +45,7 @@ struct FrameResult : FrameReadback {
     bool oracle_counted = false;
     LightCullingStats culling;            // tiled and clustered
     std::size_t target_bytes = 0;         // what the frame's pooled targets take
+    ShadowPassStats shadows;              // shadow maps re-rendered this frame (cached otherwise)
 };
 
 // What changes from frame to frame.
@@ -94,6 +95,7 @@ private:
     FrameResources frame_buffers_;
     LightListTables light_lists_;    // imported into each frame as light.cells, light.indices
     LightCullingResult culling_;     // what the last frame's light-culling published
+    ShadowMapCache shadow_cache_;    // the views the persistent shadow maps hold
     const Scene* scene_ = nullptr;
     std::optional<SceneResources> resources_;
     std::vector<Box> mesh_bounds_;  // of scene_, for each frame's shading origin

@@ -15,6 +15,7 @@
 #include "image/metrics.h"
 #include "reference/reference_renderer.h"
 #include "scene/scene_loader.h"
+#include "scene/shadow_mode.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <stb/stb_image_write.h>
@@ -624,6 +625,10 @@ TEST_P(SceneFileAccuracy, AgreesWithItsReference) {
         << name << " samples textures: give it the texture bounds of this file, not the untextured ones";
     scene.image.width = 160;
     scene.image.height = 90;
+    // These bounds are the shading's; a shadow map's misclassified edge pixels (and a pcf map's
+    // soft edges, which the exact rays do not have) are measured apart, against the
+    // reference's rays, in tests/gl/test_shadow_maps.cpp. So a scene's shadows are off here.
+    applyShadowMode(scene, ShadowMode::Off);
 
     auto rendered = renderAll(scene);
     ASSERT_TRUE(rendered.has_value());

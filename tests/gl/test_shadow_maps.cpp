@@ -341,6 +341,45 @@ TEST(ShadowMaps, AllStrategiesAgreeWithShadowsOn) {
     }
 }
 
+// The maps persist across frames: a steady frame, or one whose camera moved, draws no map (a
+// map is a view of the world from its light); moving one light redraws its map alone, and the
+// cached texels give the image a fresh render of the moved scene gives, bit for bit.
+TEST(ShadowMaps, ASteadyFrameRerendersNoMapAndAMovedLightOnlyItsOwn) {
+    Scene s = topDownScene();
+    addInstance(s, addMesh(s, PrimitiveKind::Plane),
+                glm::scale(glm::translate(glm::dmat4(1.0), {0.2, 1.0, -0.1}), glm::dvec3(1.0)), addMatte(s));
+    s.lights.push_back(spot({0.3, 3.0, 0.2}, {0.0, 0.0, 0.0}, 40.0, 256));
+    s.lights.push_back(point({-1.0, 2.0, 0.0}, 128));
+    Renderer& renderer = sharedRenderer();
+    ASSERT_TRUE(renderer.setScene(s));
+    FrameInput input = frameInputOf(s);
+    auto frame = [&] {
+        auto f = renderer.renderFrame(input, {});
+        EXPECT_TRUE(f) << f.error().message;
+        return f ? std::move(*f) : FrameResult{};
+    };
+    const FrameResult first = frame();
+    EXPECT_EQ(first.shadows.maps_rendered, 2u);
+    EXPECT_EQ(first.shadows.layers_rendered, 7u) << "a spot's view and a point light's six faces";
+    const FrameResult steady = frame();
+    EXPECT_EQ(steady.shadows.maps_rendered, 0u);
+    EXPECT_EQ(steady.radiance.pixels, first.radiance.pixels);
+    input.camera.position.x += 0.5;
+    EXPECT_EQ(frame().shadows.maps_rendered, 0u) << "the camera moved: the maps did not change";
+    input.camera = s.camera;
+
+    Scene moved = s;
+    moved.lights[0].position.x += 0.4;
+    input.lights = moved.lights;
+    const FrameResult after = frame();
+    EXPECT_EQ(after.shadows.maps_rendered, 1u);
+    EXPECT_EQ(after.shadows.layers_rendered, 1u) << "only the spot's map";
+    const FrameResult fresh = renderOrFail(moved, {});
+    EXPECT_EQ(fresh.shadows.maps_rendered, 2u) << "a new scene draws every map";
+    EXPECT_NE(after.radiance.pixels, first.radiance.pixels) << "the shadow moved";
+    EXPECT_EQ(after.radiance.pixels, fresh.radiance.pixels);
+}
+
 // Without a shadow-casting light the pass is skipped with its reason and no map is made.
 TEST(ShadowMaps, TheShadowPassIsSkippedWithoutCasters) {
     Scene s = topDownScene();
