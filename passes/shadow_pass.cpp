@@ -44,8 +44,11 @@ void addShadowPass(PassGraph& graph, const FrameContext& frame, ShadowPassStats&
                                  .lifetime = Lifetime::Persistent}},
                     {resource::kShadowDepth, TextureDesc{.format = PixelFormat::Depth32F, .width = side, .height = side}}},
         .enabled = any,
-        .reason = any ? what : frame.plan.shadow_casters.empty() ? "no light casts a shadow"
-                                                                 : "no shadow-casting light is kept (all outside the view)",
+        .reason = any                                   ? what
+                  : frame.plan.shadow_casters.empty()   ? "no light casts a shadow"
+                  : !frame.plan.shadow_maps.cuts.empty() ? "no shadow map fits --shadow-budget " +
+                                                               std::to_string(plan.budget_bytes >> 20) + " MB"
+                                                         : "no shadow-casting light is kept (all outside the view)",
     };
     pass.execute = [&frame, &stats](PassResources& res) -> Result<void> {
         const ShadowPlan& maps = frame.plan.shadow_maps;

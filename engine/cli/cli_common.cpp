@@ -78,8 +78,8 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
             ->check(CLI::IsMember({"full", "compact"}))
             ->capture_default_str();
         command.add_option("--shadow-budget", o.shadow_budget_mb,
-                           "memory for GL shadow maps in MB (SPEC 4.5; accepted, not enforced yet: --explain "
-                           "prints the maps' bytes)")
+                           "memory for GL shadow maps in MB (SPEC 4.5): past it the largest maps are halved, then "
+                           "the last lights get none; --explain names them")
             // Not CLI::Range: its "INT in [0 - 1048576]" would take the place of the type and default in --help.
             ->check(CLI::Validator(
                 [](std::string& value) {
@@ -274,6 +274,7 @@ Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     if (auto ok = checkCutoff(o.cutoff); !ok) return std::unexpected(ok.error());
     r.cutoff = o.cutoff;
     r.tile_size = o.tile_size;
+    r.shadow_budget_bytes = std::size_t(o.shadow_budget_mb) << 20;
     return r;
 }
 

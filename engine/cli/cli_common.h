@@ -38,7 +38,7 @@ struct CommonOptions {
     int samples = 1;     // --samples N: N x N per pixel
     std::string exposure;  // --exposure X|auto (PNG outputs, the viewer); "" = the scene's
     std::string shadows = "scene";  // --shadows scene|on|off (SPEC 4.5, scene/shadow_mode.h)
-    int shadow_budget_mb = 512;     // --shadow-budget MB: GL shadow maps' memory (not enforced yet)
+    int shadow_budget_mb = 512;     // --shadow-budget MB: GL shadow maps' memory (SPEC 4.5)
 };
 
 // Which of the common options a subcommand takes: only those it acts on, so that its --help

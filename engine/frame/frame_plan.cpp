@@ -153,8 +153,20 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
     return plan;
 }
 
-void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const ViewSetup& view, const SceneBox& box) {
-    plan.shadow_maps = planShadowMaps(lights, plan.lights, view, box);
+void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const ViewSetup& view, const SceneBox& box,
+                      std::size_t budget_bytes) {
+    plan.shadow_maps = planShadowMaps(lights, plan.lights, view, box, budget_bytes);
+    // Never silently: a light the budget shrank or left without a map is named.
+    std::vector<std::size_t> smaller, none;
+    for (const ShadowBudgetCut& c : plan.shadow_maps.cuts) (c.given > 0 ? smaller : none).push_back(c.scene_light);
+    const std::string budget = "--shadow-budget " + std::to_string(budget_bytes >> 20) + " MB";
+    if (!smaller.empty())
+        plan.warnings.push_back(namedLights(smaller) +
+                                (smaller.size() == 1 ? " gets a smaller shadow map" : " get smaller shadow maps") +
+                                " than asked, to fit " + budget + " (--explain lists the sizes)");
+    if (!none.empty())
+        plan.warnings.push_back(namedLights(none) + (none.size() == 1 ? " casts" : " cast") + " no shadow: " +
+                                (none.size() == 1 ? "its map does" : "their maps do") + " not fit " + budget);
     if (plan.shadow_maps.empty()) return;
     plan.features.shadows = true;
     // A perspective map covers a cone of at most 85 degrees (frame/shadow_plan.cpp).
@@ -289,12 +301,19 @@ std::string FramePlan::explain() const {
             out << " (" << shadow_maps.layers.size() << " layers of " << shadow_maps.array_size << " x "
                 << shadow_maps.array_size << " R32F, " << shadow_maps.bytes() << " B with the depth buffer)";
         out << "\n";
-        for (const ShadowMap& m : shadow_maps.maps)
+        for (const ShadowMap& m : shadow_maps.maps) {
             out << "  light " << m.scene_light << ": " << kKindNames[int(m.kind)] << " " << m.size << " x " << m.size
                 << (m.kind == ShadowMapKind::Cube ? " x 6 faces" : "") << ", "
                 << (m.filter == ShadowFilter::Hard ? std::string("hard")
-                                                   : "pcf " + std::to_string(m.taps) + " x " + std::to_string(m.taps))
-                << "\n";
+                                                   : "pcf " + std::to_string(m.taps) + " x " + std::to_string(m.taps));
+            for (const ShadowBudgetCut& c : shadow_maps.cuts)
+                if (c.scene_light == m.scene_light) out << " (asked " << c.asked << ": the shadow budget)";
+            out << "\n";
+        }
+        for (const ShadowBudgetCut& c : shadow_maps.cuts)
+            if (c.given == 0)
+                out << "  light " << c.scene_light << ": no map (asked " << c.asked << "; the shadow budget of "
+                    << (shadow_maps.budget_bytes >> 20) << " MB is spent)\n";
     }
     if (cutoff.eps > 0.0)
         out << "cutoff " << cutoff.eps << ": limits " << cutoff.limited_lights

@@ -52,6 +52,8 @@ struct RenderOptions {
     // Set: the frame ends on the GPU (gbr view) with the tonemap or a debug view into an
     // 8-bit target, presented to the window, instead of the readback to the CPU.
     std::optional<DisplayOutput> display;
+    // --shadow-budget: the bytes the shadow maps and their depth buffer may take (SPEC 4.5).
+    std::size_t shadow_budget_bytes = std::size_t(512) << 20;
 };
 
 struct PlannedPass {
@@ -110,7 +112,8 @@ FramePlan decideFrame(const Scene& scene, const RenderOptions& options, LightLis
 
 // Plans the shadow maps of the frame's kept lights (frame/shadow_plan.h) and compiles the
 // shadow lookup into the variant when there is one. `lights` are the frame's input lights.
-void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const ViewSetup& view, const SceneBox& box);
+void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const ViewSetup& view, const SceneBox& box,
+                      std::size_t budget_bytes);
 
 // Copies what the compiled graph decided into the plan (passes, live resources, targets with
 // their bytes at a frame of width x height) and narrows the variant to what is live (ids and

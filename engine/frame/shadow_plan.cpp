@@ -39,17 +39,52 @@ std::size_t ShadowPlan::bytes() const {
 }
 
 ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const ViewSetup& camera,
-                          const SceneBox& box) {
+                          const SceneBox& box, std::size_t budget_bytes) {
     ShadowPlan plan;
-    const glm::dmat4 shading_to_world = glm::inverse(camera.worldToShading());
+    plan.budget_bytes = budget_bytes;
+    // The casting lights and the size each gets within the budget.
+    std::vector<std::size_t> casting;
+    std::vector<int> sizes;
     for (std::size_t i = 0; i < list.lights.size(); ++i) {
+        const Light& light = lights[list.source[i]];
+        if (!light.shadow.casts || !lightKind(light.type).shadows) continue;
+        casting.push_back(i);
+        sizes.push_back(light.shadow.map_size);
+    }
+    std::size_t kept = casting.size();
+    auto cost = [&] {
+        int side = 0;
+        std::size_t layers = 0;
+        for (std::size_t k = 0; k < kept; ++k) {
+            side = std::max(side, sizes[k]);
+            layers += lights[list.source[casting[k]]].type == LightType::Point ? 6 : 1;
+        }
+        return kept == 0 ? std::size_t(0) : std::size_t(side) * std::size_t(side) * 4 * (layers + 1);
+    };
+    while (kept > 0 && cost() > budget_bytes) {
+        const int largest = *std::max_element(sizes.begin(), sizes.begin() + std::ptrdiff_t(kept));
+        if (largest > kMinShadowMapSize) {
+            for (std::size_t k = 0; k < kept; ++k)
+                if (sizes[k] == largest) sizes[k] /= 2;
+        } else {
+            --kept;
+        }
+    }
+    for (std::size_t k = 0; k < casting.size(); ++k) {
+        const int asked = lights[list.source[casting[k]]].shadow.map_size;
+        const int given = k < kept ? sizes[k] : 0;
+        if (given != asked) plan.cuts.push_back({list.source[casting[k]], asked, given});
+    }
+
+    const glm::dmat4 shading_to_world = glm::inverse(camera.worldToShading());
+    for (std::size_t k = 0; k < kept; ++k) {
+        const std::size_t i = casting[k];
         const std::size_t source = list.source[i];
         const Light& light = lights[source];
-        if (!light.shadow.casts || !lightKind(light.type).shadows) continue;
         ShadowMap map;
         map.light = i;
         map.scene_light = source;
-        map.size = light.shadow.map_size;
+        map.size = sizes[k];
         map.filter = light.shadow.filter;
         map.taps = light.shadow.filter == ShadowFilter::Pcf ? light.shadow.pcf_taps : 1;
         map.first_layer = int(plan.layers.size());

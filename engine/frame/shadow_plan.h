@@ -52,8 +52,17 @@ inline constexpr double kMaxSpotMapHalfAngleDeg = 85.0;
 // same layout (its GBR_SHADOW_RECORD_TEXELS; tests/gl/test_shadow_maps.cpp renders through it).
 inline constexpr int kShadowRecordTexels = 10;
 
+// A light the budget gave a smaller map than asked, or none (given 0).
+struct ShadowBudgetCut {
+    std::size_t scene_light = 0;
+    int asked = 0;
+    int given = 0;
+};
+
 struct ShadowPlan {
     std::vector<ShadowMap> maps;
+    std::vector<ShadowBudgetCut> cuts;  // what the budget took, in light-list order
+    std::size_t budget_bytes = 0;
     std::vector<ShadowMapLayer> layers;
     int array_size = 0;  // the array's side: the largest map's size
     std::vector<glm::vec4> records;  // kShadowRecordTexels per map, in shading space
@@ -61,10 +70,6 @@ struct ShadowPlan {
     std::size_t bytes() const;  // the map array's texels (R32F) and the depth buffer's
 };
 
-// Gives every shadow-casting light of `list` a map, writes its index into the record's
-// extras.x, and returns the plan. `lights` are the frame's input lights (list.source indexes
-// them), `camera` the frame's view (its shading space is the records'), `box` the scene's
-// bounds, which a directional light's map is fitted to.
 // Whether two layers show the same texels of the same scene: the same view, size and
 // distance (a light that did not move, or moved back).
 bool sameShadowView(const ShadowMapLayer& a, const ShadowMapLayer& b);
@@ -83,7 +88,16 @@ struct ShadowPassStats {
     std::size_t layers_rendered = 0;  // views drawn (6 per point light re-rendered)
 };
 
+// Gives every shadow-casting light of `list` a map, writes its index into the record's
+// extras.x, and returns the plan. `lights` are the frame's input lights (list.source indexes
+// them), `camera` the frame's view (its shading space is the records'), `box` the scene's
+// bounds, which a directional light's map is fitted to.
+//
+// The maps and their depth buffer fit in `budget_bytes` (--shadow-budget): every layer has the
+// array's side, the largest map's, so while they do not fit the largest maps are halved
+// (down to kMinShadowMapSize), and past that the last lights in list order get none. Each
+// light so treated is in ShadowPlan::cuts.
 ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const ViewSetup& camera,
-                          const SceneBox& box);
+                          const SceneBox& box, std::size_t budget_bytes = std::size_t(512) << 20);
 
 }  // namespace gbr

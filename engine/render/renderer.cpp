@@ -47,7 +47,8 @@ PlannedFrame decide(const Scene& scene, std::span<const Box> mesh_bounds, const 
         const bool directional = std::any_of(input.lights.begin(), input.lights.end(), [](const Light& l) {
             return l.shadow.casts && l.type == LightType::Directional;
         });
-        planFrameShadows(f.plan, input.lights, f.view, directional ? sceneBox(scene) : SceneBox{});
+        planFrameShadows(f.plan, input.lights, f.view, directional ? sceneBox(scene) : SceneBox{},
+                         options.shadow_budget_bytes);
     }
     return f;
 }

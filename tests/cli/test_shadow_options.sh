@@ -29,6 +29,14 @@ expect_stdout "skip  shadow-maps: no light casts a shadow" "--shadows off: the s
 expect_exit 0 "--shadows on over a scene without keys" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/on.exr" --shadows on --explain
 expect_stdout "^shadows: lights 0 and 1 cast one, 2 kept with a map" "--shadows on: every light casts"
 expect_exit 0 "--shadow-budget 64" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 64 --quiet
+# 1024 x 1024 and its depth buffer take 8 MB: 4 MB halves it; 0 MB leaves it without a map, named.
+expect_exit 0 "--shadow-budget 4" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 4 --explain
+expect_stderr "warning: light 1 gets a smaller shadow map than asked, to fit --shadow-budget 4 MB" "the budget's warning"
+expect_stdout "^  light 1: spot, perspective 512 x 512, hard \(asked 1024: the shadow budget\)" "--explain: the smaller map"
+expect_exit 0 "--shadow-budget 0" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 0 --explain
+expect_stderr "warning: light 1 casts no shadow: its map does not fit --shadow-budget 0 MB" "no map: warned"
+expect_stdout "^  light 1: no map \(asked 1024; the shadow budget of 0 MB is spent\)" "--explain names the light without a map"
+expect_stdout "skip  shadow-maps: no shadow map fits --shadow-budget 0 MB" "the pass says why it is skipped"
 expect_exit 2 "--shadow-budget -1 refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget -1
 expect_stderr "must be a whole number of MB in 0..1048576, got .-1." "--shadow-budget -1: the message says the range"
 expect_exit 2 "--shadows maybe refused" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadows maybe
