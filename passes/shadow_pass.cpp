@@ -71,6 +71,8 @@ void addShadowPass(PassGraph& graph, const FrameContext& frame, ShadowPassStats&
         auto program = frame.programs->get("geometry.vert", "shadow_map.frag", features);
         if (!program) return std::unexpected(program.error());
         const gl::Program& p = **program;
+        // The array is drawn into here: no unit may still hold it from a lighting pass.
+        glBindTextureUnit(binding::kUnitShadowMaps, 0);
         // Beyond every stored distance: a texel no surface covers never shadows.
         const float farthest[4] = {std::numeric_limits<float>::max(), 0.0f, 0.0f, 0.0f};
         const float far_depth = 0.0f;  // reversed-Z
