@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "frame/scene_box.h"
 #include "frame/shading_origin.h"
 #include "frame/view.h"
 #include "gl/debug_output.h"
@@ -41,6 +42,14 @@ PlannedFrame decide(const Scene& scene, std::span<const Box> mesh_bounds, const 
     f.view = makeViewSetup(input.camera, input.image.width, input.image.height);
     f.view.shading_origin = chooseShadingOrigin(scene, mesh_bounds, f.view);
     f.plan = decideFrame(scene, options, frameLights(input, f.view, options));
+    if (!f.plan.shadow_casters.empty()) {
+        // The box is needed only by directional maps; it walks every vertex.
+        const bool directional = std::any_of(input.lights.begin(), input.lights.end(), [](const Light& l) {
+            return l.shadow.casts && l.type == LightType::Directional;
+        });
+        planFrameShadows(f.plan, input.lights, f.view, directional ? sceneBox(scene) : SceneBox{},
+                         options.shadow_budget_bytes);
+    }
     return f;
 }
 
@@ -86,7 +95,7 @@ Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& option
     // Planning runs no pass: the outputs only have to outlive the graph.
     FrameResult unused;
     LightCullingResult unused_culling;
-    auto graph = compileInto(f.plan, context, {unused, unused_culling, unused.forward_fragments});
+    auto graph = compileInto(f.plan, context, {unused, unused_culling, unused.forward_fragments, unused.shadows});
     if (!graph) return std::unexpected(graph.error());
     return std::move(f.plan);
 }
@@ -94,6 +103,7 @@ Result<FramePlan> Renderer::plan(const Scene& scene, const RenderOptions& option
 Result<void> Renderer::setScene(const Scene& scene) {
     const auto start = Clock::now();
     resources_.reset();  // release the previous scene's objects before uploading the next
+    shadow_cache_.clear();  // new geometry: every shadow map is drawn again
     scene_ = nullptr;
     auto uploaded = SceneResources::upload(scene);
     if (!uploaded) return std::unexpected(uploaded.error());
@@ -123,14 +133,15 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         return badInput("a G-buffer dump needs a deferred lighting strategy, not forward");
 
     FrameResult result;
-    const FrameContext context{scene, f.view, input.image, f.plan, options, &*resources_, &programs_, &fullscreen_};
-    auto graph = compileInto(f.plan, context, {result, culling_, result.forward_fragments});
+    const FrameContext context{scene,      f.view,       input.image, f.plan,        options,
+                               &*resources_, &programs_, &fullscreen_, &shadow_cache_};
+    auto graph = compileInto(f.plan, context, {result, culling_, result.forward_fragments, result.shadows});
     if (!graph) return std::unexpected(graph.error());
     if (auto ok = pool_.allocate(*graph, input.image.width, input.image.height); !ok)
         return std::unexpected(ok.error());
     result.target_bytes = pool_.allocatedBytes();
     frame_buffers_.update(f.plan.lights, f.view, scene.ambient, scene.environment, input.image.background,
-                          options.cutoff);
+                          options.cutoff, f.plan.shadow_maps.records);
     frame_buffers_.bind(*resources_, pool_);
     pool_.importTable(resource::kLightCells, light_lists_.cells);
     pool_.importTable(resource::kLightIndices, light_lists_.indices);
