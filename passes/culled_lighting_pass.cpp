@@ -1,6 +1,7 @@
 #include "passes/culled_lighting_pass.h"
 
 #include "frame/gbuffer_layout.h"
+#include "lighting/light_volumes.h"
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
 #include "passes/target_pool.h"
@@ -20,6 +21,10 @@ double viewDistanceOfDepth(const glm::dmat4& inverse_projection, double d) {
     const glm::dvec4 v = inverse_projection * glm::dvec4(0.0, 0.0, d, 1.0);
     return -v.z / v.w;
 }
+
+// How many steps of the float depth buffer each tile's depth bounds are widened by (as the
+// light volumes' depth test is, lighting/light_volumes.h).
+constexpr double kTileDepthSteps = 8.0;
 
 struct TileDepths {
     std::vector<DepthRange> tiles;  // view-axis distance bounds per tile (empty: background)
@@ -51,9 +56,14 @@ TileDepths tileDepthBounds(const gl::Texture2D& depth_texture, const TileGrid& g
     out.tiles.resize(grid.tileCount());
     for (std::size_t t = 0; t < out.tiles.size(); ++t) {
         if (hi[t] < 0.0f) continue;
-        // Nearest surface = largest reversed-Z depth; farthest = smallest.
-        out.tiles[t].include(viewDistanceOfDepth(inverse, hi[t]));
-        out.tiles[t].include(viewDistanceOfDepth(inverse, lo[t]));
+        // Nearest surface = largest reversed-Z depth; farthest = smallest. Each bound is
+        // widened by kTileDepthSteps steps of the float depth buffer: the G-buffer's position
+        // (which picks the pixel's cluster) and the depth buffer round the same surface
+        // differently, by steps that an orthographic camera's linear depth makes as large as
+        // a metre (docs/light-culling.md, "Cells").
+        const double nearest = viewDistanceOfDepth(inverse, hi[t]), farthest = viewDistanceOfDepth(inverse, lo[t]);
+        out.tiles[t].include(nearest - kTileDepthSteps * depthStepAt(projection, nearest));
+        out.tiles[t].include(farthest + kTileDepthSteps * depthStepAt(projection, farthest));
         out.visible.include(out.tiles[t].min);
         out.visible.include(out.tiles[t].max);
     }

@@ -264,16 +264,17 @@ bool binOneLight(const LightBounds& light, std::uint32_t index, const CellGrid& 
     for (int ty = y0; ty <= y1; ++ty) {
         const double bottom = sy[std::size_t(ty - y0)], top = -sy[std::size_t(ty - y0 + 1)];
         if (!everywhere && (bottom < -r || top < -r)) continue;
-        const Plane& y_plane = bottom < 0.0 ? grid.geometry.yPlane(ty) : grid.geometry.yPlane(ty + 1);
+        // The plane the centre is farthest outside of, with that distance: a centre behind the
+        // eye can be outside both planes of a row (the row its mirror image projects into).
         const double y_dist = std::min(bottom, top);
-        const Plane y_side = bottom < 0.0 ? y_plane : y_plane.flipped();
+        const Plane y_side = bottom <= top ? grid.geometry.yPlane(ty) : grid.geometry.yPlane(ty + 1).flipped();
         for (int tx = x0; tx <= x1; ++tx) {
             const double left = sx[std::size_t(tx - x0)], right = -sx[std::size_t(tx - x0 + 1)];
             double x_dist = std::min(left, right);
             Plane x_side;
             if (!everywhere) {
                 if (left < -r || right < -r) continue;
-                x_side = left < 0.0 ? grid.geometry.xPlane(tx) : grid.geometry.xPlane(tx + 1).flipped();
+                x_side = left <= right ? grid.geometry.xPlane(tx) : grid.geometry.xPlane(tx + 1).flipped();
                 if (x_dist < 0.0 && y_dist < 0.0 && wedgeDistance(x_side, y_side, x_dist, y_dist) > r)
                     continue;
             }

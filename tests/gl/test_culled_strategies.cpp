@@ -91,6 +91,48 @@ TEST(CulledStrategies, CameraInsideALightsReachAndReachAcrossTheNearPlane) {
     expectAgreesWithNaive(s, "camera inside a light");
 }
 
+// Ranged point lights behind the eye whose spheres reach the floor at the bottom of the image
+// (the case an external check reported: a light 2.5 m behind the eye, range 5). A centre
+// behind the eye lies outside both side planes of the tile column (and row) its mirror image
+// projects into, and the edge test once measured the distance to the wrong one of them,
+// dropping lights from tiles they light. A 7 x 5 grid of such lights across the view, at the
+// cutoff and without one (the range alone bounds them: no distance falloff), no ambient.
+TEST(CulledStrategies, RangedLightsBehindTheEyeReachingIntoTheView) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    lookAt(s, {0, 1.2, 3}, {0, 0, 0});
+    s.camera.fov_y_deg = 80.0;
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
+    const glm::dvec3 up = glm::cross(right, s.camera.forward);
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -2; j <= 2; ++j) {
+            Light l = pointLight(s.camera.position - 2.5 * s.camera.forward + 0.45 * i * right + 0.3 * j * up, 0.1);
+            l.attenuation = {1, 0, 0};
+            l.range = 5.0;
+            s.lights.push_back(l);
+        }
+    expectAgreesWithNaive(s, "ranged lights behind the eye, cutoff 0", 0.0);
+    expectAgreesWithNaive(s, "ranged lights behind the eye, cutoff 1e-3", 1e-3);
+}
+
+// The same with unranged lights that only the cutoff bounds (1e-3: intensity 0.026 under
+// 1 + d^2 falls below it at 5 m), the case the external check reported for clustered.
+TEST(CulledStrategies, UnrangedLightsBehindTheEyeBoundedByTheCutoff) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    lookAt(s, {0, 1.2, 3}, {0, 0, 0});
+    s.camera.fov_y_deg = 80.0;
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
+    const glm::dvec3 up = glm::cross(right, s.camera.forward);
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -2; j <= 2; ++j) {
+            Light l = pointLight(s.camera.position - 2.5 * s.camera.forward + 0.45 * i * right + 0.3 * j * up, 0.026);
+            l.attenuation = {1, 0, 1};
+            s.lights.push_back(l);
+        }
+    expectAgreesWithNaive(s, "unranged lights behind the eye, cutoff 1e-3", 1e-3);
+}
+
 TEST(CulledStrategies, SpotConesSeenEdgeOn) {
     Scene s = floorScene(96, 54);
     lookAt(s, {0, 0.6, 3.0}, {0, 0.4, 0});

@@ -276,6 +276,53 @@ TEST(LightBinning, ClustersHoldEveryLightThatReachesThem) {
     }
 }
 
+// A sphere whose centre lies behind the eye but that reaches into the view: the centre is
+// then outside both planes of the tile column (or row) its mirror image projects into, and
+// the edge refinement must measure the distance to the plane it is farthest outside of. The
+// external check's case: point lights 2.5 m behind the eye, range 5, the near geometry at
+// the bottom of the image; here on a grid of positions behind the eye, tiles and clusters,
+// with the cutoff (1e-3) and without (0, the range alone bounds them).
+TEST(LightBinning, SpheresFromBehindTheEyeReachTheirCells) {
+    const TileGrid tiles{160, 90, 16};
+    const glm::dmat4 projection = perspective(60.0, 160.0 / 90.0, 0.1, 100.0);
+    for (double eps : {1e-3, 0.0}) {
+        SCOPED_TRACE("cutoff " + std::to_string(eps));
+        std::vector<TestLight> lights;
+        for (int i = -4; i <= 4; ++i)
+            for (int j = -4; j <= 4; ++j) {
+                Light light;
+                light.position = {0.4 * i, 0.4 * j, 2.5};
+                light.intensity = glm::dvec3(0.05);
+                light.range = 5.0;
+                lights.push_back({light, lightReach(light, eps)});
+            }
+        std::vector<LightBounds> bounds;
+        for (const TestLight& t : lights) bounds.push_back(lightBounds(t.light, eps));
+        const std::vector<DepthRange> depths(tiles.tileCount(), DepthRange{0.5, 3.0});
+        const auto bins = binLightsToTiles(bounds, projection, tiles, depths);
+        ASSERT_TRUE(bins.has_value()) << bins.error().message;
+        const glm::dmat4 inverse = glm::inverse(projection);
+        SplitMix64 random(5);
+        Tally tally;
+        for (int ty = 0; ty < tiles.tilesY(); ++ty)
+            for (int tx = 0; tx < tiles.tilesX(); ++tx)
+                checkCell(tileRegion(tiles, tx, ty, 0.5, 3.0), bins->list(std::size_t(ty) * tiles.tilesX() + tx),
+                          lights, inverse, tiles, random, tally);
+        EXPECT_EQ(tally.missing, 0u) << "tiles";
+        const ClusterGrid clusters{tiles, 16, 0.5, 3.0};
+        const auto cluster_bins = binLightsToClusters(bounds, projection, clusters, depths);
+        ASSERT_TRUE(cluster_bins.has_value()) << cluster_bins.error().message;
+        Tally cluster_tally;
+        for (int k = 0; k < clusters.slices; ++k)
+            for (int ty = 0; ty < tiles.tilesY(); ++ty)
+                for (int tx = 0; tx < tiles.tilesX(); ++tx)
+                    checkCell(tileRegion(tiles, tx, ty, clusters.sliceStart(k), clusters.sliceStart(k + 1)),
+                              cluster_bins->list((std::size_t(k) * tiles.tilesY() + ty) * tiles.tilesX() + tx),
+                              lights, inverse, tiles, random, cluster_tally);
+        EXPECT_EQ(cluster_tally.missing, 0u) << "clusters";
+    }
+}
+
 TEST(LightBinning, ThreadsGiveTheSameLists) {
     const TileGrid tiles{160, 96, 8};
     const auto lights = randomLights(77, 2000, 1e-3, 40.0);
