@@ -10,6 +10,7 @@
 #include "scene/scene_loader.h"
 
 #include <filesystem>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -131,6 +132,28 @@ TEST(CulledStrategies, UnrangedLightsBehindTheEyeBoundedByTheCutoff) {
             s.lights.push_back(l);
         }
     expectAgreesWithNaive(s, "unranged lights behind the eye, cutoff 1e-3", 1e-3);
+}
+
+// An orthographic camera with an infinite far plane: its depth is linear over 1e7 m
+// (frame/view.h), so one step of the float depth buffer spans about 0.6 m, and tile depth
+// bounds read from it are that far from the G-buffer positions the shader slices and lights.
+// Without widening the bounds by depth steps, clustered lost 0.92 of the peak here.
+TEST(CulledStrategies, OrthographicCameraWithAnInfiniteFarPlane) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    lookAt(s, {3, 1.9, -0.3}, {-1, 0.7, -1});
+    s.camera.projection = Projection::Orthographic;
+    s.camera.ortho_half_height = 1.2;
+    s.camera.near = 0.3;
+    s.camera.far = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 12; ++k) {
+        Light l = pointLight({-4.0 + 0.7 * k, 0.3 + 0.1 * k, -6.0 + 0.5 * k}, 0.4);
+        l.attenuation = {0, 0, 1};
+        l.range = 2.0 + 0.4 * k;
+        s.lights.push_back(l);
+    }
+    expectAgreesWithNaive(s, "orthographic, infinite far, cutoff 0", 0.0);
+    expectAgreesWithNaive(s, "orthographic, infinite far, cutoff 1e-3", 1e-3);
 }
 
 TEST(CulledStrategies, SpotConesSeenEdgeOn) {

@@ -1,7 +1,7 @@
 // Every lighting strategy against deferred-naive on random scenes (SPEC 5: all strategies give
 // the same image up to float rounding). Each seed draws a scene: a floor, a few objects (one
 // sometimes right in front of the eye, across the near plane), a perspective camera with a
-// finite or infinite far plane or an orthographic one, and 1 to 40 point and spot lights,
+// finite or infinite far plane or an orthographic one, and 1 to 43 point and spot lights,
 // ranged and unranged, with every falloff, cone angles from 0.5 to 90 degrees, placed
 // anywhere, around the eye (the camera inside their volumes) and behind it, their volumes
 // crossing the near and the far planes. Every seed is rendered at --cutoff 0 and 1e-3.
@@ -10,12 +10,14 @@
 // same addLocalLight on the same float inputs (forward on the rasteriser's interpolants, which
 // the full G-buffer stores as 32-bit floats), and culling may drop a light only where that
 // function gives it exactly zero; tiled and clustered add their lights in deferred-naive's
-// order, volumes blend them one by one, so what remains is float rounding of up to 41 terms
-// summed in another order, about 41 x 2^-24 = 2.4e-6 of the peak at worst. A light missing
-// from a list costs far more: the misses this test was written to find lost 2.4e-4 to 6e-3.
+// order, volumes blend them one by one, so what remains is float rounding of up to 43 terms
+// summed in another order, about 43 x 2^-24 = 2.6e-6 of the peak at worst. A light missing
+// from a list costs far more: the misses this test found lost 3.3e-5 to all of the peak
+// (docs/light-culling.md, "Exactness on random scenes").
 //
-// GBR_CULLING_SEEDS=N runs seeds 0 .. N-1 instead of the CI's 200; GBR_CULLING_SEED=S runs
-// seed S alone (what a failure prints).
+// GBR_CULLING_SEEDS=N runs seeds 0 .. N-1 instead of the CI's 200 (the long run);
+// GBR_CULLING_SEED=S runs seed S alone (what a failure prints), GBR_CULLING_VERBOSE=1 prints
+// its camera and lights, GBR_CULLING_ONLY=K keeps its light K alone.
 #include "support/strategy_scenes.h"
 
 #include "scene/light_generator.h"
@@ -120,13 +122,21 @@ Scene randomScene(std::uint64_t seed) {
     }
     const int lights = 1 + draw.upTo(40);
     for (int k = 0; k < lights; ++k) s.lights.push_back(randomLight(draw, c));
-    // The external check's case in every fourth seed: a ranged point light behind the eye.
-    if (seed % 4 == 0) {
-        Light behind;
-        behind.position = c.position - c.forward * 2.5;
-        behind.intensity = glm::dvec3(1.0);
-        behind.range = 5.0;
-        s.lights.push_back(behind);
+    // The external check's case in every other seed: ranged point lights about 2.5 m behind
+    // the eye, range about 5, reaching into the view, off the axis so that their mirror images
+    // project inside tiles rather than onto the boundaries of the centre column and row.
+    if (seed % 2 == 0) {
+        glm::dvec3 right, up;
+        cameraBasis(c, right, up);
+        for (int k = 0; k < 3; ++k) {
+            Light behind;
+            behind.position = c.position - c.forward * draw.between(1.5, 3.5) + right * draw.between(-1.5, 1.5) +
+                              up * draw.between(-1.0, 1.0);
+            behind.intensity = glm::dvec3(draw.between(0.2, 1.0));
+            behind.attenuation = draw.chance(0.5) ? glm::dvec3(1, 0, 0) : glm::dvec3(1, 0, 1);
+            behind.range = draw.between(4.0, 6.0);
+            s.lights.push_back(behind);
+        }
     }
     return s;
 }
@@ -170,7 +180,13 @@ void describe(const Scene& s) {
 double checkSeed(std::uint64_t seed) {
     Scene scene = randomScene(seed);
     if (const char* only = std::getenv("GBR_CULLING_ONLY")) {
-        const Light keep = scene.lights[std::size_t(std::atoi(only))];
+        const std::size_t k = std::strtoull(only, nullptr, 10);
+        if (k >= scene.lights.size()) {
+            ADD_FAILURE() << "GBR_CULLING_ONLY=" << only << ": seed " << seed << " has " << scene.lights.size()
+                          << " lights";
+            return 1.0;
+        }
+        const Light keep = scene.lights[k];
         scene.lights = {keep};
     }
     Renderer& renderer = sharedRenderer();
@@ -206,7 +222,7 @@ double checkSeed(std::uint64_t seed) {
                 << "seed " << seed << ", " << strategyName(strategy) << ", cutoff " << cutoff << ": pixel (" << w.x
                 << ", " << w.y << ") differs from deferred-naive by " << w.difference << " of the peak " << peak
                 << " (" << scene.lights.size() << " lights); rerun with GBR_CULLING_SEED=" << seed
-                << " ./test_culling_randomized";
+                << " ./test_culling_randomized (GBR_CULLING_VERBOSE=1 prints the scene)";
         }
     }
     return worst;
