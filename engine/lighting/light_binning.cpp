@@ -200,6 +200,13 @@ DepthRange padded(const DepthRange& r) {
     return {r.min * (1.0 - kDepthPad), r.max * (1.0 + kDepthPad)};
 }
 
+// The same for a range that may reach zero or below (depths behind the eye); equal to
+// padded() for positive ranges.
+DepthRange paddedSigned(const DepthRange& r) {
+    return {r.min * (r.min >= 0.0 ? 1.0 - kDepthPad : 1.0 + kDepthPad),
+            r.max * (r.max >= 0.0 ? 1.0 + kDepthPad : 1.0 - kDepthPad)};
+}
+
 // Tiles or clusters: `slices` depth cells per tile (1 for tiles), numbered
 // slice * tiles + tile in the output. The boxes are stored tile after tile, so a light's walk
 // through one tile's slices reads adjacent memory, and each tile keeps the range of its
@@ -373,7 +380,7 @@ Result<LightBins> binLightsToTiles(std::span<const LightBounds> lights,
         for (int tx = 0; tx < grid.tilesX(); ++tx) {
             const std::size_t tile = std::size_t(ty) * grid.tilesX() + std::size_t(tx);
             if (tile_depths[tile].empty()) continue;
-            const DepthRange d = padded(tile_depths[tile]);
+            const DepthRange d = paddedSigned(tile_depths[tile]);
             cells.setBox(tile, 0, makeCellBox(geometry, tx, ty, d.min, d.max));
         }
     return binAll(lights, cells, options);
@@ -397,18 +404,23 @@ Result<LightBins> binLightsToClusters(std::span<const LightBounds> lights,
     const TileGeometry geometry(projection, grid.tiles);
     CellGrid cells(geometry, grid.tiles, grid.slices);
     cells.clusters = &grid;
-    const DepthRange whole = padded({grid.near, grid.far});
+    // The shader clamps the slice index, so the first slice holds every depth below the
+    // second's start and the last every depth beyond its own start: a tile's depths outside
+    // [near, far] (an orthographic camera's near plane lets geometry through up to a depth
+    // step behind it, even behind the eye, where log() has no value) belong to those two.
+    constexpr double kInf = std::numeric_limits<double>::infinity();
     for (int ty = 0; ty < grid.tiles.tilesY(); ++ty)
         for (int tx = 0; tx < grid.tiles.tilesX(); ++tx) {
             const std::size_t tile = std::size_t(ty) * grid.tiles.tilesX() + std::size_t(tx);
-            DepthRange range = whole;
+            DepthRange range = padded({grid.near, grid.far});
             if (!tile_depths.empty()) {
                 if (tile_depths[tile].empty()) continue;
-                const DepthRange own = padded(tile_depths[tile]);
-                range = {std::max(own.min, whole.min), std::min(own.max, whole.max)};
+                range = paddedSigned(tile_depths[tile]);
             }
             for (int k = 0; k < grid.slices; ++k) {
-                const DepthRange slice = padded({grid.sliceStart(k), grid.sliceStart(k + 1)});
+                DepthRange slice = padded({grid.sliceStart(k), grid.sliceStart(k + 1)});
+                if (k == 0) slice.min = -kInf;
+                if (k == grid.slices - 1) slice.max = kInf;
                 const double d0 = std::max(slice.min, range.min), d1 = std::min(slice.max, range.max);
                 if (d0 <= d1) cells.setBox(tile, k, makeCellBox(geometry, tx, ty, d0, d1));
             }

@@ -64,8 +64,9 @@ struct ClusterGrid {
     double near = 0.1;
     double far = 100.0;
     std::size_t clusterCount() const { return tiles.tileCount() * std::size_t(slices); }
-    // The shader computes the slice as clamp(int(floor(log(depth) * scale + bias)), 0, S - 1)
-    // with these two numbers (sliceOf is the same formula in double).
+    // The shader computes the slice as floor(log(max(depth, 1e-30)) * scale + bias) clamped to
+    // [0, S - 1] with these two numbers (sliceOf is the same formula in double): depths below
+    // near, zero and negative ones included, take slice 0, depths beyond far slice S - 1.
     double sliceScale() const { return slices / std::log(far / near); }
     double sliceBias() const { return -std::log(near) * sliceScale(); }
     int sliceOf(double depth) const;
@@ -106,7 +107,9 @@ Result<LightBins> binLightsToTiles(std::span<const LightBounds> lights,
 
 // As above per cluster. `tile_depths` is optional: when given (tileCount() entries) each
 // cluster is clipped to its tile's depth range, so clusters no pixel of their tile falls in
-// get empty lists; when empty, every tile spans [grid.near, grid.far].
+// get empty lists; when empty, every tile spans [grid.near, grid.far]. As the shader clamps
+// the slice index, the first slice also holds a tile's depths below grid.near (zero and
+// negative ones too) and the last its depths beyond grid.far.
 Result<LightBins> binLightsToClusters(std::span<const LightBounds> lights,
                                       const glm::dmat4& projection, const ClusterGrid& grid,
                                       std::span<const DepthRange> tile_depths = {},

@@ -21,7 +21,10 @@ uint lightCell(ivec2 pixel, float depth) {
     uvec2 tile = uvec2(pixel) / uint(GBR_TILE_SIZE);
     uint cell = tile.y * u_tile_count.x + tile.x;
 #if GBR_LIGHT_LISTS == 2
-    int slice = clamp(int(floor(log(depth) * u_slice_scale + u_slice_bias)), 0, u_slices - 1);
+    // Clamped as a float, before the conversion: a depth of zero or below (an orthographic
+    // camera's near plane lets geometry through up to a depth step behind it) takes the first
+    // slice instead of an undefined log() and int().
+    int slice = int(clamp(floor(log(max(depth, 1e-30)) * u_slice_scale + u_slice_bias), 0.0, float(u_slices - 1)));
     cell += uint(slice) * u_tile_count.x * u_tile_count.y;
 #endif
     return cell;

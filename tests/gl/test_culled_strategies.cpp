@@ -156,6 +156,27 @@ TEST(CulledStrategies, OrthographicCameraWithAnInfiniteFarPlane) {
     expectAgreesWithNaive(s, "orthographic, infinite far, cutoff 1e-3", 1e-3);
 }
 
+// An orthographic camera with an infinite far plane passes geometry up to a depth step
+// (0.6 m) behind its near plane, here the floor behind the eye, at negative view depth; the
+// shader puts such pixels in the first slice, which must then hold the lights that reach
+// them: here a light behind the eye's plane (a scene the randomized test found, seed 2326).
+TEST(CulledStrategies, OrthographicCameraShadesGeometryBehindTheEye) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    s.camera.position = {2.16768, 1.41918, 3.55317};
+    s.camera.forward = glm::normalize(glm::dvec3(-0.232218, -0.23882, -0.942889));
+    s.camera.projection = Projection::Orthographic;
+    s.camera.ortho_half_height = 3.03942;
+    s.camera.near = 0.0636684;
+    s.camera.far = std::numeric_limits<double>::infinity();
+    Light l = pointLight({3.04987, 1.82041, 6.62412}, 0.686562);
+    l.attenuation = {1, 0, 0};
+    l.range = 4.7642;
+    s.lights.push_back(l);
+    expectAgreesWithNaive(s, "orthographic, geometry behind the eye, cutoff 0", 0.0);
+    expectAgreesWithNaive(s, "orthographic, geometry behind the eye, cutoff 1e-3", 1e-3);
+}
+
 TEST(CulledStrategies, SpotConesSeenEdgeOn) {
     Scene s = floorScene(96, 54);
     lookAt(s, {0, 0.6, 3.0}, {0, 0.4, 0});

@@ -243,8 +243,10 @@ void checkClusters(const ClusterGrid& grid, const glm::dmat4& projection,
                 const std::size_t cluster = std::size_t(k) * tiles.tileCount() + tile;
                 double d0 = grid.sliceStart(k), d1 = grid.sliceStart(k + 1);
                 if (!depths.empty()) {
-                    d0 = std::max(d0, depths[tile].min);
-                    d1 = std::min(d1, depths[tile].max);
+                    // The shader clamps the slice: the first and last slices also hold the
+                    // tile's depths below near and beyond far.
+                    d0 = k == 0 ? depths[tile].min : std::max(d0, depths[tile].min);
+                    d1 = k == grid.slices - 1 ? depths[tile].max : std::min(d1, depths[tile].max);
                 }
                 if (d0 > d1) continue;  // no pixel of the tile falls in this slice
                 checkCell(tileRegion(tiles, tx, ty, d0, d1), bins->list(cluster), lights,
@@ -321,6 +323,30 @@ TEST(LightBinning, SpheresFromBehindTheEyeReachTheirCells) {
                               lights, inverse, tiles, random, cluster_tally);
         EXPECT_EQ(cluster_tally.missing, 0u) << "clusters";
     }
+}
+
+// Tile depths beyond the slicing's [near, far]: an orthographic camera's near plane lets
+// geometry through up to a depth step behind it, behind the eye too (negative depths), and the
+// renderer clamps near to 1e-6; the shader then takes slice 0 (or S - 1). Lights behind the
+// eye's plane reach those depths; the first and last slices must hold them.
+TEST(LightBinning, ClampedSlicesHoldDepthsBeyondNearAndFar) {
+    const TileGrid tiles{160, 96, 16};
+    const double aspect = 160.0 / 96.0;
+    const glm::dmat4 ortho = orthographic(8.0, aspect, 0.1, 100.0);
+    SplitMix64 random(3);
+    auto lights = randomLights(41, 300, 1e-3, 40.0);
+    for (TestLight& t : lights) t.light.position.z += 6.0;  // a share of them behind the eye's plane
+    const ClusterGrid grid{tiles, 16, 2.0, 30.0};
+    auto depths = randomTileDepths(tiles, 40.0, random);
+    for (DepthRange& r : depths)
+        if (!r.empty()) r.min -= 4.0;  // from 4 m behind the eye on
+    checkClusters(grid, ortho, lights, depths, random, "clusters, orthographic, depths behind the eye and beyond far");
+    // Perspective: depths before near and beyond far, all in front of the eye.
+    const glm::dmat4 persp = perspective(60.0, aspect, 0.1, 100.0);
+    for (DepthRange& r : depths)
+        if (!r.empty()) r.min = 0.5 + 0.5 * random.nextUnit();
+    checkClusters(grid, persp, randomLights(42, 300, 1e-3, 40.0), depths, random,
+                  "clusters, perspective, depths before near and beyond far");
 }
 
 TEST(LightBinning, ThreadsGiveTheSameLists) {
