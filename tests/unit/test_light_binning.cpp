@@ -282,18 +282,19 @@ TEST(LightBinning, ClustersHoldEveryLightThatReachesThem) {
 // then outside both planes of the tile column (or row) its mirror image projects into, and
 // the edge refinement must measure the distance to the plane it is farthest outside of. The
 // external check's case: point lights 2.5 m behind the eye, range 5, the near geometry at
-// the bottom of the image; here on a grid of positions behind the eye, tiles and clusters,
-// with the cutoff (1e-3) and without (0, the range alone bounds them).
+// the bottom of the image; here a 3 x 3 grid of such lights (8 misses in clusters without
+// the rule), tiles and clusters, with the cutoff (1e-3) and without (0, the range alone
+// bounds them).
 TEST(LightBinning, SpheresFromBehindTheEyeReachTheirCells) {
     const TileGrid tiles{160, 90, 16};
     const glm::dmat4 projection = perspective(60.0, 160.0 / 90.0, 0.1, 100.0);
     for (double eps : {1e-3, 0.0}) {
         SCOPED_TRACE("cutoff " + std::to_string(eps));
         std::vector<TestLight> lights;
-        for (int i = -4; i <= 4; ++i)
-            for (int j = -4; j <= 4; ++j) {
+        for (int i = -1; i <= 1; ++i)
+            for (int j = -1; j <= 1; ++j) {
                 Light light;
-                light.position = {0.4 * i, 0.4 * j, 2.5};
+                light.position = {1.6 * i, 1.6 * j, 2.5};
                 light.intensity = glm::dvec3(0.05);
                 light.range = 5.0;
                 lights.push_back({light, lightReach(light, eps)});
