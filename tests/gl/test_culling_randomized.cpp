@@ -235,6 +235,7 @@ TEST(CullingRandomized, EveryStrategyMatchesDeferredNaive) {
         count = 1;
     } else if (const char* many = std::getenv("GBR_CULLING_SEEDS")) {
         count = std::strtoull(many, nullptr, 10);
+        ASSERT_GT(count, 0u) << "GBR_CULLING_SEEDS=" << many << " is not a positive number of seeds";
     }
     double worst = 0.0;
     std::uint64_t worst_seed = first;
