@@ -10,6 +10,7 @@
 #include "scene/scene_loader.h"
 
 #include <filesystem>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -89,6 +90,91 @@ TEST(CulledStrategies, CameraInsideALightsReachAndReachAcrossTheNearPlane) {
     s.lights.push_back(pointLight({0, 0.8, 5.0}, 3.0));     // behind the camera
     s.lights.push_back(pointLight({-1, 0.2, 0}, 0.5));
     expectAgreesWithNaive(s, "camera inside a light");
+}
+
+// Ranged point lights behind the eye whose spheres reach the floor at the bottom of the image
+// (the case an external check reported: a light 2.5 m behind the eye, range 5). A centre
+// behind the eye lies outside both side planes of the tile column (and row) its mirror image
+// projects into, and the edge test once measured the distance to the wrong one of them,
+// dropping lights from tiles they light. A 7 x 5 grid of such lights across the view, at the
+// cutoff and without one (the range alone bounds them: no distance falloff), no ambient.
+TEST(CulledStrategies, RangedLightsBehindTheEyeReachingIntoTheView) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    lookAt(s, {0, 1.2, 3}, {0, 0, 0});
+    s.camera.fov_y_deg = 80.0;
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
+    const glm::dvec3 up = glm::cross(right, s.camera.forward);
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -2; j <= 2; ++j) {
+            Light l = pointLight(s.camera.position - 2.5 * s.camera.forward + 0.45 * i * right + 0.3 * j * up, 0.1);
+            l.attenuation = {1, 0, 0};
+            l.range = 5.0;
+            s.lights.push_back(l);
+        }
+    expectAgreesWithNaive(s, "ranged lights behind the eye, cutoff 0", 0.0);
+    expectAgreesWithNaive(s, "ranged lights behind the eye, cutoff 1e-3", 1e-3);
+}
+
+// The same with unranged lights that only the cutoff bounds (1e-3: intensity 0.026 under
+// 1 + d^2 falls below it at 5 m), the case the external check reported for clustered.
+TEST(CulledStrategies, UnrangedLightsBehindTheEyeBoundedByTheCutoff) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    lookAt(s, {0, 1.2, 3}, {0, 0, 0});
+    s.camera.fov_y_deg = 80.0;
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
+    const glm::dvec3 up = glm::cross(right, s.camera.forward);
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -2; j <= 2; ++j) {
+            Light l = pointLight(s.camera.position - 2.5 * s.camera.forward + 0.45 * i * right + 0.3 * j * up, 0.026);
+            l.attenuation = {1, 0, 1};
+            s.lights.push_back(l);
+        }
+    expectAgreesWithNaive(s, "unranged lights behind the eye, cutoff 1e-3", 1e-3);
+}
+
+// An orthographic camera with an infinite far plane: its depth is linear over 1e7 m
+// (frame/view.h), so one step of the float depth buffer spans about 0.6 m, and tile depth
+// bounds read from it are that far from the G-buffer positions the shader slices and lights.
+// Without widening the bounds by depth steps, clustered lost 0.92 of the peak here.
+TEST(CulledStrategies, OrthographicCameraWithAnInfiniteFarPlane) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    lookAt(s, {3, 1.9, -0.3}, {-1, 0.7, -1});
+    s.camera.projection = Projection::Orthographic;
+    s.camera.ortho_half_height = 1.2;
+    s.camera.near = 0.3;
+    s.camera.far = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 12; ++k) {
+        Light l = pointLight({-4.0 + 0.7 * k, 0.3 + 0.1 * k, -6.0 + 0.5 * k}, 0.4);
+        l.attenuation = {0, 0, 1};
+        l.range = 2.0 + 0.4 * k;
+        s.lights.push_back(l);
+    }
+    expectAgreesWithNaive(s, "orthographic, infinite far, cutoff 0", 0.0);
+    expectAgreesWithNaive(s, "orthographic, infinite far, cutoff 1e-3", 1e-3);
+}
+
+// An orthographic camera with an infinite far plane passes geometry up to a depth step
+// (0.6 m) behind its near plane, here the floor behind the eye, at negative view depth; the
+// shader puts such pixels in the first slice, which must then hold the lights that reach
+// them: here a light behind the eye's plane (a scene the randomized test found, seed 2326).
+TEST(CulledStrategies, OrthographicCameraShadesGeometryBehindTheEye) {
+    Scene s = floorScene(96, 54, 16.0);
+    s.ambient = glm::dvec3(0.0);
+    s.camera.position = {2.16768, 1.41918, 3.55317};
+    s.camera.forward = glm::normalize(glm::dvec3(-0.232218, -0.23882, -0.942889));
+    s.camera.projection = Projection::Orthographic;
+    s.camera.ortho_half_height = 3.03942;
+    s.camera.near = 0.0636684;
+    s.camera.far = std::numeric_limits<double>::infinity();
+    Light l = pointLight({3.04987, 1.82041, 6.62412}, 0.686562);
+    l.attenuation = {1, 0, 0};
+    l.range = 4.7642;
+    s.lights.push_back(l);
+    expectAgreesWithNaive(s, "orthographic, geometry behind the eye, cutoff 0", 0.0);
+    expectAgreesWithNaive(s, "orthographic, geometry behind the eye, cutoff 1e-3", 1e-3);
 }
 
 TEST(CulledStrategies, SpotConesSeenEdgeOn) {

@@ -243,8 +243,10 @@ void checkClusters(const ClusterGrid& grid, const glm::dmat4& projection,
                 const std::size_t cluster = std::size_t(k) * tiles.tileCount() + tile;
                 double d0 = grid.sliceStart(k), d1 = grid.sliceStart(k + 1);
                 if (!depths.empty()) {
-                    d0 = std::max(d0, depths[tile].min);
-                    d1 = std::min(d1, depths[tile].max);
+                    // The shader clamps the slice: the first and last slices also hold the
+                    // tile's depths below near and beyond far.
+                    d0 = k == 0 ? depths[tile].min : std::max(d0, depths[tile].min);
+                    d1 = k == grid.slices - 1 ? depths[tile].max : std::min(d1, depths[tile].max);
                 }
                 if (d0 > d1) continue;  // no pixel of the tile falls in this slice
                 checkCell(tileRegion(tiles, tx, ty, d0, d1), bins->list(cluster), lights,
@@ -274,6 +276,78 @@ TEST(LightBinning, ClustersHoldEveryLightThatReachesThem) {
                            std::to_string(slices) + " slices").c_str());
         }
     }
+}
+
+// A sphere whose centre lies behind the eye but that reaches into the view: the centre is
+// then outside both planes of the tile column (or row) its mirror image projects into, and
+// the edge refinement must measure the distance to the plane it is farthest outside of. The
+// external check's case: point lights 2.5 m behind the eye, range 5, the near geometry at
+// the bottom of the image; here a 3 x 3 grid of such lights (8 misses in clusters without
+// the rule), tiles and clusters, with the cutoff (1e-3) and without (0, the range alone
+// bounds them).
+TEST(LightBinning, SpheresFromBehindTheEyeReachTheirCells) {
+    const TileGrid tiles{160, 90, 16};
+    const glm::dmat4 projection = perspective(60.0, 160.0 / 90.0, 0.1, 100.0);
+    for (double eps : {1e-3, 0.0}) {
+        SCOPED_TRACE("cutoff " + std::to_string(eps));
+        std::vector<TestLight> lights;
+        for (int i = -1; i <= 1; ++i)
+            for (int j = -1; j <= 1; ++j) {
+                Light light;
+                light.position = {1.6 * i, 1.6 * j, 2.5};
+                light.intensity = glm::dvec3(0.05);
+                light.range = 5.0;
+                lights.push_back({light, lightReach(light, eps)});
+            }
+        std::vector<LightBounds> bounds;
+        for (const TestLight& t : lights) bounds.push_back(lightBounds(t.light, eps));
+        const std::vector<DepthRange> depths(tiles.tileCount(), DepthRange{0.5, 3.0});
+        const auto bins = binLightsToTiles(bounds, projection, tiles, depths);
+        ASSERT_TRUE(bins.has_value()) << bins.error().message;
+        const glm::dmat4 inverse = glm::inverse(projection);
+        SplitMix64 random(5);
+        Tally tally;
+        for (int ty = 0; ty < tiles.tilesY(); ++ty)
+            for (int tx = 0; tx < tiles.tilesX(); ++tx)
+                checkCell(tileRegion(tiles, tx, ty, 0.5, 3.0), bins->list(std::size_t(ty) * tiles.tilesX() + tx),
+                          lights, inverse, tiles, random, tally);
+        EXPECT_EQ(tally.missing, 0u) << "tiles";
+        const ClusterGrid clusters{tiles, 16, 0.5, 3.0};
+        const auto cluster_bins = binLightsToClusters(bounds, projection, clusters, depths);
+        ASSERT_TRUE(cluster_bins.has_value()) << cluster_bins.error().message;
+        Tally cluster_tally;
+        for (int k = 0; k < clusters.slices; ++k)
+            for (int ty = 0; ty < tiles.tilesY(); ++ty)
+                for (int tx = 0; tx < tiles.tilesX(); ++tx)
+                    checkCell(tileRegion(tiles, tx, ty, clusters.sliceStart(k), clusters.sliceStart(k + 1)),
+                              cluster_bins->list((std::size_t(k) * tiles.tilesY() + ty) * tiles.tilesX() + tx),
+                              lights, inverse, tiles, random, cluster_tally);
+        EXPECT_EQ(cluster_tally.missing, 0u) << "clusters";
+    }
+}
+
+// Tile depths beyond the slicing's [near, far]: an orthographic camera's near plane lets
+// geometry through up to a depth step behind it, behind the eye too (negative depths), and the
+// renderer clamps near to 1e-6; the shader then takes slice 0 (or S - 1). Lights behind the
+// eye's plane reach those depths; the first and last slices must hold them.
+TEST(LightBinning, ClampedSlicesHoldDepthsBeyondNearAndFar) {
+    const TileGrid tiles{160, 96, 16};
+    const double aspect = 160.0 / 96.0;
+    const glm::dmat4 ortho = orthographic(8.0, aspect, 0.1, 100.0);
+    SplitMix64 random(3);
+    auto lights = randomLights(41, 300, 1e-3, 40.0);
+    for (TestLight& t : lights) t.light.position.z += 6.0;  // a share of them behind the eye's plane
+    const ClusterGrid grid{tiles, 16, 2.0, 30.0};
+    auto depths = randomTileDepths(tiles, 40.0, random);
+    for (DepthRange& r : depths)
+        if (!r.empty()) r.min -= 4.0;  // from 4 m behind the eye on
+    checkClusters(grid, ortho, lights, depths, random, "clusters, orthographic, depths behind the eye and beyond far");
+    // Perspective: depths before near and beyond far, all in front of the eye.
+    const glm::dmat4 persp = perspective(60.0, aspect, 0.1, 100.0);
+    for (DepthRange& r : depths)
+        if (!r.empty()) r.min = 0.5 + 0.5 * random.nextUnit();
+    checkClusters(grid, persp, randomLights(42, 300, 1e-3, 40.0), depths, random,
+                  "clusters, perspective, depths before near and beyond far");
 }
 
 TEST(LightBinning, ThreadsGiveTheSameLists) {
