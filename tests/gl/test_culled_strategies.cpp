@@ -92,6 +92,18 @@ TEST(CulledStrategies, CameraInsideALightsReachAndReachAcrossTheNearPlane) {
     expectAgreesWithNaive(s, "camera inside a light");
 }
 
+// A 7 x 5 grid of point lights of `intensity` across the view, 2.5 m behind the eye.
+std::vector<Light> lightGridBehindTheEye(const Camera& camera, double intensity) {
+    const glm::dvec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
+    const glm::dvec3 up = glm::cross(right, camera.forward);
+    std::vector<Light> grid;
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -2; j <= 2; ++j)
+            grid.push_back(
+                pointLight(camera.position - 2.5 * camera.forward + 0.45 * i * right + 0.3 * j * up, intensity));
+    return grid;
+}
+
 // Ranged point lights behind the eye whose spheres reach the floor at the bottom of the image
 // (the case an external check reported: a light 2.5 m behind the eye, range 5). A centre
 // behind the eye lies outside both side planes of the tile column (and row) its mirror image
@@ -103,15 +115,11 @@ TEST(CulledStrategies, RangedLightsBehindTheEyeReachingIntoTheView) {
     s.ambient = glm::dvec3(0.0);
     lookAt(s, {0, 1.2, 3}, {0, 0, 0});
     s.camera.fov_y_deg = 80.0;
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
-    const glm::dvec3 up = glm::cross(right, s.camera.forward);
-    for (int i = -3; i <= 3; ++i)
-        for (int j = -2; j <= 2; ++j) {
-            Light l = pointLight(s.camera.position - 2.5 * s.camera.forward + 0.45 * i * right + 0.3 * j * up, 0.1);
-            l.attenuation = {1, 0, 0};
-            l.range = 5.0;
-            s.lights.push_back(l);
-        }
+    for (Light l : lightGridBehindTheEye(s.camera, 0.1)) {
+        l.attenuation = {1, 0, 0};
+        l.range = 5.0;
+        s.lights.push_back(l);
+    }
     expectAgreesWithNaive(s, "ranged lights behind the eye, cutoff 0", 0.0);
     expectAgreesWithNaive(s, "ranged lights behind the eye, cutoff 1e-3", 1e-3);
 }
@@ -123,14 +131,10 @@ TEST(CulledStrategies, UnrangedLightsBehindTheEyeBoundedByTheCutoff) {
     s.ambient = glm::dvec3(0.0);
     lookAt(s, {0, 1.2, 3}, {0, 0, 0});
     s.camera.fov_y_deg = 80.0;
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
-    const glm::dvec3 up = glm::cross(right, s.camera.forward);
-    for (int i = -3; i <= 3; ++i)
-        for (int j = -2; j <= 2; ++j) {
-            Light l = pointLight(s.camera.position - 2.5 * s.camera.forward + 0.45 * i * right + 0.3 * j * up, 0.026);
-            l.attenuation = {1, 0, 1};
-            s.lights.push_back(l);
-        }
+    for (Light l : lightGridBehindTheEye(s.camera, 0.026)) {
+        l.attenuation = {1, 0, 1};
+        s.lights.push_back(l);
+    }
     expectAgreesWithNaive(s, "unranged lights behind the eye, cutoff 1e-3", 1e-3);
 }
 

@@ -16,6 +16,7 @@
 // there either answer is the sampling's, not the bias's. The 0.05 keeps grazing receivers
 // (a sphere's terminator) inside a finite band of 30 texels.
 #include "support/gl_test_support.h"
+#include "support/top_down_camera.h"
 
 #include "reference/reference_renderer.h"
 
@@ -40,13 +41,7 @@ constexpr double kMaxMisclassified = 0.005;
 // up along -z; ambient so that every surface pixel has a nonzero radiance.
 Scene topDownScene(int width = kWidth, int height = kHeight) {
     Scene s = emptyScene(width, height);
-    s.camera.projection = Projection::Orthographic;
-    s.camera.position = {0.0, 10.0, 0.0};
-    s.camera.forward = {0.0, -1.0, 0.0};
-    s.camera.up = {0.0, 0.0, -1.0};
-    s.camera.ortho_half_height = kHalfHeight;
-    s.camera.near = 0.1;
-    s.camera.far = 100.0;
+    test::lookStraightDown(s.camera, glm::dvec3(0.0), kHalfHeight);
     s.ambient = {0.2, 0.2, 0.2};
     const int floor = addMaterial(s, matteMaterial({0.8, 0.8, 0.8}));
     addInstance(s, addMesh(s, PrimitiveKind::Plane, 8), glm::scale(glm::dmat4(1.0), glm::dvec3(24.0, 1.0, 24.0)),

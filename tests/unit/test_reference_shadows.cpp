@@ -13,6 +13,7 @@
 #include "reference/scene_geometry.h"
 #include "reference/shadow_rays.h"
 #include "scene/primitives.h"
+#include "support/top_down_camera.h"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -44,13 +45,7 @@ Scene floorScene(glm::dvec3 origin = glm::dvec3(0.0)) {
     Scene s;
     s.image.width = kWidth;
     s.image.height = kHeight;
-    s.camera.projection = Projection::Orthographic;
-    s.camera.position = origin + glm::dvec3(0.0, 10.0, 0.0);
-    s.camera.forward = {0.0, -1.0, 0.0};
-    s.camera.up = {0.0, 0.0, -1.0};
-    s.camera.ortho_half_height = kHalfHeight;
-    s.camera.near = 0.1;
-    s.camera.far = 100.0;
+    test::lookStraightDown(s.camera, origin, kHalfHeight);
     s.ambient = {0.2, 0.2, 0.2};
     s.materials.push_back(Material{});
     addMesh(s, makePrimitive(PrimitiveKind::Plane, 8),
