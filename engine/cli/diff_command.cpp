@@ -68,6 +68,8 @@ public:
             ->capture_default_str();
         command_->add_option("--exposure", exposure_, "exposure multiplier applied before that tonemap (> 0)")
             ->capture_default_str();
+        command_->add_option("--shadow-band", shadow_band_, "with shadowed.X in both files: the edge band's radius in pixels around B's shadow boundaries (0..256)")
+            ->capture_default_str();
         command_->add_flag("--json", json_, "print the metrics (and the threshold checks) as JSON");
         command_->add_flag("-q,--quiet", quiet_, "print nothing; only the exit status tells");
     }
@@ -80,6 +82,11 @@ public:
             std::snprintf(got, sizeof got, "%g", exposure_);
             return report(Error{ExitCode::BadInput, std::string("--exposure: must be a finite number > 0, got ") + got});
         }
+        if (!std::isfinite(shadow_band_) || shadow_band_ < 0.0 || shadow_band_ > 256.0) {
+            char got[32];
+            std::snprintf(got, sizeof got, "%g", shadow_band_);
+            return report(Error{ExitCode::BadInput, std::string("--shadow-band: must be a number of pixels in 0..256, got ") + got});
+        }
         auto a = loadChannels(a_);
         if (!a) return report(a.error());
         auto b = loadChannels(b_);
@@ -88,6 +95,7 @@ public:
         options.tonemap = {tonemapFromName(tonemap_), exposure_};
         options.label_a = a_;
         options.label_b = b_;
+        options.shadow_band_px = shadow_band_;
         // The messages name the files themselves; the warning about what the numbers measure
         // only once there are numbers.
         auto metrics = compareImages(*a, *b, options);
@@ -132,6 +140,7 @@ private:
     std::optional<double> max_abs_, min_psnr_;
     std::string tonemap_ = "clamp";
     double exposure_ = 1.0;
+    double shadow_band_ = 1.5;
     bool json_ = false;
     bool quiet_ = false;
 };

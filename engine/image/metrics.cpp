@@ -22,7 +22,7 @@ struct Plane {
 struct View {
     int width = 0;
     int height = 0;
-    Plane r, g, b, a, object, primitive;
+    Plane r, g, b, a, object, primitive, shadowed;
 
     bool seesSurface(std::size_t i) const {
         if (object) return object[i] >= 0.0f;
@@ -36,7 +36,7 @@ struct View {
 
 View viewOf(const ImageRGBA& image) {
     const float* p = image.pixels.data();
-    return {image.width, image.height, {p, 4}, {p + 1, 4}, {p + 2, 4}, {p + 3, 4}, {}, {}};
+    return {image.width, image.height, {p, 4}, {p + 1, 4}, {p + 2, 4}, {p + 3, 4}, {}, {}, {}};
 }
 
 Result<View> viewOf(const ChannelImage& image, const std::string& label) {
@@ -51,7 +51,8 @@ Result<View> viewOf(const ChannelImage& image, const std::string& label) {
                             std::to_string(channel.values.size()) + " values, expected " +
                             std::to_string(count));
     View view{image.width, image.height, plane("R"), plane("G"), plane("B"),
-              plane("A"), plane(kObjectChannel), plane(kPrimitiveChannel)};
+              plane("A"), plane(kObjectChannel), plane(kPrimitiveChannel),
+              plane(kShadowedChannel)};
     for (auto [p, name] : {std::pair{view.r, "R"}, {view.g, "G"}, {view.b, "B"}})
         if (!p) return badInput(label + ": has no " + std::string(name) + " channel to compare");
     return view;
@@ -74,6 +75,27 @@ NonFiniteCounts countNonFinite(const View& v) {
     return counts;
 }
 
+// Whether pixel (x, y), misclassified, lies within R of B's shadow boundary: some pixel within
+// R (centre to centre) sees a surface in B with another count than (x, y) has in B. Only the
+// misclassified pixels are looked at, so a wide band costs (2R + 1)^2 per such pixel only.
+bool inShadowBand(const View& b, int x, int y, double radius) {
+    const std::size_t i = std::size_t(y) * b.width + x;
+    const float own = b.shadowed[i];
+    const int reach = int(std::floor(radius));
+    for (int dy = -reach; dy <= reach; ++dy) {
+        const int qy = y + dy;
+        if (qy < 0 || qy >= b.height) continue;
+        for (int dx = -reach; dx <= reach; ++dx) {
+            const int qx = x + dx;
+            if (qx < 0 || qx >= b.width || double(dx) * dx + double(dy) * dy > radius * radius)
+                continue;
+            const std::size_t q = std::size_t(qy) * b.width + qx;
+            if (b.seesSurface(q) && b.shadowed[q] != own) return true;
+        }
+    }
+    return false;
+}
+
 Result<ImageMetrics> compareViews(const View& a, const View& b, const MetricsOptions& options) {
     if (a.width != b.width || a.height != b.height)
         return badInput("cannot compare images of different sizes: " + options.label_a + " is " +
@@ -87,6 +109,7 @@ Result<ImageMetrics> compareViews(const View& a, const View& b, const MetricsOpt
     m.has_triangle_ids = a.object && a.primitive && b.object && b.primitive;
     m.nonfinite_a = countNonFinite(a);
     m.nonfinite_b = countNonFinite(b);
+    if (a.shadowed && b.shadowed) m.shadow = ShadowMetrics{options.shadow_band_px, 0, 0, 0, 0};
 
     double sum_d2 = 0.0, sum_b2 = 0.0, sum_q2 = 0.0;
     const std::size_t n = std::size_t(a.width) * a.height;
@@ -102,6 +125,16 @@ Result<ImageMetrics> compareViews(const View& a, const View& b, const MetricsOpt
             (a.object[i] != b.object[i] || a.primitive[i] != b.primitive[i])) {
             ++m.triangle_mismatch_pixels;
             continue;
+        }
+        if (m.shadow) {
+            ShadowMetrics& s = *m.shadow;
+            ++s.compared_pixels;
+            if (b.shadowed[i] > 0.0f) ++s.shadowed_pixels_b;
+            if (a.shadowed[i] != b.shadowed[i]) {
+                ++s.misclassified_pixels;
+                const int x = int(i % std::size_t(a.width)), y = int(i / std::size_t(a.width));
+                if (!inShadowBand(b, x, y, s.band_px)) ++s.misclassified_outside_band;
+            }
         }
         if (!a.finiteRGB(i) || !b.finiteRGB(i)) {
             ++m.nonfinite_excluded_pixels;

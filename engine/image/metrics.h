@@ -18,6 +18,20 @@ struct MetricsOptions {
     ToneMapping tonemap{};  // how both images become 8-bit for PSNR and the over-1/255 count
     std::string label_a = "A";  // names used in error messages (normally the file names)
     std::string label_b = "B";
+    // The shadow edge band of the shadowed comparison, in pixels (docs/shadows.md, "gbr diff").
+    double shadow_band_px = 1.5;
+};
+
+// The per-pixel shadow classification of A against B, when both carry shadowed.X (SPEC 7:
+// per pixel, how many shadow-casting lights reach the surface but are occluded).
+struct ShadowMetrics {
+    double band_px = 0.0;                // R: the band's radius, in pixels
+    std::size_t compared_pixels = 0;     // as the shading: both see a surface, same triangle
+    std::size_t shadowed_pixels_b = 0;   // of those, B's count is > 0
+    std::size_t misclassified_pixels = 0;  // of those, the two counts differ
+    // Misclassified pixels P with no pixel Q within R of P (pixel centres) that sees a surface
+    // in B and has another count in B than P: misclassified away from B's shadow boundaries.
+    std::size_t misclassified_outside_band = 0;
 };
 
 struct NonFiniteCounts {
@@ -54,6 +68,7 @@ struct ImageMetrics {
     NonFiniteCounts nonfinite_a;
     NonFiniteCounts nonfinite_b;
     ToneMapping tonemap{};  // the one the 8-bit values were made with (from MetricsOptions)
+    std::optional<ShadowMetrics> shadow;  // only when both images carry shadowed.X
 };
 
 // Needs R, G, B in both (A, object, primitive optional). Differing sizes or a missing colour

@@ -58,6 +58,19 @@ std::string formatMetrics(const ImageMetrics& m) {
     line("inf pixels", "A " + count(m.nonfinite_a.inf_pixels) + ", B " +
                            count(m.nonfinite_b.inf_pixels));
     line("peak radiance B", number(m.peak_radiance_b));
+    if (m.shadow) {
+        const ShadowMetrics& s = *m.shadow;
+        auto share = [&](std::size_t k) {
+            return s.compared_pixels ? number(100.0 * double(k) / double(s.compared_pixels)) + "%" : "0%";
+        };
+        line("shadow compared pixels", count(s.compared_pixels) + " (B shadowed " +
+                                           count(s.shadowed_pixels_b) + ")");
+        line("shadow misclassified pixels", count(s.misclassified_pixels) + " (" +
+                                                share(s.misclassified_pixels) + ")");
+        line("shadow misclassified outside band", count(s.misclassified_outside_band) + " (" +
+                                                      share(s.misclassified_outside_band) +
+                                                      ", band " + number(s.band_px) + " px)");
+    }
     return out;
 }
 
@@ -125,6 +138,15 @@ std::string metricsToJson(const ImageMetrics& m) {
     field("nan_pixels_b", count(m.nonfinite_b.nan_pixels));
     field("inf_pixels_b", count(m.nonfinite_b.inf_pixels));
     field("peak_radiance_b", jsonNumber(m.peak_radiance_b));
+    if (m.shadow) {
+        const ShadowMetrics& s = *m.shadow;
+        field("shadow", "{\"band_px\": " + jsonNumber(s.band_px) +
+                            ", \"compared_pixels\": " + count(s.compared_pixels) +
+                            ", \"shadowed_pixels_b\": " + count(s.shadowed_pixels_b) +
+                            ", \"misclassified_pixels\": " + count(s.misclassified_pixels) +
+                            ", \"misclassified_outside_band\": " +
+                            count(s.misclassified_outside_band) + "}");
+    }
     return out + "}";
 }
 

@@ -215,6 +215,78 @@ TEST(Metrics, BadInputsAreErrorsNamingTheImages) {
 
 // --- The verdict line of `gbr diff`: each given threshold named with its value and limit.
 
+// 12x8 images, every pixel a surface. B is shadowed (count 1) on the 4x4 square x, y in 4..7,
+// 2..5. The band's rule (docs/shadows.md): a misclassified pixel is in the band when a pixel
+// within R of it (centre to centre) has another count in B than it has.
+ChannelImage shadowImage(const std::vector<std::pair<int, int>>& shadowed_pixels) {
+    const int w = 12, h = 8;
+    std::vector<float> zeros(std::size_t(w) * h, 0.0f), counts = zeros;
+    for (auto [x, y] : shadowed_pixels) counts[std::size_t(y) * w + x] = 1.0f;
+    return channels(w, h, {{"R", zeros}, {"G", zeros}, {"B", zeros}, {"A", std::vector<float>(zeros.size(), 1.0f)},
+                           {"shadowed.X", counts}});
+}
+
+std::vector<std::pair<int, int>> square(int x0, int y0, int side) {
+    std::vector<std::pair<int, int>> pixels;
+    for (int y = y0; y < y0 + side; ++y)
+        for (int x = x0; x < x0 + side; ++x) pixels.push_back({x, y});
+    return pixels;
+}
+
+TEST(MetricsShadow, MisclassifiedPixelsInTotalAndOutsideTheBand) {
+    const ChannelImage b = shadowImage(square(4, 2, 4));
+    // A's square one column to the right: column x = 4 lit (B shadowed), column x = 8 shadowed
+    // (B lit): 8 misclassified, each beside a pixel of the other class in B (distance 1).
+    auto shifted = compareImages(shadowImage(square(5, 2, 4)), b);
+    ASSERT_TRUE(shifted) << shifted.error().message;
+    ASSERT_TRUE(shifted->shadow);
+    EXPECT_EQ(shifted->shadow->compared_pixels, 96u);
+    EXPECT_EQ(shifted->shadow->shadowed_pixels_b, 16u);
+    EXPECT_EQ(shifted->shadow->misclassified_pixels, 8u);
+    EXPECT_EQ(shifted->shadow->misclassified_outside_band, 0u);
+    // A band of 0 holds no pixel: every misclassified pixel is outside it.
+    MetricsOptions no_band;
+    no_band.shadow_band_px = 0.0;
+    auto zero = compareImages(shadowImage(square(5, 2, 4)), b, no_band);
+    ASSERT_TRUE(zero && zero->shadow);
+    EXPECT_EQ(zero->shadow->misclassified_outside_band, 8u);
+
+    // A shadows nothing: the 16 pixels of B's square are misclassified; the 4 at its centre
+    // (x 5..6, y 3..4) are 2 pixels or more from every lit pixel of B, outside R = 1.5 (the
+    // nearest diagonal lies at sqrt(2) ~ 1.41 only from the ring).
+    auto none = compareImages(shadowImage({}), b);
+    ASSERT_TRUE(none && none->shadow);
+    EXPECT_EQ(none->shadow->misclassified_pixels, 16u);
+    EXPECT_EQ(none->shadow->misclassified_outside_band, 4u);
+    MetricsOptions wide;
+    wide.shadow_band_px = 2.0;  // every pixel of the square lies within 2 of a lit one
+    auto wide_none = compareImages(shadowImage({}), b, wide);
+    ASSERT_TRUE(wide_none && wide_none->shadow);
+    EXPECT_EQ(wide_none->shadow->misclassified_outside_band, 0u);
+
+    // One stray shadowed pixel far from B's square: misclassified outside the band.
+    auto stray_pixels = square(4, 2, 4);
+    stray_pixels.push_back({0, 7});
+    auto stray = compareImages(shadowImage(stray_pixels), b);
+    ASSERT_TRUE(stray && stray->shadow);
+    EXPECT_EQ(stray->shadow->misclassified_pixels, 1u);
+    EXPECT_EQ(stray->shadow->misclassified_outside_band, 1u);
+    EXPECT_NE(formatMetrics(*stray).find("shadow misclassified outside band: 1 ("), std::string::npos);
+    EXPECT_NE(metricsToJson(*stray).find("\"misclassified_outside_band\": 1}"), std::string::npos);
+}
+
+TEST(MetricsShadow, OnlyWhenBothCarryShadowed) {
+    // Without shadowed.X in either image no shadow measure is made or printed.
+    ChannelImage b = shadowImage(square(4, 2, 4));
+    ChannelImage a = b;
+    a.channels.pop_back();
+    auto m = compareImages(a, b);
+    ASSERT_TRUE(m) << m.error().message;
+    EXPECT_FALSE(m->shadow);
+    EXPECT_EQ(formatMetrics(*m).find("shadow"), std::string::npos);
+    EXPECT_EQ(metricsToJson(*m).find("shadow"), std::string::npos);
+}
+
 TEST(MetricsVerdict, NamesEachThresholdWithMeasuredValueAndLimit) {
     // The OnePixelOffByHalf pair: max abs 0.5, PSNR 10 log10(255^2 12 / 67^2) = 22.4011 dB
     // (printed with 6 significant digits).
