@@ -227,6 +227,64 @@ TEST(ShadowMaps, PointSquareAndSphereMatchTheReferenceAcrossCubeFaces) {
     expectWithinTarget(compareWithReference(s), "point, square and sphere over plane, 512 faces");
 }
 
+// Peter-panning (SPEC 4.5: a contact shadow starts within 2 texels of the exact one). A 0.4 m
+// box rests on the floor, its +x face at x = -0.1, under a spot up and to its -x side (42
+// degrees from the floor's normal at the contact); its shadow runs along +x from the contact.
+// Seen from above through a narrow view (a pixel is 1.3 cm) with a 256 map (a texel about
+// 2 cm at the floor, 2.7 cm along it at that tilt), so a gap of 2 texels is several pixels.
+// Per row through the middle of the box, the first shadowed floor pixel beyond the box: the
+// reference's lies at the contact (within a pixel), GL's within 2 projected texels of it
+// (plus one pixel: the two starts are each rounded to a pixel centre).
+TEST(ShadowMaps, ABoxOnAPlaneCastsItsContactShadowWithinTwoTexels) {
+    constexpr double kHalf = 0.6;
+    constexpr double kPixel = 2.0 * kHalf / kHeight;  // metres per pixel
+    Scene s = topDownScene();
+    s.camera.ortho_half_height = kHalf;
+    constexpr double kEdge = -0.1;  // the box's +x face
+    addInstance(s, addMesh(s, PrimitiveKind::Cube),
+                glm::scale(glm::translate(glm::dmat4(1.0), {kEdge - 0.2, 0.2, 0.0}), glm::dvec3(0.4)), addMatte(s));
+    s.lights.push_back(spot({-1.0, 1.0, 0.0}, {0.2, 0.0, 0.0}, 60.0, 256));
+    const Light& light = s.lights[0];
+
+    RenderOptions options;
+    options.dump = true;
+    const FrameResult frame = renderOrFail(s, options);
+    ASSERT_TRUE(frame.dump);
+    ASSERT_EQ(frame.plan.shadow_maps.maps.size(), 1u);
+    ReferenceOptions ref_options;
+    ref_options.progress = false;
+    auto reference = ReferenceRenderer::make(s, ref_options);
+    ASSERT_TRUE(reference) << reference.error().message;
+
+    const glm::dvec3 contact(kEdge, 0.0, 0.0);
+    const double cos_theta = glm::dot(glm::normalize(light.position - contact), glm::dvec3(0.0, 1.0, 0.0));
+    const double texel_along_floor = texelWidth(light, frame.plan.shadow_maps.records, contact) / cos_theta;
+    int rows = 0;
+    double worst_gap = 0.0;
+    for (int j = 0; j < kHeight; ++j) {
+        double ref_start = 1e9, gl_start = 1e9;
+        bool middle_row = false;
+        for (int i = 0; i < kWidth; ++i) {
+            const ReferencePixel r = reference->pixel(i, j);
+            if (r.object != 0 || r.position.x < kEdge) continue;  // the floor beyond the box only
+            if (std::abs(r.position.z) > 0.15) break;
+            middle_row = true;
+            const std::size_t k = std::size_t(j) * kWidth + i;
+            if (r.shadowed > 0) ref_start = std::min(ref_start, r.position.x);
+            if (frame.dump->light_count[4 * k + 1] > 0.5f) gl_start = std::min(gl_start, r.position.x);
+        }
+        if (!middle_row) continue;
+        ++rows;
+        EXPECT_LE(ref_start - kEdge, kPixel) << "row " << j << ": the reference's shadow starts at the contact";
+        EXPECT_LE(gl_start - ref_start, 2.0 * texel_along_floor + kPixel) << "row " << j;
+        worst_gap = std::max(worst_gap, gl_start - ref_start);
+    }
+    std::cout << "box on a plane, 256 map: " << rows << " rows, texel " << texel_along_floor * 100.0
+              << " cm along the floor, contact shadow at most " << worst_gap * 100.0 << " cm ("
+              << worst_gap / texel_along_floor << " texels) from the reference's\n";
+    EXPECT_GT(rows, 10);
+}
+
 // SPEC 4.5: an unoccluded plane lit at up to 80 degrees from its normal shows no shadowed
 // pixel, for every light type (the floor's only occluder would be itself).
 TEST(ShadowMaps, AnUnoccludedPlaneHasNoAcneUpTo80Degrees) {
