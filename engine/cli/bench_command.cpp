@@ -9,6 +9,7 @@
 #include "cli/bench_output.h"
 #include "cli/cli_common.h"
 #include "cli/subcommands.h"
+#include "image/channel_names.h"
 #include "image/metrics.h"
 #include "reference/reference_renderer.h"
 #include "render/frame_image.h"
@@ -41,10 +42,17 @@ struct Config {
     LightingStrategy strategy = LightingStrategy::DeferredNaive;
     GBufferLayoutKind layout = GBufferLayoutKind::Full;
     double cutoff = 1e-3;
+    // --sweep over a scene with shadow-casting lights: every casting light's map size and
+    // filter (0: the scene's own, no shadow axes).
+    int shadow_map = 0;
+    ShadowFilter shadow_filter = ShadowFilter::Hard;
     std::string label() const {
         char eps[32];
         std::snprintf(eps, sizeof eps, "%g", cutoff);
-        return std::string(strategyName(strategy)) + "/" + gbufferLayoutName(layout) + "/" + eps;
+        std::string out = std::string(strategyName(strategy)) + "/" + gbufferLayoutName(layout) + "/" + eps;
+        if (shadow_map > 0)
+            out += "/" + std::to_string(shadow_map) + (shadow_filter == ShadowFilter::Pcf ? "-pcf" : "-hard");
+        return out;
     }
 };
 
@@ -68,6 +76,8 @@ struct Row {
     int gbuffer_bytes = 0;
     std::size_t target_bytes = 0;
     std::string auto_choice;  // what auto picks at this light count; for an auto row, what it chose
+    int shadow_map = 0;       // the sweep's shadow axes (0: none)
+    std::string shadow_filter;
     std::optional<ImageMetrics> error;  // with --error: against the exact reference
     std::string error_note;             // why there is no error measurement
     double spread() const { return min_ms > 0 ? max_ms / min_ms : 0.0; }
@@ -142,6 +152,56 @@ Result<std::vector<GBufferLayoutKind>> parseLayouts(const std::string& text) {
     return out;
 }
 
+Result<std::vector<int>> parseShadowSizes(const std::string& text) {
+    std::vector<int> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        char* end = nullptr;
+        const long n = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end != '\0' || n < kMinShadowMapSize || n > kMaxShadowMapSize || (n & (n - 1)) != 0)
+            return badInput("--shadow-sizes: '" + item + "' is not a power of two in " +
+                            std::to_string(kMinShadowMapSize) + ".." + std::to_string(kMaxShadowMapSize));
+        out.push_back(int(n));
+    }
+    if (out.empty()) return badInput("--shadow-sizes: give at least one map size");
+    return out;
+}
+
+Result<std::vector<ShadowFilter>> parseShadowFilters(const std::string& text) {
+    std::vector<ShadowFilter> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item == "hard") out.push_back(ShadowFilter::Hard);
+        else if (item == "pcf") out.push_back(ShadowFilter::Pcf);
+        else return badInput("--shadow-filters: unknown filter '" + item + "' (hard, pcf)");
+    }
+    if (out.empty()) return badInput("--shadow-filters: give at least one filter");
+    return out;
+}
+
+// Whether any light of the scene, or any light a generator makes, casts a shadow.
+bool castsShadows(const Scene& scene) {
+    for (const Light& l : scene.lights)
+        if (l.shadow.casts) return true;
+    for (const auto& g : scene.generators)
+        if (g.prototype.shadow.casts) return true;
+    return false;
+}
+
+// The scene's lights with every casting light's map size and filter set to the row's.
+std::vector<Light> lightsOf(const Scene& scene, const Config& config) {
+    std::vector<Light> lights = scene.lights;
+    if (config.shadow_map > 0)
+        for (Light& l : lights)
+            if (l.shadow.casts) {
+                l.shadow.map_size = config.shadow_map;
+                l.shadow.filter = config.shadow_filter;
+            }
+    return lights;
+}
+
 // What a run measures, from the command's options.
 struct BenchPlan {
     std::vector<std::size_t> counts;  // light counts
@@ -150,6 +210,7 @@ struct BenchPlan {
     std::vector<double> cutoffs;
     std::vector<Config> configs;  // layout x cutoff x strategy
     bool error = false;           // measure each row against the reference at error_w x error_h
+    bool shadows = false;         // the scene casts shadows: the reference traces shadowed too
     int error_w = 0, error_h = 0;
     int frames = 0, warmup = 0;
     double budget_s = 0.0;
@@ -240,13 +301,16 @@ public:
             o.strategy = config.strategy;
             o.gbuffer = config.layout;
             o.cutoff = config.cutoff;
-            if (auto ok = timeFrames(scene, o, n, row); !ok) return ok;
+            row.shadow_map = config.shadow_map;
+            if (config.shadow_map > 0) row.shadow_filter = config.shadow_filter == ShadowFilter::Pcf ? "pcf" : "hard";
+            const std::vector<Light> lights = lightsOf(scene, config);
+            if (auto ok = timeFrames(scene, lights, o, n, row); !ok) return ok;
             if (row.skipped) {
                 rows_.push_back(row);
                 continue;
             }
             if (reference_) {
-                if (auto ok = measureError(small, o, row); !ok) return ok;
+                if (auto ok = measureError(small, lights, o, row); !ok) return ok;
             } else if (plan_.error) {
                 row.error_note = reference_note_;
             }
@@ -290,7 +354,8 @@ private:
             return {};
         }
         const auto t0 = std::chrono::steady_clock::now();
-        auto image = renderReference(small, {.cutoff = 0.0, .progress = false, .terms = false, .ids = true});
+        auto image = renderReference(
+            small, {.cutoff = 0.0, .progress = false, .terms = false, .ids = true, .shadowed = plan_.shadows});
         if (!image) return std::unexpected(image.error());
         reference_ = std::move(*image);
         last_reference_ = {n, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
@@ -357,7 +422,8 @@ private:
     // pass's median, and the counts of the last frame. The first frame measures the row for
     // --budget-s: when it, times the frames the row needs, exceeds the budget, the row stops
     // there, skipped with that measurement as its note.
-    Result<void> timeFrames(const Scene& scene, const RenderOptions& o, std::size_t n, Row& row) {
+    Result<void> timeFrames(const Scene& scene, const std::vector<Light>& lights, const RenderOptions& o,
+                            std::size_t n, Row& row) {
         std::vector<double> frame_ms, readback_ms;
         std::map<std::string, std::vector<double>> pass_ms;
         const int frames = plan_.warmup + plan_.frames;
@@ -368,7 +434,9 @@ private:
         RenderOptions timed = o;
         timed.display = DisplayOutput{.view = DisplayView::Final, .to_window = false, .capture = true};
         for (int k = 0; k < frames; ++k) {
-            auto frame = renderer_.renderFrame(frameInputOf(scene), timed);
+            FrameInput input = frameInputOf(scene);
+            input.lights = lights;
+            auto frame = renderer_.renderFrame(input, timed);
             if (!frame) return std::unexpected(frame.error());
             if (o.strategy == LightingStrategy::Auto) row.auto_choice = strategyName(frame->plan.strategy);
             if (k == 0) {
@@ -407,10 +475,13 @@ private:
     }
 
     // The row's configuration at the reduced size against the exact reference.
-    Result<void> measureError(const Scene& small, const RenderOptions& o, Row& row) {
+    Result<void> measureError(const Scene& small, const std::vector<Light>& lights, const RenderOptions& o,
+                              Row& row) {
         RenderOptions e = o;
         e.write_ids = true;  // coverage differences are excluded, as in gbr diff
+        e.dump = plan_.shadows;  // the dump's light-count layer carries GL's shadowed count
         FrameInput input = frameInputOf(small);
+        input.lights = lights;
         auto frame = renderer_.renderFrame(input, e);
         if (!frame) return std::unexpected(frame.error());
         // Forward writes no ids; both rasterise the same triangles, so the G-buffer's ids
@@ -429,7 +500,16 @@ private:
         }
         MetricsOptions m{.tonemap = {small.image.tonemap, small.image.exposure}, .label_a = row.label,
                          .label_b = "reference"};
-        auto metrics = compareImages(frameChannels(*frame), *reference_, m);
+        ChannelImage channels = frameChannels(*frame);
+        if (plan_.shadows && frame->dump) {
+            // shadowed.X as gbr dump writes it: y of the light-count layer, rows top-down.
+            ImageChannel shadowed{kShadowedChannel, {}};
+            shadowed.values.reserve(frame->dump->light_count.size() / 4);
+            for (std::size_t i = 1; i < frame->dump->light_count.size(); i += 4)
+                shadowed.values.push_back(frame->dump->light_count[i]);
+            channels.channels.push_back(std::move(shadowed));
+        }
+        auto metrics = compareImages(channels, *reference_, m);
         if (!metrics) return std::unexpected(metrics.error());
         row.error = *metrics;
         return {};
@@ -487,6 +567,12 @@ public:
                            "time against error: every --layouts x --cutoffs x strategy (implies --error)");
         command_->add_option("--layouts", layouts_, "G-buffer layouts of --sweep, comma-separated")
             ->capture_default_str();
+        command_->add_option("--shadow-sizes", shadow_sizes_,
+                             "shadow map sizes of --sweep over a scene with shadow-casting lights, comma-separated")
+            ->capture_default_str();
+        command_->add_option("--shadow-filters", shadow_filters_,
+                             "shadow filters (hard, pcf) of --sweep over a scene with shadow-casting lights, comma-separated")
+            ->capture_default_str();
         command_->add_option("--cutoffs", cutoffs_, "cutoff EPS values of --sweep, comma-separated")
             ->capture_default_str();
         CLI::Option* shard = command_->add_option(
@@ -519,7 +605,7 @@ public:
                             "without SCENE for the built-in many-lights scene");
         auto render_options = renderOptionsFrom(options_);
         if (!render_options) return std::unexpected(render_options.error());
-        if (auto ok = addSweepConfigs(plan, *render_options); !ok) return ok;
+        if (auto ok = addSweepConfigs(plan, *render_options, *base); !ok) return ok;
         auto context = openContext(options_);
         if (!context) return std::unexpected(context.error());
         // A scene given on the command line keeps its own lights unless --lights rescales them.
@@ -529,6 +615,7 @@ public:
         for (std::size_t i = 0; i < plan.counts.size(); ++i)
             if (auto ok = run.measureLightCount(*base, plan.counts[i], i); !ok) return ok;
         if (plan.tty) std::fputc('\n', stderr);
+        plan_shadows_ = plan.shadows;
         printTable(run.rows());
         if (auto ok = writeOutputs(run.rows(), (*context)->backendName(), plan); !ok) return ok;
         // A shard's plots would show a part of the lines; the merge draws the whole sweep's.
@@ -596,8 +683,23 @@ private:
     }
 
     // The sweep's axes; without --sweep the one layout and cutoff of the common options.
-    Result<void> addSweepConfigs(BenchPlan& plan, const RenderOptions& options) const {
+    Result<void> addSweepConfigs(BenchPlan& plan, const RenderOptions& options, const Scene& scene) const {
         std::vector<GBufferLayoutKind> layouts{options.gbuffer};
+        plan.shadows = castsShadows(scene);
+        // SPEC 9: with shadow-casting lights the sweep adds map size and filter; a scene
+        // without one keeps exactly the rows it had (shadow_map 0).
+        std::vector<std::pair<int, ShadowFilter>> shadow_axes{{0, ShadowFilter::Hard}};
+        if (sweep_) {
+            // Checked whether or not the scene casts, so a typo never waits for a scene with shadows.
+            auto sizes = parseShadowSizes(shadow_sizes_);
+            if (!sizes) return std::unexpected(sizes.error());
+            auto filters = parseShadowFilters(shadow_filters_);
+            if (!filters) return std::unexpected(filters.error());
+            if (plan.shadows) shadow_axes.clear();
+            for (int size : *sizes)
+                for (ShadowFilter filter : *filters)
+                    if (plan.shadows) shadow_axes.push_back({size, filter});
+        }
         plan.cutoffs = {options.cutoff};
         if (sweep_) {
             auto l = parseLayouts(layouts_);
@@ -609,7 +711,9 @@ private:
         }
         for (GBufferLayoutKind layout : layouts)
             for (double cutoff : plan.cutoffs)
-                for (LightingStrategy strategy : plan.strategies) plan.configs.push_back({strategy, layout, cutoff});
+                for (auto [size, filter] : shadow_axes)
+                    for (LightingStrategy strategy : plan.strategies)
+                        plan.configs.push_back({strategy, layout, cutoff, size, filter});
         return {};
     }
 
@@ -665,6 +769,8 @@ private:
         std::printf("%-32s %8s %10s %10s %10s %7s %11s %14s %14s %6s", "strategy/layout/cutoff", "lights",
                     "median_ms", "min_ms", "max_ms", "max/min", "readback_ms", "evaluated", "oracle", "eff");
         if (error_) std::printf(" %10s %8s", "rel_rmse", "psnr_db");
+        const bool shadow_column = error_ && plan_shadows_;
+        if (shadow_column) std::printf(" %13s", "misclassified");
         std::printf("  %s\n", "passes (median ms)");
         std::size_t noisy = 0;
         for (const Row& r : rows) {
@@ -679,6 +785,8 @@ private:
                         (unsigned long long)r.oracle, efficiency(r));
             if (error_ && r.error) std::printf(" %10.3g %8.1f", r.error->relative_rmse, r.error->psnr_db);
             else if (error_) std::printf(" %10s %8s", "-", "-");
+            if (shadow_column && r.error && r.error->shadow) std::printf(" %13zu", r.error->shadow->misclassified_pixels);
+            else if (shadow_column) std::printf(" %13s", "-");
             std::printf("  %s%s\n", passList(r, " ", "%s %.1f").c_str(), r.noisy() ? "  NOISY" : "");
         }
         for (const Row& r : rows)
@@ -704,6 +812,15 @@ private:
                 {"nan_pixels", e.nonfinite_a.nan_pixels}, {"inf_pixels", e.nonfinite_a.inf_pixels}};
     }
 
+    // SPEC 9's shadow error column: GL's shadowed against the reference's, as gbr diff counts it.
+    static nlohmann::json shadowErrorJson(const Row& r) {
+        if (!r.error || !r.error->shadow) return nlohmann::json();
+        const ShadowMetrics& s = *r.error->shadow;
+        return {{"band_px", s.band_px}, {"compared_pixels", s.compared_pixels},
+                {"shadowed_pixels_reference", s.shadowed_pixels_b}, {"misclassified_pixels", s.misclassified_pixels},
+                {"misclassified_outside_band", s.misclassified_outside_band}};
+    }
+
     // The shard's rows (all rows without --shard), each with its index in the whole row set,
     // and what a merge checks them against (cli/bench_merge.h).
     Result<void> writeOutputs(const std::vector<Row>& rows, const std::string& backend, const BenchPlan& plan) {
@@ -720,6 +837,11 @@ private:
             // The plot script reads the relative RMSE at the top level of a row.
             if (r.error && std::isfinite(r.error->relative_rmse)) row["relative_rmse"] = r.error->relative_rmse;
             if (!r.error_note.empty()) row["error_note"] = r.error_note;
+            if (r.shadow_map > 0) {
+                row["shadow_map"] = r.shadow_map;
+                row["shadow_filter"] = r.shadow_filter;
+                row["shadow_error"] = shadowErrorJson(r);
+            }
             json_rows.push_back(row);
         }
         nlohmann::json doc = {{"backend", backend}, {"size", options_.size}, {"frames", frames_},
@@ -743,6 +865,7 @@ private:
                 {"budget_s", budget_s_},
                 {"error", error_ ? error_size_ : ""},
                 {"sweep", sweep_ ? layouts_ + " x " + cutoffs_ : ""},
+                {"shadow_sweep", sweep_ && plan.shadows ? shadow_sizes_ + " x " + shadow_filters_ : ""},
                 {"size", options_.size},
                 {"cutoff", options_.cutoff},
                 {"gbuffer", options_.gbuffer},
@@ -758,6 +881,9 @@ private:
     int frames_ = 5;
     int warmup_ = 2;
     std::string out_dir_ = "bench";
+    std::string shadow_sizes_ = "512,1024,2048,4096";
+    std::string shadow_filters_ = "hard,pcf";
+    bool plan_shadows_ = false;
     double budget_s_ = 120.0;
     bool error_ = false;
     std::string error_size_ = "320x180";

@@ -32,7 +32,12 @@ std::string passList(const nlohmann::json& pass_ms) {
 std::string benchCsv(const nlohmann::json& rows) {
     std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,readback_ms,noisy,evaluated_pairs,oracle_pairs,"
                       "efficiency,gbuffer_bytes_per_pixel,target_bytes,auto_choice,relative_rmse,max_abs,psnr_db,"
-                      "pixels_over_one_step,passes\n";
+                      "pixels_over_one_step,passes";
+    // A sweep over shadow map size and filter (SPEC 9) adds its axes and its error column;
+    // other runs keep the columns above.
+    bool shadow_axes = false;
+    for (const nlohmann::json& r : rows) shadow_axes = shadow_axes || r.contains("shadow_map");
+    csv += shadow_axes ? ",shadow_map,shadow_filter,shadow_misclassified,shadow_misclassified_outside_band\n" : "\n";
     for (const nlohmann::json& r : rows) {
         char error_fields[160] = ",,,";
         if (const nlohmann::json& e = r.at("error"); e.is_object())
@@ -49,6 +54,15 @@ std::string benchCsv(const nlohmann::json& rows) {
                       r.at("gbuffer_bytes_per_pixel").get<int>(), r.at("gl_target_bytes").get<std::size_t>(),
                       r.at("auto_choice").get<std::string>().c_str(), error_fields, passList(r.at("pass_ms")).c_str());
         csv += line;
+        if (shadow_axes) {
+            csv.pop_back();  // the line's newline: the shadow columns follow
+            std::string extra = "," + std::to_string(r.value("shadow_map", 0)) + "," + r.value("shadow_filter", std::string());
+            const nlohmann::json e = r.value("shadow_error", nlohmann::json());
+            extra += e.is_object() ? "," + std::to_string(e.at("misclassified_pixels").get<std::size_t>()) + "," +
+                                         std::to_string(e.at("misclassified_outside_band").get<std::size_t>())
+                                   : ",,";
+            csv += extra + "\n";
+        }
     }
     return csv;
 }

@@ -52,6 +52,42 @@ for (s, l, c), e in by.items():
     if c > 0:
         assert e["relative_rmse"] >= by[(s, l, 0)]["relative_rmse"] * (1 - 1e-6) - 1e-9, (s, l, c)
 PY
+python3 - "$WORK/s/bench.json" "$WORK/s/bench.csv" <<'PY' && pass "no shadow axes without a shadow-casting light" || fail "shadow axes on a scene without shadows"
+import json, sys
+assert all("shadow_map" not in r and "shadow_error" not in r for r in json.load(open(sys.argv[1]))["rows"])
+assert open(sys.argv[2]).readline().rstrip().endswith(",passes")
+PY
+
+# --sweep over a scene whose spot casts a shadow: map size x filter are axes, and each row
+# counts GL's misclassified shadowed pixels against the reference's (a tiny sweep: 2 sizes x 2
+# filters, one strategy, layout and cutoff). The bound: SPEC 4.5's 0.5 % of the compared pixels
+# outside the band (measured: 8 and 14 misclassified with the 256 map, hard and pcf, 0 with
+# 512, none outside the band; the maps' texels, 1.4 and 0.7 cm at the floor, are far below
+# a pixel of this view).
+cat >"$WORK/shadow.json" <<'JSON'
+{ "format": "gbr-scene/1",
+  "camera": { "position": [0, 4, 0.01], "target": [0, 0, 0] },
+  "lights": [ { "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "shadow": true } ],
+  "objects": [ { "mesh": "plane", "scale": [6, 1, 6] },
+               { "mesh": "cube", "translate": [0.3, 1, 0], "scale": [1.2, 0.05, 1.2] } ] }
+JSON
+expect_exit 0 "bench --sweep over a shadow-casting spot" -- "$GBR" bench "$WORK/shadow.json" --size 64x36 --frames 1 --warmup 0 --sweep --layouts full --cutoffs 0 --shadow-sizes 256,512 --error-size 64x36 --strategies deferred-naive --out "$WORK/sh" --quiet
+python3 - "$WORK/sh/bench.json" "$WORK/sh/bench.csv" <<'PY' && pass "shadow sweep: map size x filter rows with misclassified pixels" || fail "shadow sweep rows"
+import csv, json, sys
+rows = json.load(open(sys.argv[1]))["rows"]
+assert len(rows) == 4, len(rows)
+assert {(r["shadow_map"], r["shadow_filter"]) for r in rows} == {(s, f) for s in (256, 512) for f in ("hard", "pcf")}
+for r in rows:
+    e = r["shadow_error"]
+    assert e["compared_pixels"] > 0 and e["shadowed_pixels_reference"] > 0, r
+    assert e["misclassified_outside_band"] <= e["misclassified_pixels"], r
+    assert e["misclassified_outside_band"] <= 0.005 * e["compared_pixels"], r
+table = list(csv.DictReader(open(sys.argv[2])))
+assert [int(t["shadow_misclassified"]) for t in table] == [r["shadow_error"]["misclassified_pixels"] for r in rows]
+PY
+expect_exit 2 "bad --shadow-sizes" -- "$GBR" bench --sweep --shadow-sizes 256,1000 --out "$WORK/d"
+expect_stderr "--shadow-sizes: '1000' is not a power of two" "the message names the size"
+expect_exit 2 "bad --shadow-filters" -- "$GBR" bench --sweep --shadow-filters hard,soft --out "$WORK/d"
 expect_exit 2 "bad --cutoffs" -- "$GBR" bench --sweep --cutoffs 0,2 --out "$WORK/d"
 expect_exit 2 "bad --layouts" -- "$GBR" bench --sweep --layouts full,tiny --out "$WORK/d"
 expect_exit 2 "bad --error-size" -- "$GBR" bench --error --error-size 0x5 --out "$WORK/d"
