@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace gbr {
 
@@ -22,6 +23,8 @@ void applyDefaultRig(Scene& scene) {
         // A directional light's direction is its direction of travel: away from the light.
         light.direction = -glm::normalize(from);
         light.intensity = glm::dvec3(r.intensity);
+        // SPEC 4.5: the key light casts a shadow (the map's defaults); fill and rim do not.
+        light.shadow.casts = std::string_view(r.role) == "key";
         scene.lights.push_back(light);
     }
     scene.ambient = glm::dvec3(kDefaultRigAmbient);

@@ -324,6 +324,10 @@ std::optional<Scene> gltfSample(const std::string& relative) {
     // same eye crops to the middle of the model and gives it ~3x the pixels, so that one
     // edge pixel weighs less in the coverage share.
     scene.camera.fov_y_deg = 25.0;
+    // The default rig's key light casts a shadow (SPEC 4.5). These bounds are the shading's, so
+    // the shadows are off here, as for the scene files; the key light's shadow is measured
+    // against the reference's rays in tests/gl/test_shadow_maps.cpp.
+    applyShadowMode(scene, ShadowMode::Off);
     return scene;
 }
 

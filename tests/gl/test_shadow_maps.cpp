@@ -1,8 +1,9 @@
 // The GL shadow maps (SPEC 4.5) against the reference's exact shadow rays, which the test
 // calls in-process on the same scene: per light type (spot, point, directional), the GL
 // `shadowed` channel (SPEC 7) against the reference's, outside an edge band around the
-// reference's shadow boundary; acne on an unoccluded plane lit at up to 80 degrees; light
-// through a 0.05 m wall; and all five strategies agreeing with shadows on.
+// reference's shadow boundary, also in a closed room (cube-face seams) and on the glTF Duck;
+// a box's contact shadow (peter-panning); acne on an unoccluded plane lit at up to 80
+// degrees; light through a 0.05 m wall; and all five strategies agreeing with shadows on.
 //
 // The comparison images are 160x90 seen straight down through an orthographic camera, as in
 // tests/unit/test_reference_shadows.cpp: a pixel covers kFootprint metres of floor everywhere.
@@ -17,12 +18,16 @@
 // (a sphere's terminator) inside a finite band of 30 texels.
 #include "support/gl_test_support.h"
 
+#include "frame/scene_box.h"
 #include "reference/reference_renderer.h"
+#include "scene/scene_loader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <functional>
 #include <iostream>
 
@@ -283,6 +288,98 @@ TEST(ShadowMaps, ABoxOnAPlaneCastsItsContactShadowWithinTwoTexels) {
               << " cm along the floor, contact shadow at most " << worst_gap * 100.0 << " cm ("
               << worst_gap / texel_along_floor << " texels) from the reference's\n";
     EXPECT_GT(rows, 10);
+}
+
+// Cube-face seams (SPEC 4.5: no line along a point light's cube-face edges). A closed room, a
+// 6 x 4 m floor with four walls and a ceiling (single-sided and facing down, so the camera
+// above sees through it, as the light below cannot), lit by a point light 1.2 m up: every
+// face of its map sees geometry. The floor under the light's -Y face ends on the square
+// |x - 0.2| = |z - 0.1| = 1.2 where the side faces take over; a 0.4 m cube casts a shadow
+// across that edge (x = 1.4). Outside the band no pixel may differ, so a seam line (a row of
+// misclassified pixels along the faces' edges, lit or shadowed) fails.
+TEST(ShadowMaps, APointLightInAClosedRoomShowsNoCubeFaceSeams) {
+    Scene s = topDownScene();
+    const int matte = addMatte(s);
+    const int plane = addMesh(s, PrimitiveKind::Plane);
+    auto wall = [&](glm::dvec3 at, glm::dvec3 axis, double degrees, glm::dvec3 scale) {
+        addInstance(s, plane, glm::scale(glm::rotate(glm::translate(glm::dmat4(1.0), at), glm::radians(degrees), axis), scale),
+                    matte);
+    };
+    wall({-3.0, 1.25, 0.0}, {0.0, 0.0, 1.0}, -90.0, {2.5, 1.0, 4.0});
+    wall({3.0, 1.25, 0.0}, {0.0, 0.0, 1.0}, 90.0, {2.5, 1.0, 4.0});
+    wall({0.0, 1.25, -2.0}, {1.0, 0.0, 0.0}, 90.0, {6.0, 1.0, 2.5});
+    wall({0.0, 1.25, 2.0}, {1.0, 0.0, 0.0}, -90.0, {6.0, 1.0, 2.5});
+    wall({0.0, 2.5, 0.0}, {1.0, 0.0, 0.0}, 180.0, {6.0, 1.0, 4.0});
+    addInstance(s, addMesh(s, PrimitiveKind::Cube), glm::scale(glm::translate(glm::dmat4(1.0), {1.0, 0.5, 0.0}), glm::dvec3(0.4)),
+                matte);
+    s.lights.push_back(point({0.2, 1.2, 0.1}, 256));
+    const Measure m = compareWithReference(s);
+    expectWithinTarget(m, "point light in a closed room, 256 faces");
+    EXPECT_EQ(m.misclassified, 0) << "a misclassified pixel outside the band (a seam would be a line of them)";
+}
+
+// The glTF Duck (its own meshes, materials and textures) moved into the top-down floor scene,
+// scaled to 1.6 m across and lifted 0.3 m; `rig` receives the lights the loader gave it (the
+// default rig, framed on the Duck's own camera), or nullopt when the sample is absent.
+std::optional<Scene> duckOverFloor(std::vector<Light>* rig = nullptr) {
+    const std::filesystem::path path = std::filesystem::path(GBR_GLTF_SAMPLES) / "Duck/Duck.glb";
+    if (!std::filesystem::exists(path)) return std::nullopt;
+    auto duck = loadScene(path, {});
+    EXPECT_TRUE(duck) << duck.error().message;
+    if (!duck) return std::nullopt;
+    if (rig) *rig = duck->lights;
+    Scene s = topDownScene();
+    const SceneBox box = sceneBox(*duck);
+    EXPECT_FALSE(box.empty);
+    if (box.empty) return std::nullopt;
+    const glm::dvec3 extent = box.max - box.min;
+    const double k = 1.6 / std::max({extent.x, extent.y, extent.z});
+    const glm::dvec3 base(0.5 * (box.min.x + box.max.x), box.min.y, 0.5 * (box.min.z + box.max.z));
+    const glm::dmat4 place = glm::scale(glm::translate(glm::dmat4(1.0), {0.0, 0.3, 0.0}), glm::dvec3(k)) *
+                             glm::translate(glm::dmat4(1.0), -base);
+    const int first_material = int(s.materials.size());
+    const int first_mesh = int(s.meshes.size());
+    for (const Material& m : duck->materials) s.materials.push_back(m);
+    for (Mesh mesh : duck->meshes) {
+        if (mesh.material >= 0) mesh.material += first_material;
+        s.meshes.push_back(std::move(mesh));
+    }
+    s.textures = duck->textures;  // the floor scene has none: the materials' indices hold
+    for (Instance i : duck->instances) {
+        i.mesh += first_mesh;
+        i.transform = place * i.transform;
+        if (i.material_override >= 0) i.material_override += first_material;
+        i.object = int(s.instances.size());
+        s.instances.push_back(i);
+    }
+    return s;
+}
+
+// A real model: the glTF Duck over the floor, lit by a shadowed spot (512 map) from above and
+// to the side: the duck shadows itself (its far side, the neck under the head) and the floor. The
+// band is computed as for the other scenes, from the receiver's own texel and tilt; on the
+// duck's curved surface, seen from above, a world distance spans fewer pixels than on the
+// floor, so there the band is a little wider than 1.5 texels (never narrower).
+TEST(ShadowMaps, TheGltfDuckUnderAShadowedSpotMatchesTheReference) {
+    auto s = duckOverFloor();
+    if (!s) GTEST_SKIP() << "glTF sample Duck/Duck.glb not found in " GBR_GLTF_SAMPLES;
+    s->lights.push_back(spot({-1.2, 3.0, 0.8}, {0.2, 0.0, -0.2}, 40.0, 512));
+    expectWithinTarget(compareWithReference(*s), "spot over the glTF Duck, 512 map");
+}
+
+// SPEC 4.5: the default rig's key light casts a shadow. The rig as the loader made it for the
+// Duck (key, fill and rim, directional, from the Duck's framing camera; only the key casts,
+// with the map's defaults: 2048, hard), over the Duck on the floor: the key light's shadow
+// (the one map) against the reference's rays, as for every other light here.
+TEST(ShadowMaps, TheDefaultRigsKeyLightShadowsTheGltfDuckAsTheReferenceDoes) {
+    std::vector<Light> rig;
+    auto s = duckOverFloor(&rig);
+    if (!s) GTEST_SKIP() << "glTF sample Duck/Duck.glb not found in " GBR_GLTF_SAMPLES;
+    ASSERT_EQ(rig.size(), 3u);
+    EXPECT_TRUE(rig[0].shadow.casts) << "the key light casts";
+    EXPECT_FALSE(rig[1].shadow.casts || rig[2].shadow.casts) << "fill and rim do not";
+    s->lights = rig;
+    expectWithinTarget(compareWithReference(*s), "the default rig over the glTF Duck (key light, 2048 map)");
 }
 
 // SPEC 4.5: an unoccluded plane lit at up to 80 degrees from its normal shows no shadowed
