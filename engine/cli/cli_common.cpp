@@ -234,9 +234,11 @@ Result<Scene> loadSceneForCommand(const std::string& path, const CommonOptions& 
         scene.image.height = h;
     }
     if (exposure->value) scene.image.exposure = *exposure->value;
-    applyShadowOption(scene, o);
+    // After the camera: choosing it (re)makes the default rig of a file without lights, and
+    // --shadows must apply to the rig's key light as to every other light.
     if (auto chosen = chooseCamera(scene, o.camera, !o.size.empty()); !chosen)
         return std::unexpected(chosen.error());
+    applyShadowOption(scene, o);
     if (auto ok = checkSamples(o.samples, scene.image.width, scene.image.height); !ok)
         return std::unexpected(ok.error());
     for (const std::string& w : scene.warnings) printWarning(o, w);

@@ -26,6 +26,17 @@ expect_stdout "run   shadow-maps" "the shadow-map pass runs"
 expect_exit 0 "--shadows off" -- "$GBR" render "$WORK/shadow.json" "${SIZE[@]}" -o "$WORK/off.exr" --shadows off --explain
 expect_stdout "^shadows: no light casts one" "--shadows off: no light casts"
 expect_stdout "skip  shadow-maps: no light casts a shadow" "--shadows off: the shadow-map pass is skipped"
+# A glTF file without lights gets the default rig, whose key light casts (SPEC 4.5); the rig is
+# made when the camera is chosen, and --shadows off must reach it too.
+DUCK="$(find "$GLTF_SAMPLES" -name Duck.glb 2>/dev/null | head -1)"
+if [[ -n "$DUCK" ]]; then
+    expect_exit 0 "the default rig" -- "$GBR" render "$DUCK" "${SIZE[@]}" -o "$WORK/rig.exr" --explain
+    expect_stdout "run   shadow-maps" "the default rig's key light casts a shadow"
+    expect_exit 0 "the default rig, --shadows off" -- "$GBR" render "$DUCK" "${SIZE[@]}" -o "$WORK/rig-off.exr" --shadows off --explain
+    expect_stdout "skip  shadow-maps: no light casts a shadow" "--shadows off reaches the default rig's key light"
+else
+    echo "note: no Duck.glb under '$GLTF_SAMPLES'; the default rig's checks are left out"
+fi
 expect_exit 0 "--shadows on over a scene without keys" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/on.exr" --shadows on --explain
 expect_stdout "^shadows: lights 0 and 1 cast one, 2 kept with a map" "--shadows on: every light casts"
 expect_exit 0 "--shadow-budget 64" -- "$GBR" render "$WORK/plain.json" "${SIZE[@]}" -o "$WORK/b.exr" --shadow-budget 64 --quiet
