@@ -1,8 +1,10 @@
-// The display target of a frame for a window (gbr view): 8-bit display values written by the
-// tonemap pass or the debug-view pass and presented by the present pass; and the start both
-// writers share.
+// The display target of a frame for a window (gbr view, gbr bench): resource::kDisplayColor's
+// 8-bit display values, written by the tonemap pass or the debug-view pass (or by the
+// lighting pass itself, passes/lighting_pass.h) and presented by the present pass; and the
+// start the two display passes share.
 #pragma once
 
+#include "frame/pass_graph.h"
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "util/error.h"
@@ -11,11 +13,6 @@ namespace gbr {
 
 struct FrameContext;
 class PassResources;
-
-namespace resource {
-// RGBA8 display values (tonemapped and sRGB-encoded, or a debug view's mapping).
-inline constexpr const char* kDisplayColor = "display.color";
-}  // namespace resource
 
 // Binds display.color as the target over the whole frame, `source` on the unit the display
 // shaders sample (binding 0), and returns `fragment`'s program over fullscreen.vert; the

@@ -22,6 +22,15 @@ std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
     return out;
 }
 
+bool lightingEncodesDisplay(const FrameContext& frame) {
+    const auto& display = frame.options.display;
+    const LightingStrategy s = frame.plan.strategy;
+    const bool one_fullscreen_pass =
+        s == LightingStrategy::DeferredNaive || s == LightingStrategy::Tiled || s == LightingStrategy::Clustered;
+    return display && display->view == DisplayView::Final && one_fullscreen_pass && !frame.options.dump &&
+           !frame.options.disable_skips && frame.plan.transparent_draws == 0 && !frame.image.outline.has_value();
+}
+
 void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists, bool local_lights,
                              const LightCullingResult* culling) {
     if (light_lists > 0 && !culling) throw std::logic_error("lighting pass: light lists without their culling pass");
@@ -37,6 +46,7 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         reads.push_back(resource::kCulledLightIndices);
     }
     const bool terms = frame.options.dump;
+    const bool encode_display = local_lights && lightingEncodesDisplay(frame);
     const std::size_t lights = frame.plan.lights.lights.size();
     const std::size_t directional = frame.plan.lights.unboundedEnd();
     const std::string what =
@@ -52,10 +62,19 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         .creates = hdrTargetCreations(terms),
         .enabled = true,
         .reason = "strategy " + std::string(strategyName(frame.plan.strategy)) + ": " + what +
-                  ", background pixels not lit",
+                  ", background pixels not lit" +
+                  (encode_display ? "; writes the display image (exposure, tonemap, sRGB) itself" : ""),
     };
+    if (encode_display) {
+        // The radiance stays declared for the passes after lighting, which do not run here:
+        // created only if read, it is never allocated.
+        pass.writes.push_back(resource::kDisplayColor);
+        pass.creates.front().only_if_read = true;
+        pass.creates.push_back({resource::kDisplayColor, TextureDesc{PixelFormat::RGBA8}});
+    }
     if (terms) pass.writes.push_back(resource::kTerms);
-    pass.execute = [&frame, present, terms, light_lists, local_lights, culling](PassResources& res) -> Result<void> {
+    pass.execute = [&frame, present, terms, encode_display, light_lists, local_lights,
+                    culling](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
         if (!local_lights)  // the light volumes evaluate every positioned kind
             for (const LightKind& kind : kLightKinds)
@@ -69,10 +88,11 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         features.textures = false;  // textures were sampled by the geometry pass
         features.write_ids = false;
         features.write_terms = terms && res.has(resource::kTerms);
+        features.encode_display = encode_display;
         auto program = frame.programs->get("fullscreen.vert", "deferred_lighting.frag", features);
         if (!program) return std::unexpected(program.error());
         bindShadowMaps(res, frame);
-        std::vector<std::string> colors = {resource::kRadiance};
+        std::vector<std::string> colors = {encode_display ? resource::kDisplayColor : resource::kRadiance};
         if (features.write_terms) colors.push_back(resource::kTerms);
         // No depth attachment: the G-buffer decode samples the depth (coverage, and the compact
         // layout's positions), and sampling an attached texture is a feedback loop.
@@ -83,7 +103,9 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         const glm::vec3 bg(frame.image.background);
         const float background[4] = {bg.r, bg.g, bg.b, 0.0f};
         const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, background);
+        // The display image needs no clear: its shader encodes the background itself, as the
+        // tonemap pass encodes the radiance target's cleared texels.
+        if (!encode_display) glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, background);
         if (features.write_terms)
             for (int i = 0; i < kTermLayers; ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, 1 + i, zero);
         // Pixels without geometry are discarded by readGBuffer (depth 0: never lit).
@@ -91,6 +113,10 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         for (const GBufferAttachment& a : present)
             if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
         const gl::Program& p = **program;
+        if (encode_display) {
+            p.set("u_exposure", float(frame.image.exposure));
+            p.set("u_tonemap", int(frame.image.tonemap));
+        }
         if (light_lists > 0) {
             const LightCullingResult& lists = *culling;  // the lists are bound as declared tables
             p.set("u_tile_count", glm::uvec2(unsigned(lists.tiles_x), unsigned(lists.tiles_y)));

@@ -2,7 +2,8 @@
 // G-buffer decode discards the pixels without geometry (depth 0), and each covered pixel
 // loops over the whole light list.
 // Reads: the G-buffer (through common/gbuffer.glsl's decode), depth, lights.
-// Creates: the HDR radiance (cleared to the background, alpha 0) and, for dumps, the terms.
+// Creates: the HDR radiance (cleared to the background, alpha 0) and, for dumps, the terms;
+// or, where lightingEncodesDisplay, the finished display image instead of the radiance.
 #pragma once
 
 #include "frame/pass_graph.h"
@@ -13,6 +14,15 @@
 namespace gbr {
 
 struct FrameContext;
+
+// Whether the lighting pass writes the finished 8-bit display image itself (exposure, the
+// tonemap operator, sRGB and quantisation of common/display.glsl, the tonemap pass's own
+// function, so the bytes are the same) instead of the HDR radiance: the frame ends with the
+// final view in display.color (a window, the benchmark), its strategy lights in the one
+// fullscreen pass (deferred-naive, tiled, clustered), and nothing after lighting reads the
+// radiance (no transparent surface, no outline, no dump). This saves the tonemap pass and
+// the RGBA32F radiance target. disable_skips keeps both, so tests can compare the images.
+bool lightingEncodesDisplay(const FrameContext& frame);
 
 // `light_lists`: 0 every light (deferred-naive), 1 per-tile, 2 per-cluster lists (then the
 // pass also reads light.cells and light.indices from the light-culling pass).

@@ -3,6 +3,7 @@
 #include "passes/display_target.h"
 #include "passes/draw_fullscreen.h"
 #include "passes/frame_context.h"
+#include "passes/lighting_pass.h"
 #include "passes/target_pool.h"
 
 namespace gbr {
@@ -19,12 +20,14 @@ void addTonemapPass(PassGraph& graph, const FrameContext& frame) {
         reason = std::string("view ") + displayViewName(display->view) + " needs a G-buffer; strategy " +
                  strategyName(frame.plan.strategy) + " has none: the final image instead";
     else if (display) reason = std::string("view ") + displayViewName(display->view) + " replaces the final image";
+    const bool encoded_by_lighting = lightingEncodesDisplay(frame);
+    if (encoded_by_lighting) reason = "the lighting pass writes the display image itself (nothing between reads the radiance)";
     PassDeclaration pass{
         .name = "tonemap",
         .reads = {resource::kFinalRadiance},
         .writes = {resource::kDisplayColor},
         .creates = {{resource::kDisplayColor, TextureDesc{PixelFormat::RGBA8}}},
-        .enabled = final_view || instead_of_view,
+        .enabled = (final_view || instead_of_view) && !encoded_by_lighting,
         .reason = reason,
     };
     pass.execute = [&frame](PassResources& res) -> Result<void> {

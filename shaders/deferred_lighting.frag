@@ -8,6 +8,13 @@
 #ifdef GBR_LIGHT_LISTS
 #include "common/light_lists.glsl"
 #endif
+#ifdef GBR_ENCODE_DISPLAY
+// The lighting pass writes the display image itself (passes/lighting_pass.h): the radiance
+// goes through the tonemap pass's own encoding, so the bytes are the ones it would write.
+#include "common/display.glsl"
+uniform float u_exposure;
+uniform int u_tonemap;  // GBR_TONEMAP_*
+#endif
 
 layout(location = 0) out vec4 o_radiance;
 #ifdef GBR_WRITE_TERMS
@@ -31,7 +38,14 @@ layout(std430, binding = GBR_BINDING_COUNTERS) buffer Counters {
 void main() {
     Surface s;
     ivec2 pixel = ivec2(gl_FragCoord.xy);
+#ifdef GBR_ENCODE_DISPLAY
+    if (!readGBuffer(pixel, s)) {  // no geometry: the background, never lit
+        o_radiance = vec4(encodeDisplay8(u_background.rgb, u_exposure, u_tonemap), 1.0);
+        return;
+    }
+#else
     if (!readGBuffer(pixel, s)) discard;  // no geometry: keeps the background, never lit
+#endif
 #ifdef GBR_LIGHT_LISTS
     uint evaluated;
     LightingTerms terms = shadeListedLights(s, lightCell(pixel, viewDepthOf(s.position)), evaluated);
@@ -52,7 +66,11 @@ void main() {
 #endif
     uint before = atomicAdd(u_pairs_lo, evaluated);
     if (before + evaluated < before) atomicAdd(u_pairs_hi, 1u);
+#ifdef GBR_ENCODE_DISPLAY
+    o_radiance = vec4(encodeDisplay8(finiteRadiance(totalRadiance(terms)), u_exposure, u_tonemap), 1.0);
+#else
     o_radiance = vec4(finiteRadiance(totalRadiance(terms)), 1.0);
+#endif
 #ifdef GBR_WRITE_TERMS
     o_ambient = vec4(finiteRadiance(terms.ambient), 1.0);
     o_diffuse = vec4(finiteRadiance(terms.diffuse), 1.0);

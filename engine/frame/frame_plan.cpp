@@ -113,6 +113,8 @@ ShaderFeatures featuresOf(const Scene& scene, const LightList& lights, bool writ
     // Decided by planFrameShadows, once the maps are planned: a lookup without a map changes
     // nothing, so disable_skips does not force it on.
     decisions.push_back({"shadows", false, "no kept light casts a shadow"});
+    // Decided by the graph (recordGraph): where the lighting pass writes the display image.
+    decisions.push_back({"encode-display", false, "the lighting pass writes the HDR radiance"});
     return f;
 }
 
@@ -199,7 +201,16 @@ void recordGraph(FramePlan& plan, const PassGraph& graph, int width, int height)
     // The variant follows the graph: ids and terms are written only where something reads them.
     plan.features.write_ids = graph.live(layout.attachment("ids").resource());
     plan.features.write_terms = graph.live(resource::kTerms);
+    plan.features.encode_display = std::any_of(graph.passes().begin(), graph.passes().end(), [](const GraphPass& p) {
+        const auto& writes = p.declaration.writes;
+        return p.runs && p.declaration.name == "lighting" &&
+               std::find(writes.begin(), writes.end(), resource::kDisplayColor) != writes.end();
+    });
     for (ShaderPathDecision& d : plan.shader_paths) {
+        if (d.name == "encode-display" && plan.features.encode_display) {
+            d.compiled = true;
+            d.reason = "the frame ends with the display image and nothing after lighting reads the radiance";
+        }
         if (d.name == "ids" && d.compiled && !plan.features.write_ids) {
             d.compiled = false;
             d.reason = "no pass that runs writes the G-buffer";

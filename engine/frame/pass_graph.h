@@ -41,6 +41,9 @@ inline constexpr const char* kTerms = "hdr.terms";  // ambient/diffuse/specular/
 // is drawn into it: the versions (ResourceModification) that the frame's readers read.
 inline constexpr const char* kBlendedRadiance = "hdr.radiance@transparency";
 inline constexpr const char* kFinalRadiance = "hdr.radiance@outline";
+// RGBA8 display values (tonemapped and sRGB-encoded, or a debug view's mapping): what a
+// window shows and the benchmark's frame ends with (SPEC 9).
+inline constexpr const char* kDisplayColor = "display.color";
 inline constexpr const char* kDecodedPosition = "decoded.position";  // world P, view depth
 inline constexpr const char* kDecodedNormal = "decoded.normal";      // world N, material
 inline constexpr const char* kDecodedAlbedo = "decoded.albedo";      // C_dif

@@ -1,6 +1,8 @@
 // Display encoding on the GPU (gbr view): exposure, the tonemap operator, the sRGB transfer
 // function and 8-bit quantisation, function for function as engine/image/tonemap.cpp does
 // them on the CPU for PNGs, so that the window shows what `gbr render` writes.
+#include "common/srgb.glsl"
+
 // Operators, as Tonemap in scene/scene.h orders them.
 #define GBR_TONEMAP_CLAMP 0
 #define GBR_TONEMAP_REINHARD 1
@@ -17,12 +19,6 @@ float applyTonemapOperator(float x, int tonemap) {
     if (x >= 8.0) return 1.0;
     float v = (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
     return clamp(v, 0.0, 1.0);
-}
-
-// srgbEncode: the exact piecewise IEC 61966-2-1 curve; inputs outside [0, 1] clamped first.
-float srgbEncode(float linear) {
-    float v = clamp(isnan(linear) ? 0.0 : linear, 0.0, 1.0);
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
 }
 
 // quantize8: round(255 v) for v clamped to [0, 1], as the UNORM8 value k / 255 that the

@@ -13,6 +13,9 @@
 #error "no G-buffer layout selected (the prelude defines GBR_GBUFFER_<LAYOUT>)"
 #endif
 
+// Outside every #ifdef: the shader assembler includes a file once, where it first appears.
+#include "common/srgb.glsl"
+
 #ifdef GBR_GBUFFER_COMPACT
 // ---------------------------------------------------------------- compact: the encodings
 // (docs/accuracy.md, "Compact G-buffer", has the measurements that chose them)
@@ -56,13 +59,8 @@ uvec2 octEncode(vec3 n) {
     return best;
 }
 
-// sRGB transfer: 8 bits of C_dif spend their steps where tonemapped images see them.
-float srgbEncode(float c) {
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-}
-float srgbDecode(float s) {
-    return s <= 0.04045 ? s / 12.92 : pow((s + 0.055) / 1.055, 2.4);
-}
+// sRGB transfer (common/srgb.glsl, included above): 8 bits of C_dif spend their steps where
+// tonemapped images see them.
 // A colour in [0, 1] as sRGB-encoded integers of `levels` + 1 steps (255: 8 bits, 65535: 16).
 uvec3 encodeColor(vec3 c, float levels) {
     c = clamp(c, 0.0, 1.0);

@@ -20,7 +20,11 @@ for r in rows:
     assert r["auto_choice"] in ("forward", "deferred-naive", "volumes", "tiled", "clustered"), r
     # SPEC 9: the frame ends with the tonemapped image in GL memory; its readback is a column
     # of its own, not one of the frame's passes.
-    assert "tonemap" in r["pass_ms"] and "present" not in r["pass_ms"] and "readback" not in r["pass_ms"], r
+    # Where nothing after lighting reads the radiance, the lighting pass writes the display
+    # image itself (deferred-naive, tiled, clustered) and no tonemap pass runs.
+    fused = r["strategy"] in ("deferred-naive", "tiled", "clustered")
+    assert ("tonemap" in r["pass_ms"]) != fused, r
+    assert "present" not in r["pass_ms"] and "readback" not in r["pass_ms"], r
     assert r["readback_ms"] > 0, r
 PY
 [[ "$(head -1 "$WORK/b/bench.csv")" == strategy,layout,cutoff,lights,* ]] && pass "csv header" || fail "csv header"

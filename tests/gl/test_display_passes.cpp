@@ -254,6 +254,31 @@ TEST(DisplayTargets, ResizedFramesMatchFreshOnesAtTheNewSize) {
     }
 }
 
+// Where the lighting pass writes the display image itself, the bytes are the tonemap pass's:
+// disable_skips keeps the radiance target and the tonemap pass, on the same frame.
+TEST(DisplayTargets, TheLightingPassEncodesTheDisplayImageAsTheTonemapPassDoes) {
+    Scene scene = showcase();
+    scene.image.tonemap = Tonemap::Aces;
+    scene.image.exposure = 1.7;
+    scene.image.background = {0.2, 0.9, 40.0};  // a background the operator and sRGB both bend
+    ASSERT_TRUE(sharedRenderer().setScene(scene));
+    for (LightingStrategy strategy :
+         {LightingStrategy::DeferredNaive, LightingStrategy::Tiled, LightingStrategy::Clustered}) {
+        RenderOptions fused;
+        fused.strategy = strategy;
+        RenderOptions separate = fused;
+        separate.disable_skips = true;
+        const FrameResult a = displayFrame(scene, DisplayView::Final, fused);
+        const FrameResult b = displayFrame(scene, DisplayView::Final, separate);
+        ASSERT_EQ(a.display.pixels.size(), b.display.pixels.size());
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < a.display.pixels.size(); ++i) differing += a.display.pixels[i] != b.display.pixels[i];
+        EXPECT_EQ(differing, 0u) << strategyName(strategy);
+        EXPECT_TRUE(a.plan.features.encode_display) << strategyName(strategy);
+        EXPECT_FALSE(b.plan.features.encode_display) << strategyName(strategy);
+    }
+}
+
 const PlannedPass& passOf(const FramePlan& plan, const std::string& name) {
     for (const PlannedPass& p : plan.passes)
         if (p.name == name) return p;
@@ -277,7 +302,15 @@ TEST(DisplayGraph, ReadsOnlyWhatTheViewShowsAndNeverReadsBack) {
     };
     const FramePlan final_view = planFor(DisplayView::Final);
     for (const PlannedPass& p : final_view.passes) EXPECT_NE(p.name, "readback") << "the frame stays on the GPU";
-    EXPECT_TRUE(final_view.runs("tonemap"));
+    // Nothing after lighting reads the radiance: the lighting pass writes the display image
+    // (passes/lighting_pass.h), and no radiance target is allocated.
+    EXPECT_FALSE(final_view.runs("tonemap")) << passOf(final_view, "tonemap").reason;
+    EXPECT_TRUE(final_view.features.encode_display);
+    EXPECT_FALSE(isLive(final_view, "hdr.radiance"));
+    for (const TargetInfo& t : final_view.targets) EXPECT_NE(t.name, "hdr.radiance");
+    const FramePlan volumes = planFor(DisplayView::Final, LightingStrategy::Volumes);
+    EXPECT_TRUE(volumes.runs("tonemap")) << "the light volumes blend into the radiance";
+    EXPECT_FALSE(volumes.features.encode_display);
     EXPECT_FALSE(final_view.runs("debug-view"));
     EXPECT_TRUE(final_view.runs("present"));
     EXPECT_FALSE(final_view.runs("decode"));
