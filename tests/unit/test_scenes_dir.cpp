@@ -89,6 +89,21 @@ TEST(ScenesDir, MaterialGalleryIsARowOfSpheresUnderOneLight) {
     }
 }
 
+// The benchmark's analogue of a public clustered renderer's scene (docs/benchmarks.md): about
+// 5k triangles, 1024 point lights from one generator (the benchmark rescales it to 4096), and
+// ranges solved for 2 lights per point of the floor (1 to 3 lights per covered pixel).
+TEST(ScenesDir, PeerAnalogueIsALowPolySceneUnderPointLights) {
+    const Scene scene = load("peer-analogue.json");
+    std::size_t triangles = 0;
+    for (const Instance& instance : scene.instances) triangles += scene.meshes[instance.mesh].triangle_count();
+    EXPECT_GE(triangles, 4500u);
+    EXPECT_LE(triangles, 6500u);
+    EXPECT_EQ(scene.lights.size(), 1024u);
+    ASSERT_EQ(scene.generators.size(), 1u);
+    EXPECT_TRUE(std::all_of(scene.lights.begin(), scene.lights.end(),
+                            [](const Light& l) { return l.type == LightType::Point && l.range.has_value(); }));
+}
+
 TEST(ScenesDir, ManyLightsSceneGeneratesItsLights) {
     const Scene scene = load("many-lights.json");
     EXPECT_EQ(scene.lights.size(), 1024u);
