@@ -11,7 +11,8 @@ namespace gbr::binding {
     X(kFrame, "GBR_BINDING_FRAME", 2)                  /* UBO: FrameUniforms */                \
     X(kCounters, "GBR_BINDING_COUNTERS", 5)            /* SSBO: evaluated pixel-light pairs */ \
     X(kVolumeVertices, "GBR_BINDING_VOLUME_VERTICES", 6) /* SSBO: unit proxy meshes */          \
-    X(kVolumeInstances, "GBR_BINDING_VOLUME_INSTANCES", 7) /* SSBO: per light volume */
+    X(kVolumeInstances, "GBR_BINDING_VOLUME_INSTANCES", 7) /* SSBO: per light volume */ \
+    X(kTileListed, "GBR_BINDING_TILE_LISTED", 8)       /* SSBO: per tile, its listed lights */
 // Texture units: the material textures, then the tables and light lists (buffer textures).
 #define GBR_TEXTURE_UNITS(X)                                                       \
     X(kUnitBaseTexture, "GBR_UNIT_BASE_TEXTURE", 3)                                \

@@ -1,6 +1,8 @@
 #include "passes/culled_lighting_pass.h"
 
 #include "frame/gbuffer_layout.h"
+#include "passes/bindings.h"
+#include "passes/shadow_pass.h"
 #include "lighting/light_volumes.h"
 #include "passes/frame_context.h"
 #include "passes/lighting_pass.h"
@@ -206,6 +208,7 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered,
         auto bins = binLights(frame, grid, depths, clustered ? &clusters : nullptr, out);
         if (!bins) return std::unexpected(bins.error());
         out.stats = listStats(*bins);
+        out.stats.culling = LightCulling::Cpu;
         if (auto ok = uploadLists(*bins, frame.plan.lights.unboundedEnd(), res.writableTable(resource::kCulledLightCells),
                                   res.writableTable(resource::kCulledLightIndices));
             !ok)
@@ -219,9 +222,109 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered,
     graph.addPass(std::move(pass));
 }
 
+// Strategy tiled culled on the GPU: one compute pass that bounds each tile's shaded points,
+// lists the lights that can reach them and shades with the list (shaders/tiled_lighting.comp).
+// It writes what the fragment lighting pass writes: the radiance (background, alpha 0, where
+// there is no geometry) and, for dumps, the terms.
+void addGpuTiledLightingPass(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
+    const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
+    const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
+    std::vector<std::string> reads;
+    for (const GBufferAttachment& a : present)
+        if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
+    reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
+    addShadowReads(reads, frame);
+    const bool terms = frame.options.dump;
+    const int tile = frame.options.tile_size;
+    const std::size_t bounded = frame.plan.lights.lights.size() - frame.plan.lights.unboundedEnd();
+    PassDeclaration pass{
+        .name = "lighting",
+        .reads = reads,
+        .writes = {resource::kRadiance},
+        .creates = hdrTargetCreations(terms),
+        .enabled = true,
+        .reason = "strategy tiled, culled on the GPU: a compute workgroup per " + std::to_string(tile) + "x" +
+                  std::to_string(tile) + " px tile bounds its surfaces, lists which of the " +
+                  std::to_string(bounded) + " point and spot light" + (bounded == 1 ? "" : "s") +
+                  " can reach them, " + std::to_string(tile * tile) +
+                  " at a time, and shades its pixels with that list; background pixels not lit",
+    };
+    if (terms) pass.writes.push_back(resource::kTerms);
+    pass.execute = [&frame, present, terms, tile, bounded, &out = culling](PassResources& res) -> Result<void> {
+        ShaderFeatures features = frame.plan.features;
+        features.light_lists = 0;
+        features.tile_size = unsigned(tile);
+        // A pixel's loops may cover every positioned light (see tiled_lighting.comp).
+        features.long_light_loops = bounded + frame.plan.lights.unboundedEnd() > kPlainLightLoopLimit ||
+                                    frame.options.disable_skips;
+        features.textures = false;  // textures were sampled by the geometry pass
+        features.write_ids = false;
+        features.write_terms = terms && res.has(resource::kTerms);
+        auto program = frame.programs->getCompute("tiled_lighting.comp", features);
+        if (!program) return std::unexpected(program.error());
+        const int w = res.width(), h = res.height();
+        const TileGrid grid{w, h, tile};
+        out.tiles_x = grid.tilesX();
+        out.tiles_y = grid.tilesY();
+        out.slices = 1;
+        const std::size_t tiles = grid.tileCount();
+        if (out.tile_listed.size() < tiles * 4)
+            out.tile_listed = gl::Buffer::create("tile listed lights", tiles * 4, nullptr, true);
+        out.tile_listed.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kTileListed);
+        bindShadowMaps(res, frame);
+        for (const GBufferAttachment& a : present)
+            if (a.unit >= 0) res.texture(a.resource()).bind(GLuint(a.unit));
+        glBindImageTexture(0, res.texture(resource::kRadiance).id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        if (features.write_terms)
+            for (int i = 0; i < kTermLayers; ++i)
+                glBindImageTexture(GLuint(1 + i), res.texture(resource::kTerms, i).id(), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, GL_RGBA32F);
+        const gl::Program& p = **program;
+        p.set("u_size", glm::uvec2(unsigned(w), unsigned(h)));
+        // What the passes after read (sampling, framebuffers, readback) and the counters'
+        // readback wait for the stores.
+        constexpr GLbitfield kAfter = GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                                      GL_PIXEL_BUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                                      GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
+                                      GL_SHADER_STORAGE_BARRIER_BIT;
+        p.dispatch(unsigned(grid.tilesX()), unsigned(grid.tilesY()), 1, kAfter);
+        for (int i = 0; i <= (features.write_terms ? kTermLayers : 0); ++i)
+            glBindImageTexture(GLuint(i), 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        // The statistics: a few kilobytes (one word a tile), after a pass the renderer waits
+        // for anyway.
+        std::vector<std::uint32_t> listed(tiles);
+        glGetNamedBufferSubData(out.tile_listed.id(), 0, GLsizeiptr(tiles * 4), listed.data());
+        LightCullingStats stats;
+        stats.culling = LightCulling::Gpu;
+        stats.cells = tiles;
+        std::size_t occupied = 0;
+        for (std::uint32_t n : listed) {
+            stats.listed_pairs += n;
+            stats.max_list = std::max<std::size_t>(stats.max_list, n);
+            occupied += n > 0;
+        }
+        stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
+        out.stats = stats;
+        return {};
+    };
+    graph.addPass(std::move(pass));
+}
+
 }  // namespace
 
+LightCulling resolvedCulling(const RenderOptions& options, const FramePlan& plan) {
+    if (plan.strategy != LightingStrategy::Tiled) return LightCulling::Cpu;
+    if (options.culling != LightCulling::Auto) return options.culling;
+    // The oracle counts pairs on the CPU lists (the benchmark asks for it on its own frame).
+    if (options.oracle) return LightCulling::Cpu;
+    return LightCulling::Gpu;
+}
+
 void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
+    if (resolvedCulling(frame.options, frame.plan) == LightCulling::Gpu) {
+        addGpuTiledLightingPass(graph, frame, culling);
+        return;
+    }
     addCullingPass(graph, frame, false, culling);
     addDeferredLightingPass(graph, frame, 1, true, &culling);
 }

@@ -8,7 +8,9 @@
 //   lighting:      as deferred-naive, plus light.cells and light.indices.
 #pragma once
 
+#include "frame/frame_plan.h"
 #include "frame/pass_graph.h"
+#include "gl/buffer.h"
 #include "gl/buffer_texture.h"
 #include "lighting/light_binning.h"
 
@@ -20,6 +22,7 @@ struct FrameContext;
 
 // What the culling produced this frame, for --explain, --stats and the benchmark.
 struct LightCullingStats {
+    LightCulling culling = LightCulling::Cpu;  // where the lists were built (Cpu or Gpu)
     std::size_t cells = 0;
     std::size_t listed_pairs = 0;  // sum of the list lengths
     std::size_t max_list = 0;
@@ -42,7 +45,14 @@ struct LightCullingResult {
     LightCullingStats stats;
     int tiles_x = 0, tiles_y = 0, slices = 1;
     double slice_scale = 0.0, slice_bias = 0.0;
+    // GPU culling: per tile, how many lights its workgroup listed (kept across frames, grown
+    // as needed), read back after the pass for the statistics above.
+    gl::Buffer tile_listed;
 };
+
+// What --culling auto resolves to for a frame of `plan` (strategy tiled; clustered always culls
+// on the CPU), from the measurements of docs/benchmarks.md ("Culling on the GPU").
+LightCulling resolvedCulling(const RenderOptions& options, const FramePlan& plan);
 
 // `culling` is written by the light-culling pass when it runs and read by the lighting pass.
 void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling);

@@ -57,7 +57,10 @@ def bar(row):
 
 
 def strategy_label(row):
-    # An auto row keeps one line across light counts; what it chose is in its rows.
+    # An auto row keeps one line across light counts; what it chose is in its rows. Tiled rows
+    # asked for as tiled/cpu and tiled/gpu are two lines.
+    if row.get("culling_axis"):
+        return row["strategy"] + "/" + row["culling"]
     return row["strategy"]
 
 

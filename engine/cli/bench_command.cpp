@@ -40,6 +40,8 @@ namespace {
 // One point of the sweep: what a row renders with.
 struct Config {
     LightingStrategy strategy = LightingStrategy::DeferredNaive;
+    // tiled: where its lights are culled; named (tiled/cpu, tiled/gpu in --strategies) or Auto.
+    LightCulling culling = LightCulling::Auto;
     GBufferLayoutKind layout = GBufferLayoutKind::Full;
     double cutoff = 1e-3;
     // --sweep over a scene with shadow-casting lights: every casting light's map size and
@@ -49,7 +51,9 @@ struct Config {
     std::string label() const {
         char eps[32];
         std::snprintf(eps, sizeof eps, "%g", cutoff);
-        std::string out = std::string(strategyName(strategy)) + "/" + gbufferLayoutName(layout) + "/" + eps;
+        std::string out = std::string(strategyName(strategy)) +
+                          (culling == LightCulling::Auto ? "" : std::string("/") + cullingName(culling)) + "/" +
+                          gbufferLayoutName(layout) + "/" + eps;
         if (shadow_map > 0)
             out += "/" + std::to_string(shadow_map) + (shadow_filter == ShadowFilter::Pcf ? "-pcf" : "-hard");
         return out;
@@ -63,6 +67,8 @@ constexpr std::string_view kReadbackPass = "present";
 struct Row {
     std::size_t index = 0;  // in the whole row set: light count after light count, config after config
     std::string strategy;
+    std::string culling;      // tiled: where its lights were culled (cpu, gpu); empty otherwise
+    bool culling_axis = false;  // named in --strategies (tiled/cpu, tiled/gpu): part of the row's name
     std::string layout;
     double cutoff = 0.0;
     std::string label;
@@ -107,18 +113,33 @@ Result<std::vector<std::size_t>> parseCounts(const std::string& text) {
     return out;
 }
 
-Result<std::vector<LightingStrategy>> parseStrategies(const std::string& text) {
-    std::vector<LightingStrategy> out;
+// A strategy of --strategies, with tiled's culling where the item names it (tiled/cpu, tiled/gpu).
+struct StrategyItem {
+    LightingStrategy strategy = LightingStrategy::DeferredNaive;
+    LightCulling culling = LightCulling::Auto;
+};
+
+Result<std::vector<StrategyItem>> parseStrategies(const std::string& text) {
+    std::vector<StrategyItem> out;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
         // auto: each row renders with what the renderer picks at its light count (as --lighting
         // auto does), and says what that was.
+        // tiled/cpu, tiled/gpu: tiled with its lights culled there (--culling).
+        if (const std::size_t slash = item.find('/'); slash != std::string::npos) {
+            const auto culling = cullingFromName(item.substr(slash + 1));
+            if (item.substr(0, slash) != "tiled" || !culling || *culling == LightCulling::Auto)
+                return badInput("--strategies: unknown strategy '" + item +
+                                "' (only tiled names a culling: tiled/cpu or tiled/gpu)");
+            out.push_back({LightingStrategy::Tiled, *culling});
+            continue;
+        }
         const auto s = strategyFromName(item);
         if (!s)
             return badInput("--strategies: unknown strategy '" + item +
-                            "' (auto, forward, deferred-naive, volumes, tiled, clustered)");
-        out.push_back(*s);
+                            "' (auto, forward, deferred-naive, volumes, tiled, tiled/cpu, tiled/gpu, clustered)");
+        out.push_back({*s, LightCulling::Auto});
     }
     if (out.empty()) return badInput("--strategies: give at least one strategy");
     return out;
@@ -206,7 +227,7 @@ std::vector<Light> lightsOf(const Scene& scene, const Config& config) {
 struct BenchPlan {
     std::vector<std::size_t> counts;  // light counts
     bool own_lights = false;          // a scene given on the command line without --lights
-    std::vector<LightingStrategy> strategies;
+    std::vector<StrategyItem> strategies;
     std::vector<double> cutoffs;
     std::vector<Config> configs;  // layout x cutoff x strategy
     bool error = false;           // measure each row against the reference at error_w x error_h
@@ -285,6 +306,7 @@ public:
             const Config& config = plan_.configs[c];
             Row row{.index = first_row + c,
                     .strategy = strategyName(config.strategy),
+                    .culling_axis = config.culling != LightCulling::Auto,
                     .layout = gbufferLayoutName(config.layout),
                     .cutoff = config.cutoff,
                     .label = config.label(),
@@ -299,6 +321,7 @@ public:
             }
             RenderOptions o = options_;
             o.strategy = config.strategy;
+            if (config.culling != LightCulling::Auto) o.culling = config.culling;
             o.gbuffer = config.layout;
             o.cutoff = config.cutoff;
             row.shadow_map = config.shadow_map;
@@ -462,6 +485,7 @@ private:
             frame_ms.push_back(frame->total_ms - readback);
             readback_ms.push_back(readback);
             row.evaluated = frame->pixel_light_pairs;
+            if (frame->plan.strategy == LightingStrategy::Tiled) row.culling = cullingName(frame->culling.culling);
             row.gbuffer_bytes = frame->plan.gbuffer_bytes_per_pixel;
             row.target_bytes = frame->target_bytes;
         }
@@ -549,7 +573,8 @@ public:
             ->capture_default_str();
         command_->add_option("--strategies", strategies_,
                              "strategies, comma-separated: auto (each row: what --lighting auto picks at its light "
-                             "count), forward, deferred-naive, volumes, tiled, clustered")
+                             "count), forward, deferred-naive, volumes, tiled, clustered; tiled/cpu and tiled/gpu: tiled with its "
+                             "lights culled there (--culling), side by side")
             ->capture_default_str();
         command_->add_option("--frames", frames_, "timed frames per row (median, min, max)")->capture_default_str()
             ->check(CLI::Range(1, 1000));
@@ -712,8 +737,8 @@ private:
         for (GBufferLayoutKind layout : layouts)
             for (double cutoff : plan.cutoffs)
                 for (auto [size, filter] : shadow_axes)
-                    for (LightingStrategy strategy : plan.strategies)
-                        plan.configs.push_back({strategy, layout, cutoff, size, filter});
+                    for (const StrategyItem& item : plan.strategies)
+                        plan.configs.push_back({item.strategy, item.culling, layout, cutoff, size, filter});
         return {};
     }
 
@@ -836,6 +861,12 @@ private:
                                   {"auto_choice", r.auto_choice}, {"error", errorJson(r)}};
             // The plot script reads the relative RMSE at the top level of a row.
             if (r.error && std::isfinite(r.error->relative_rmse)) row["relative_rmse"] = r.error->relative_rmse;
+            // Tiled rows: where the lights were culled; with culling_axis the row was asked for
+            // as tiled/cpu or tiled/gpu, and tables and plots name it so.
+            if (!r.culling.empty()) {
+                row["culling"] = r.culling;
+                row["culling_axis"] = r.culling_axis;
+            }
             if (!r.error_note.empty()) row["error_note"] = r.error_note;
             if (r.shadow_map > 0) {
                 row["shadow_map"] = r.shadow_map;

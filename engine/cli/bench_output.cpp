@@ -29,6 +29,13 @@ std::string passList(const nlohmann::json& pass_ms) {
 
 }  // namespace
 
+// The strategy as a row names it: tiled/cpu or tiled/gpu where --strategies named the culling.
+static std::string strategyColumn(const nlohmann::json& r) {
+    std::string out = r.at("strategy").get<std::string>();
+    if (r.value("culling_axis", false)) out += "/" + r.value("culling", std::string());
+    return out;
+}
+
 std::string benchCsv(const nlohmann::json& rows) {
     std::string csv = "strategy,layout,cutoff,lights,skipped,median_ms,min_ms,max_ms,readback_ms,noisy,evaluated_pairs,oracle_pairs,"
                       "efficiency,gbuffer_bytes_per_pixel,target_bytes,auto_choice,relative_rmse,max_abs,psnr_db,"
@@ -46,7 +53,7 @@ std::string benchCsv(const nlohmann::json& rows) {
                           numberOr(e.at("psnr_db"), HUGE_VAL), e.at("pixels_over_one_step").get<std::size_t>());
         char line[768];
         std::snprintf(line, sizeof line, "%s,%s,%g,%zu,%d,%.3f,%.3f,%.3f,%.3f,%d,%llu,%llu,%.5f,%d,%zu,%s,%s,%s\n",
-                      r.at("strategy").get<std::string>().c_str(), r.at("layout").get<std::string>().c_str(),
+                      strategyColumn(r).c_str(), r.at("layout").get<std::string>().c_str(),
                       r.at("cutoff").get<double>(), r.at("lights").get<std::size_t>(), r.at("skipped").get<bool>() ? 1 : 0,
                       r.at("median_ms").get<double>(), r.at("min_ms").get<double>(), r.at("max_ms").get<double>(),
                       r.value("readback_ms", 0.0), r.at("noisy").get<bool>() ? 1 : 0, r.at("evaluated_pairs").get<unsigned long long>(),

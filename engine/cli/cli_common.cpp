@@ -72,6 +72,11 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
                            "tiled and clustered: pixels per tile side (smaller tiles: tighter lists, more cells to bin)")
             ->check(CLI::IsMember({4, 8, 16, 32}))
             ->capture_default_str();
+        command.add_option("--culling", o.culling,
+                           "tiled: where the lights are culled: cpu (depth read back, lights binned on the CPU), gpu "
+                           "(a compute shader per tile culls and shades, no readback) or auto (the faster, measured)")
+            ->check(CLI::IsMember({"auto", "cpu", "gpu"}))
+            ->capture_default_str();
         command.add_option("--gbuffer", o.gbuffer,
                            "G-buffer layout: full (32-bit floats, 52 bytes/pixel: the accuracy baseline) or compact "
                            "(16 bytes/pixel: octahedral normal, 8-bit sRGB albedo, position from depth)")
@@ -276,6 +281,8 @@ Result<RenderOptions> renderOptionsFrom(const CommonOptions& o) {
     if (auto ok = checkCutoff(o.cutoff); !ok) return std::unexpected(ok.error());
     r.cutoff = o.cutoff;
     r.tile_size = o.tile_size;
+    if (auto culling = cullingFromName(o.culling)) r.culling = *culling;
+    else return badInput("--culling " + o.culling + ": unknown culling (available: auto, cpu, gpu)");
     r.shadow_budget_bytes = std::size_t(o.shadow_budget_mb) << 20;
     return r;
 }
@@ -378,9 +385,10 @@ Result<RenderedFrame> renderForCommand(const Scene& scene, const RenderOptions& 
     for (const std::string& w : frame->plan.warnings) printWarning(options, w);
     // The lists exist only once the frame ran: --explain's light counts per cell come after it.
     if (options.explain && frame->culling.cells > 0)
-        std::printf("light lists (this frame): %zu cells, %zu listed pairs, %.2f lights per occupied cell on "
+        std::printf("light lists (this frame, culled on the %s): %zu cells, %zu listed pairs, %.2f lights per occupied cell on "
                     "average, at most %zu; %llu pixel-light pairs evaluated\n",
-                    frame->culling.cells, frame->culling.listed_pairs, frame->culling.average_list,
+                    frame->culling.culling == LightCulling::Gpu ? "GPU" : "CPU", frame->culling.cells,
+                    frame->culling.listed_pairs, frame->culling.average_list,
                     frame->culling.max_list, (unsigned long long)frame->pixel_light_pairs);
     return RenderedFrame{std::move(*context), std::move(*frame)};
 }

@@ -29,6 +29,7 @@ struct CommonOptions {
     std::string gbuffer = "full";
     double cutoff = 1e-3;
     int tile_size = 16;  // --tile-size: tiled and clustered, pixels per tile side
+    std::string culling = "auto";  // --culling auto|cpu|gpu: where tiled culls its lights
     bool explain = false;
     std::string stats_path;
     bool quiet = false;
@@ -44,7 +45,7 @@ struct CommonOptions {
 // Which of the common options a subcommand takes: only those it acts on, so that its --help
 // lists nothing it ignores or refuses (tests/cli/test_help_options.sh runs every one).
 struct CommonOptionSet {
-    bool gl = true;        // --backend, --tile-size, --gbuffer: the GL renderer runs
+    bool gl = true;        // --backend, --tile-size, --culling, --gbuffer: the GL renderer runs
     bool lighting = true;  // with gl: --lighting (bench has --strategies instead)
     bool forward = true;   // --lighting offers forward (a dump reads a G-buffer, which forward lacks)
     bool samples = true;  // --samples

@@ -31,6 +31,21 @@ std::optional<LightingStrategy> strategyFromName(std::string_view name) {
 
 bool strategyUsesGBuffer(LightingStrategy s) { return s != LightingStrategy::Forward; }
 
+const char* cullingName(LightCulling c) {
+    switch (c) {
+        case LightCulling::Auto: return "auto";
+        case LightCulling::Cpu: return "cpu";
+        case LightCulling::Gpu: return "gpu";
+    }
+    return "?";
+}
+
+std::optional<LightCulling> cullingFromName(std::string_view name) {
+    for (LightCulling c : {LightCulling::Auto, LightCulling::Cpu, LightCulling::Gpu})
+        if (name == cullingName(c)) return c;
+    return std::nullopt;
+}
+
 bool FramePlan::runs(const std::string& pass) const {
     for (const PlannedPass& p : passes)
         if (p.name == pass) return p.runs;

@@ -34,12 +34,21 @@ std::optional<LightingStrategy> strategyFromName(std::string_view name);  // "au
 // Whether the strategy shades from a G-buffer (and so has a geometry pass).
 bool strategyUsesGBuffer(LightingStrategy s);
 
+// Where strategy tiled culls its lights (--culling; SPEC 5 allows tile depth bounds "compute or
+// CPU" and names no option): Cpu reads the depth back and bins on the CPU
+// (lighting/light_binning.h), Gpu culls and shades in one compute shader per tile
+// (shaders/tiled_lighting.comp), Auto picks from the measurements of docs/benchmarks.md.
+enum class LightCulling { Auto, Cpu, Gpu };
+const char* cullingName(LightCulling c);
+std::optional<LightCulling> cullingFromName(std::string_view name);
+
 struct RenderOptions {
     LightingStrategy strategy = LightingStrategy::Auto;
     GBufferLayoutKind gbuffer = GBufferLayoutKind::Full;
     double cutoff = 1e-3;    // SPEC 4.4
     int tile_size = 16;      // tiled and clustered: pixels per tile side
     int cluster_slices = 24; // clustered: exponential depth slices
+    LightCulling culling = LightCulling::Auto;  // tiled: where the lights are culled
     bool oracle = false;     // count the pairs that reach the cutoff (benchmark; CPU work)
     bool write_ids = false;  // object/primitive ids (dumps, coverage comparison)
     bool dump = false;       // keep every G-buffer layer and lighting term (gbr dump)

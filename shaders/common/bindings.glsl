@@ -17,3 +17,4 @@
 #define GBR_UNIT_SHADOW_MAPS 15       // sampler2DArray: every shadow map's layers (R32F distances)
 #define GBR_BINDING_VOLUME_VERTICES 6  // SSBO: vec4 unit proxy meshes (strategy volumes)
 #define GBR_BINDING_VOLUME_INSTANCES 7 // SSBO: per light volume, model matrix and light index
+#define GBR_BINDING_TILE_LISTED 8      // SSBO: per tile, the lights the GPU culling listed (tiled_lighting.comp)

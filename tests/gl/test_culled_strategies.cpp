@@ -4,7 +4,8 @@
 // the images agree to float rounding of a different summation order. Bound: 1e-5 of the peak
 // linear radiance (float rounding of a sum of ~300 terms, with room). Scenes: many mixed lights, the camera inside a light's
 // reach, a light whose reach crosses the near plane, lights behind the camera, spot cones
-// seen edge-on. Counts: the pairs a strategy evaluates are at least the oracle's.
+// seen edge-on. Tiled runs with its lights culled on the CPU and on the GPU (--culling).
+// Counts: the pairs a strategy evaluates are at least the oracle's.
 #include "support/strategy_scenes.h"
 
 #include "scene/scene_loader.h"
@@ -17,26 +18,44 @@
 namespace gbr::test {
 namespace {
 
+// The culled strategies as the tests run them: tiled with its lights culled on the CPU and on
+// the GPU, and clustered.
+struct Culled {
+    LightingStrategy strategy;
+    LightCulling culling;
+    const char* name;
+};
+constexpr Culled kCulled[] = {{LightingStrategy::Tiled, LightCulling::Cpu, "tiled/cpu"},
+                              {LightingStrategy::Tiled, LightCulling::Gpu, "tiled/gpu"},
+                              {LightingStrategy::Clustered, LightCulling::Auto, "clustered"}};
+
 void expectAgreesWithNaive(const Scene& scene, const char* what, double cutoff = 1e-3) {
     const RenderOptions naive_options{.strategy = LightingStrategy::DeferredNaive, .cutoff = cutoff};
     const FrameResult naive = renderOrFail(scene, naive_options);
     const double peak = peakOf(naive.radiance);
     ASSERT_GT(peak, 0.0) << what;
-    for (LightingStrategy strategy : {LightingStrategy::Tiled, LightingStrategy::Clustered}) {
+    std::uint64_t oracle = 0;  // counted on the CPU lists (tiled/cpu runs first)
+    for (const Culled& c : kCulled) {
         RenderOptions o = naive_options;
-        o.strategy = strategy;
-        o.oracle = true;
+        o.strategy = c.strategy;
+        o.culling = c.culling;
+        o.oracle = true;  // the GPU culling counts no oracle: it is checked against tiled/cpu's
         const FrameResult culled = renderOrFail(scene, o);
         ASSERT_EQ(culled.radiance.pixels.size(), naive.radiance.pixels.size());
         double worst = 0.0;
         for (std::size_t i = 0; i < naive.radiance.pixels.size(); ++i)
             worst = std::max(worst, double(std::abs(culled.radiance.pixels[i] - naive.radiance.pixels[i])));
-        EXPECT_LE(worst, 1e-5 * peak) << what << ", " << strategyName(strategy) << ": peak " << peak;
+        EXPECT_LE(worst, 1e-5 * peak) << what << ", " << c.name << ": peak " << peak;
         EXPECT_EQ(culled.covered_pixels, naive.covered_pixels) << what;
+        EXPECT_EQ(culled.culling.culling, c.culling == LightCulling::Gpu ? LightCulling::Gpu : LightCulling::Cpu)
+            << what << ", " << c.name;
         // Culled lists evaluate no more than every light, and at least what reaches.
-        EXPECT_LE(culled.pixel_light_pairs, naive.pixel_light_pairs) << what << ", " << strategyName(strategy);
-        ASSERT_TRUE(culled.oracle_counted);
-        EXPECT_GE(culled.pixel_light_pairs, culled.oracle_pairs) << what << ", " << strategyName(strategy);
+        EXPECT_LE(culled.pixel_light_pairs, naive.pixel_light_pairs) << what << ", " << c.name;
+        if (c.culling != LightCulling::Gpu) {
+            ASSERT_TRUE(culled.oracle_counted);
+            oracle = culled.oracle_pairs;
+        }
+        EXPECT_GE(culled.pixel_light_pairs, oracle) << what << ", " << c.name;
     }
 }
 
@@ -62,10 +81,12 @@ TEST(CulledStrategies, EveryTileSizeGivesTheSameImageToTheBit) {
         }
         s.lights.push_back(l);
     }
-    for (LightingStrategy strategy : {LightingStrategy::Tiled, LightingStrategy::Clustered}) {
-        RenderOptions o{.strategy = strategy, .oracle = true};
+    std::uint64_t oracle = 0;  // from the CPU lists (tiled/cpu runs first; the GPU counts none)
+    for (const Culled& c : kCulled) {
+        RenderOptions o{.strategy = c.strategy, .culling = c.culling, .oracle = true};
         const FrameResult base = renderOrFail(s, o);
         ASSERT_GT(peakOf(base.radiance), 0.0);
+        if (base.oracle_counted) oracle = base.oracle_pairs;
         for (int tile : {4, 8, 32}) {
             o.tile_size = tile;
             const FrameResult other = renderOrFail(s, o);
@@ -73,10 +94,10 @@ TEST(CulledStrategies, EveryTileSizeGivesTheSameImageToTheBit) {
             std::size_t differing = 0;
             for (std::size_t i = 0; i < base.radiance.pixels.size(); ++i)
                 differing += other.radiance.pixels[i] != base.radiance.pixels[i];
-            EXPECT_EQ(differing, 0u) << strategyName(strategy) << " tile " << tile;
-            EXPECT_GE(other.pixel_light_pairs, other.oracle_pairs) << strategyName(strategy) << " tile " << tile;
+            EXPECT_EQ(differing, 0u) << c.name << " tile " << tile;
+            EXPECT_GE(other.pixel_light_pairs, other.oracle_counted ? other.oracle_pairs : oracle) << c.name << " tile " << tile;
             if (tile < 16) {
-                EXPECT_LT(other.pixel_light_pairs, base.pixel_light_pairs) << strategyName(strategy) << " tile " << tile;
+                EXPECT_LT(other.pixel_light_pairs, base.pixel_light_pairs) << c.name << " tile " << tile;
             }
         }
     }
@@ -205,9 +226,11 @@ TEST(CulledStrategies, TheDumpsLightChannelIsWhatTheStrategyEvaluated) {
         l.attenuation = {1, 0, 25};  // reach sqrt(0.05 / 1e-3 - 1) / 5 = 1.4 m: a few per pixel
         s.lights.push_back(l);
     }
-    for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Tiled, LightingStrategy::Clustered}) {
-        const FrameResult f = renderOrFail(s, {.strategy = strategy, .dump = true});
-        ASSERT_TRUE(f.dump) << strategyName(strategy);
+    for (const Culled& c : {Culled{LightingStrategy::DeferredNaive, LightCulling::Auto, "deferred-naive"}, kCulled[0],
+                            kCulled[1], kCulled[2]}) {
+        const LightingStrategy strategy = c.strategy;
+        const FrameResult f = renderOrFail(s, {.strategy = strategy, .culling = c.culling, .dump = true});
+        ASSERT_TRUE(f.dump) << c.name;
         double sum = 0.0, max_count = 0.0;
         for (std::size_t i = 0; i < f.dump->light_count.size(); i += 4) {
             if (f.radiance.pixels[i + 3] == 0.0f) continue;
@@ -215,11 +238,11 @@ TEST(CulledStrategies, TheDumpsLightChannelIsWhatTheStrategyEvaluated) {
             max_count = std::max(max_count, double(f.dump->light_count[i]));
         }
         // Two measurements of the same loop: the per-pixel channel and the shader's counter.
-        EXPECT_EQ(std::uint64_t(sum), f.pixel_light_pairs) << strategyName(strategy);
+        EXPECT_EQ(std::uint64_t(sum), f.pixel_light_pairs) << c.name;
         if (strategy == LightingStrategy::DeferredNaive) {
             EXPECT_EQ(max_count, 40.0);
         } else {
-            EXPECT_LT(max_count, 40.0) << strategyName(strategy) << ": culling left every light everywhere";
+            EXPECT_LT(max_count, 40.0) << c.name << ": culling left every light everywhere";
         }
     }
 }
@@ -232,6 +255,40 @@ TEST(CulledStrategies, ExactCutoffKeepsUnboundedPointsAndSpots) {
     s.image.width = 96;
     s.image.height = 54;
     expectAgreesWithNaive(s, "showcase, cutoff 0", 0.0);
+}
+
+// No cap on a list: 3000 lights that all reach one tile are all listed and all evaluated, and
+// the image agrees with deferred-naive and between the CPU's and the GPU's culling. The
+// lights sit in a 2 cm cluster over the floor, each reaching 5 cm (attenuation 1 + 400 d^2
+// at cutoff 1e-3 with intensity 1e-3 x 2: sqrt(1 / 400) m), so they touch only the tiles
+// under them; 3000 x 2^-24 of the peak is float rounding's share of the 1e-5 bound.
+TEST(CulledStrategies, ThreeThousandLightsInOneTileAreAllListed) {
+    Scene s = floorScene(64, 36);
+    lookAt(s, {0, 1.0, 1.0}, {0, 0, 0});
+    for (int k = 0; k < 3000; ++k) {
+        const double a = k * 2.399963;  // the golden angle: a disc of lights
+        const double r = 0.01 * std::sqrt((k + 0.5) / 3000.0);
+        Light l = pointLight({r * std::cos(a), 0.02, r * std::sin(a)}, 2e-3);
+        l.attenuation = {1, 0, 400};
+        s.lights.push_back(l);
+    }
+    const FrameResult naive = renderOrFail(s, {.strategy = LightingStrategy::DeferredNaive});
+    const double peak = peakOf(naive.radiance);
+    ASSERT_GT(peak, 0.0);
+    for (LightCulling culling : {LightCulling::Cpu, LightCulling::Gpu}) {
+        const FrameResult f = renderOrFail(s, {.strategy = LightingStrategy::Tiled, .culling = culling, .dump = true});
+        ASSERT_TRUE(f.dump);
+        double worst = 0.0, most = 0.0;
+        for (std::size_t i = 0; i < naive.radiance.pixels.size(); ++i)
+            worst = std::max(worst, double(std::abs(f.radiance.pixels[i] - naive.radiance.pixels[i])));
+        for (std::size_t i = 0; i < f.dump->light_count.size(); i += 4) most = std::max(most, double(f.dump->light_count[i]));
+        EXPECT_LE(worst, 1e-5 * peak) << cullingName(culling);
+        EXPECT_EQ(f.culling.culling, culling);
+        EXPECT_EQ(f.culling.max_list, 3000u) << cullingName(culling);
+        EXPECT_EQ(most, 3000.0) << cullingName(culling) << ": the lights channel of the busiest pixel";
+        // Only the tiles under the disc list the lights: a few of the 4 x 3 tiles.
+        EXPECT_LT(f.culling.listed_pairs, 3000u * f.culling.cells) << cullingName(culling);
+    }
 }
 
 // Per-pixel metallic and roughness (a metallicRoughness texture) reach the lists' loop as

@@ -1,5 +1,6 @@
 // Every lighting strategy against deferred-naive on random scenes (SPEC 5: all strategies give
-// the same image up to float rounding). Each seed draws a scene: a floor, a few objects (one
+// the same image up to float rounding; tiled with its lights culled on the CPU and on the GPU).
+// Each seed draws a scene: a floor, a few objects (one
 // sometimes right in front of the eye, across the near plane), a perspective camera with a
 // finite or infinite far plane or an orthographic one, and 1 to 43 point and spot lights,
 // ranged and unranged, with every falloff, cone angles from 0.5 to 90 degrees, placed
@@ -198,28 +199,37 @@ double checkSeed(std::uint64_t seed) {
     if (std::getenv("GBR_CULLING_VERBOSE")) describe(scene);
     double worst = 0.0;
     for (double cutoff : {0.0, 1e-3}) {
-        const auto render = [&](LightingStrategy strategy) {
-            auto frame = renderer.renderFrame(input, {.strategy = strategy, .cutoff = cutoff});
+        // Tiled runs with either culling: the CPU's lists and the GPU's (tiled_lighting.comp).
+        struct Variant {
+            LightingStrategy strategy;
+            LightCulling culling;
+            const char* name;
+        };
+        const auto render = [&](const Variant& v) {
+            auto frame = renderer.renderFrame(input, {.strategy = v.strategy, .cutoff = cutoff, .culling = v.culling});
             if (!frame) {
-                ADD_FAILURE() << "seed " << seed << ", " << strategyName(strategy) << ": " << frame.error().message;
+                ADD_FAILURE() << "seed " << seed << ", " << v.name << ": " << frame.error().message;
                 return FrameResult{};
             }
             return std::move(*frame);
         };
-        const FrameResult naive = render(LightingStrategy::DeferredNaive);
+        const FrameResult naive = render({LightingStrategy::DeferredNaive, LightCulling::Auto, "deferred-naive"});
         const double peak = peakOf(naive.radiance);
         if (!(peak > 0.0)) continue;  // nothing lit and no ambient: nothing to compare
-        for (LightingStrategy strategy :
-             {LightingStrategy::Forward, LightingStrategy::Volumes, LightingStrategy::Tiled, LightingStrategy::Clustered}) {
-            const FrameResult other = render(strategy);
+        for (const Variant& v : {Variant{LightingStrategy::Forward, LightCulling::Auto, "forward"},
+                                 Variant{LightingStrategy::Volumes, LightCulling::Auto, "volumes"},
+                                 Variant{LightingStrategy::Tiled, LightCulling::Cpu, "tiled/cpu"},
+                                 Variant{LightingStrategy::Tiled, LightCulling::Gpu, "tiled/gpu"},
+                                 Variant{LightingStrategy::Clustered, LightCulling::Auto, "clustered"}}) {
+            const FrameResult other = render(v);
             if (other.radiance.pixels.size() != naive.radiance.pixels.size()) {
-                ADD_FAILURE() << "seed " << seed << ", " << strategyName(strategy) << ": no image";
+                ADD_FAILURE() << "seed " << seed << ", " << v.name << ": no image";
                 continue;
             }
             const Worst w = worstDifference(other.radiance, naive.radiance, peak);
             worst = std::max(worst, w.difference);
             EXPECT_LE(w.difference, kBound)
-                << "seed " << seed << ", " << strategyName(strategy) << ", cutoff " << cutoff << ": pixel (" << w.x
+                << "seed " << seed << ", " << v.name << ", cutoff " << cutoff << ": pixel (" << w.x
                 << ", " << w.y << ") differs from deferred-naive by " << w.difference << " of the peak " << peak
                 << " (" << scene.lights.size() << " lights); rerun with GBR_CULLING_SEED=" << seed
                 << " ./test_culling_randomized (GBR_CULLING_VERBOSE=1 prints the scene)";
