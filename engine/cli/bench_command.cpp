@@ -573,8 +573,8 @@ public:
             ->capture_default_str();
         command_->add_option("--strategies", strategies_,
                              "strategies, comma-separated: auto (each row: what --lighting auto picks at its light "
-                             "count), forward, deferred-naive, volumes, tiled, clustered; tiled/cpu and tiled/gpu: tiled with its "
-                             "lights culled there (--culling), side by side")
+                             "count), forward, deferred-naive, volumes, tiled, tiled/cpu, tiled/gpu (tiled with its lights culled "
+                             "on the CPU or on the GPU, as --culling: both in one run), clustered")
             ->capture_default_str();
         command_->add_option("--frames", frames_, "timed frames per row (median, min, max)")->capture_default_str()
             ->check(CLI::Range(1, 1000));
@@ -901,6 +901,7 @@ private:
                 {"cutoff", options_.cutoff},
                 {"gbuffer", options_.gbuffer},
                 {"tile_size", options_.tile_size},
+                {"culling", options_.culling},
                 {"camera", options_.camera},
                 {"allow_energy_gain", options_.allow_energy_gain},
                 {"gbr", GBR_VERSION}};
