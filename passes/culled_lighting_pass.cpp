@@ -315,9 +315,10 @@ void addGpuTiledLightingPass(PassGraph& graph, const FrameContext& frame, LightC
 LightCulling resolvedCulling(const RenderOptions& options, const FramePlan& plan) {
     if (plan.strategy != LightingStrategy::Tiled) return LightCulling::Cpu;
     if (options.culling != LightCulling::Auto) return options.culling;
-    // The oracle counts pairs on the CPU lists (the benchmark asks for it on its own frame).
-    if (options.oracle) return LightCulling::Cpu;
-    return LightCulling::Gpu;
+    // On llvmpipe the CPU's lists and the fragment loop measured faster at every light count
+    // (docs/benchmarks.md, "Culling on the GPU"): the compute shader's light evaluations cost
+    // several times the fragment shader's, more than the readback and the binning save.
+    return LightCulling::Cpu;
 }
 
 void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {

@@ -86,18 +86,23 @@ void shadeBatches(uint kind, uint begin, uint end, vec3 lo, vec3 hi, bool covere
         if (i < end && sphereMeetsBox(lightReachAt(i), lo, hi)) atomicOr(s_mask[fill][local >> 5], 1u << (local & 31u));
         barrier();
         for (uint w = 0u; w < uint(GBR_BATCH_WORDS); ++w) {
-            uint bits = s_mask[fill][w];
-            listed += uint(bitCount(bits));
+            uint listed_bits = s_mask[fill][w];
+            listed += uint(bitCount(listed_bits));
             uint base = first + 32u * w;
-            while (bits != 0u) {
-                uint index = base + takeLowestBit(bits);
-                if (covered && insideReach(index, s.position) != 0u) addLocalLight(lightAt(index), kind, s, m, terms);
+            // The listed lights that reach this pixel, as a mask (a loop whose bound is the
+            // workgroup's), then the full evaluation of its set bits: a SIMD group runs that
+            // loop as often as its busiest lane needs, not once per listed light.
+            uint reaching = 0u;
+            while (listed_bits != 0u) {
+                uint j = takeLowestBit(listed_bits);
+                reaching |= insideReach(base + j, s.position) << j;
+            }
+            if (!covered) reaching = 0u;
+            while (reaching != 0u) {
+                addLocalLight(lightAt(base + takeLowestBit(reaching)), kind, s, m, terms);
 #ifdef GBR_LONG_LIGHT_LOOPS
                 // Two lights an iteration: llvmpipe's 65535 loop iterations hold more lights.
-                if (bits != 0u) {
-                    index = base + takeLowestBit(bits);
-                    if (covered && insideReach(index, s.position) != 0u) addLocalLight(lightAt(index), kind, s, m, terms);
-                }
+                if (reaching != 0u) addLocalLight(lightAt(base + takeLowestBit(reaching)), kind, s, m, terms);
 #endif
             }
         }

@@ -74,7 +74,7 @@ void addCommonOptions(CLI::App& command, CommonOptions& o, CommonOptionSet set) 
             ->capture_default_str();
         command.add_option("--culling", o.culling,
                            "tiled: where the lights are culled: cpu (depth read back, lights binned on the CPU), gpu "
-                           "(a compute shader per tile culls and shades, no readback) or auto (the faster, measured)")
+                           "(a compute shader per tile culls and shades, no readback) or auto (cpu: measured faster on llvmpipe)")
             ->check(CLI::IsMember({"auto", "cpu", "gpu"}))
             ->capture_default_str();
         command.add_option("--gbuffer", o.gbuffer,
