@@ -185,7 +185,13 @@ std::uint64_t countOraclePairs(const FrameContext& frame, const TileGrid& grid, 
     return pairs;
 }
 
-void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered, LightCullingResult& culling) {
+// The most point and spot lights tiled_lighting.comp takes: its long loop form runs up to
+// N / 256 + N / 32 + N iterations for N lights, all under llvmpipe's 65535 (with room for
+// the directional lights' loop). Beyond, --culling gpu falls back to the CPU's lists.
+constexpr std::size_t kGpuCullingMaxLights = 60000;
+
+void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered, LightCullingResult& culling,
+                    const std::string& note = "") {
     const int tile = frame.options.tile_size;
     const TileGrid grid{frame.view.width, frame.view.height, tile};
     const std::size_t cells = grid.tileCount() * std::size_t(clustered ? frame.options.cluster_slices : 1);
@@ -200,7 +206,7 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered,
                   " binned into " + std::to_string(cells) + " " + (clustered ? "clusters (" : "tiles (") +
                   std::to_string(tile) + " px" +
                   (clustered ? " x " + std::to_string(frame.options.cluster_slices) + " depth slices)" : ")") +
-                  " from the depth buffer's bounds",
+                  " from the depth buffer's bounds" + note,
     };
     pass.execute = [&frame, grid, clustered, &out = culling](PassResources& res) -> Result<void> {
         const TileDepths depths = tileDepthBounds(res.texture(kDepthAttachment), grid, frame.view.projection);
@@ -322,11 +328,17 @@ LightCulling resolvedCulling(const RenderOptions& options, const FramePlan& plan
 }
 
 void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
+    std::string note;
     if (resolvedCulling(frame.options, frame.plan) == LightCulling::Gpu) {
-        addGpuTiledLightingPass(graph, frame, culling);
-        return;
+        const std::size_t bounded = frame.plan.lights.lights.size() - frame.plan.lights.unboundedEnd();
+        if (bounded <= kGpuCullingMaxLights) {
+            addGpuTiledLightingPass(graph, frame, culling);
+            return;
+        }
+        note = " (--culling gpu takes at most " + std::to_string(kGpuCullingMaxLights) +
+               " point and spot lights: llvmpipe's loop limit)";
     }
-    addCullingPass(graph, frame, false, culling);
+    addCullingPass(graph, frame, false, culling, note);
     addDeferredLightingPass(graph, frame, 1, true, &culling);
 }
 

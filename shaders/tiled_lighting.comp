@@ -96,12 +96,20 @@ void shadeBatches(uint kind, uint begin, uint end, vec3 lo, vec3 hi, bool covere
             while (listed_bits != 0u) {
                 uint j = takeLowestBit(listed_bits);
                 reaching |= insideReach(base + j, s.position) << j;
+#ifdef GBR_LONG_LIGHT_LOOPS
+                if (listed_bits != 0u) {
+                    j = takeLowestBit(listed_bits);
+                    reaching |= insideReach(base + j, s.position) << j;
+                }
+#endif
             }
             if (!covered) reaching = 0u;
             while (reaching != 0u) {
                 addLocalLight(lightAt(base + takeLowestBit(reaching)), kind, s, m, terms);
 #ifdef GBR_LONG_LIGHT_LOOPS
-                // Two lights an iteration: llvmpipe's 65535 loop iterations hold more lights.
+                // Two lights an iteration in both loops: llvmpipe's 65535 loop iterations in all
+                // then hold N / 256 + N / 32 + N / 2 + N / 2 for N lights (about 63,000 all
+                // listed and reaching one pixel; the plain form's 2 N + ... holds 32,000).
                 if (reaching != 0u) addLocalLight(lightAt(base + takeLowestBit(reaching)), kind, s, m, terms);
 #endif
             }

@@ -275,14 +275,18 @@ TEST(CulledStrategies, ThreeThousandLightsInOneTileAreAllListed) {
     const FrameResult naive = renderOrFail(s, {.strategy = LightingStrategy::DeferredNaive});
     const double peak = peakOf(naive.radiance);
     ASSERT_GT(peak, 0.0);
-    for (LightCulling culling : {LightCulling::Cpu, LightCulling::Gpu}) {
-        const FrameResult f = renderOrFail(s, {.strategy = LightingStrategy::Tiled, .culling = culling, .dump = true});
+    // The last run turns every skip off, which also compiles the GPU loops' long form
+    // (GBR_LONG_LIGHT_LOOPS: two lights an iteration), otherwise used above 32,000 lights.
+    for (auto [culling, long_loops] : {std::pair{LightCulling::Cpu, false}, std::pair{LightCulling::Gpu, false},
+                                       std::pair{LightCulling::Gpu, true}}) {
+        const FrameResult f = renderOrFail(
+            s, {.strategy = LightingStrategy::Tiled, .culling = culling, .dump = true, .disable_skips = long_loops});
         ASSERT_TRUE(f.dump);
         double worst = 0.0, most = 0.0;
         for (std::size_t i = 0; i < naive.radiance.pixels.size(); ++i)
             worst = std::max(worst, double(std::abs(f.radiance.pixels[i] - naive.radiance.pixels[i])));
         for (std::size_t i = 0; i < f.dump->light_count.size(); i += 4) most = std::max(most, double(f.dump->light_count[i]));
-        EXPECT_LE(worst, 1e-5 * peak) << cullingName(culling);
+        EXPECT_LE(worst, 1e-5 * peak) << cullingName(culling) << (long_loops ? ", long loops" : "");
         EXPECT_EQ(f.culling.culling, culling);
         EXPECT_EQ(f.culling.max_list, 3000u) << cullingName(culling);
         EXPECT_EQ(most, 3000.0) << cullingName(culling) << ": the lights channel of the busiest pixel";
