@@ -327,17 +327,20 @@ LightCulling resolvedCulling(const RenderOptions& options, const FramePlan& plan
     return LightCulling::Cpu;
 }
 
+bool tiledLightingOnTheGpu(const FrameContext& frame) {
+    const std::size_t bounded = frame.plan.lights.lights.size() - frame.plan.lights.unboundedEnd();
+    return resolvedCulling(frame.options, frame.plan) == LightCulling::Gpu && bounded <= kGpuCullingMaxLights;
+}
+
 void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
     std::string note;
-    if (resolvedCulling(frame.options, frame.plan) == LightCulling::Gpu) {
-        const std::size_t bounded = frame.plan.lights.lights.size() - frame.plan.lights.unboundedEnd();
-        if (bounded <= kGpuCullingMaxLights) {
-            addGpuTiledLightingPass(graph, frame, culling);
-            return;
-        }
+    if (tiledLightingOnTheGpu(frame)) {
+        addGpuTiledLightingPass(graph, frame, culling);
+        return;
+    }
+    if (resolvedCulling(frame.options, frame.plan) == LightCulling::Gpu)
         note = " (--culling gpu takes at most " + std::to_string(kGpuCullingMaxLights) +
                " point and spot lights: llvmpipe's loop limit)";
-    }
     addCullingPass(graph, frame, false, culling, note);
     addDeferredLightingPass(graph, frame, 1, true, &culling);
 }

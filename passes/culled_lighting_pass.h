@@ -53,6 +53,9 @@ struct LightCullingResult {
 // What --culling auto resolves to for a frame of `plan` (strategy tiled; clustered always culls
 // on the CPU), from the measurements of docs/benchmarks.md ("Culling on the GPU").
 LightCulling resolvedCulling(const RenderOptions& options, const FramePlan& plan);
+// Whether strategy tiled lights in the compute shader (--culling gpu within its light limit)
+// rather than in the fullscreen lighting pass over the CPU's lists.
+bool tiledLightingOnTheGpu(const FrameContext& frame);
 
 // `culling` is written by the light-culling pass when it runs and read by the lighting pass.
 void addTiledPasses(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling);

@@ -25,8 +25,8 @@ std::vector<ResourceCreation> hdrTargetCreations(bool with_terms) {
 bool lightingEncodesDisplay(const FrameContext& frame) {
     const auto& display = frame.options.display;
     const LightingStrategy s = frame.plan.strategy;
-    const bool one_fullscreen_pass =
-        s == LightingStrategy::DeferredNaive || s == LightingStrategy::Tiled || s == LightingStrategy::Clustered;
+    const bool one_fullscreen_pass = s == LightingStrategy::DeferredNaive || s == LightingStrategy::Clustered ||
+                                     (s == LightingStrategy::Tiled && !tiledLightingOnTheGpu(frame));
     return display && display->view == DisplayView::Final && one_fullscreen_pass && !frame.options.dump &&
            !frame.options.disable_skips && frame.plan.transparent_draws == 0 && !frame.image.outline.has_value();
 }

@@ -277,6 +277,15 @@ TEST(DisplayTargets, TheLightingPassEncodesTheDisplayImageAsTheTonemapPassDoes) 
         EXPECT_TRUE(a.plan.features.encode_display) << strategyName(strategy);
         EXPECT_FALSE(b.plan.features.encode_display) << strategyName(strategy);
     }
+    // Tiled lighting in its compute shader (--culling gpu) writes the radiance: the tonemap
+    // pass encodes it.
+    RenderOptions gpu;
+    gpu.strategy = LightingStrategy::Tiled;
+    gpu.culling = LightCulling::Gpu;
+    const FrameResult c = displayFrame(scene, DisplayView::Final, gpu);
+    EXPECT_FALSE(c.plan.features.encode_display);
+    EXPECT_TRUE(c.plan.runs("tonemap"));
+    ASSERT_EQ(c.display.width, scene.image.width);
 }
 
 const PlannedPass& passOf(const FramePlan& plan, const std::string& name) {
