@@ -6,9 +6,10 @@ namespace gbr::binding {
 
 // Every binding point, listed once: X(constant, the GLSL define, value). The constants and the
 // tables below follow from these lists, so a test that walks a table checks a new entry too.
-// Buffer binding points: the uniform block, then the storage buffers.
+// Buffer binding points: the uniform blocks, then the storage buffers.
 #define GBR_BUFFER_BINDINGS(X)                                                                 \
     X(kFrame, "GBR_BINDING_FRAME", 2)                  /* UBO: FrameUniforms */                \
+    X(kShadowRecords, "GBR_BINDING_SHADOW_RECORDS", 3) /* UBO: ShadowRecords */                \
     X(kCounters, "GBR_BINDING_COUNTERS", 5)            /* SSBO: evaluated pixel-light pairs */ \
     X(kVolumeVertices, "GBR_BINDING_VOLUME_VERTICES", 6) /* SSBO: unit proxy meshes */          \
     X(kVolumeInstances, "GBR_BINDING_VOLUME_INSTANCES", 7) /* SSBO: per light volume */
@@ -23,7 +24,6 @@ namespace gbr::binding {
     X(kUnitMaterialTable, "GBR_UNIT_MATERIAL_TABLE", 12)                           \
     X(kUnitLightCells, "GBR_UNIT_LIGHT_CELLS", 13)                                 \
     X(kUnitLightIndices, "GBR_UNIT_LIGHT_INDICES", 14)                             \
-    X(kUnitShadowRecords, "GBR_UNIT_SHADOW_RECORDS", 5)                            \
     X(kUnitShadowMaps, "GBR_UNIT_SHADOW_MAPS", 15)
 
 #define GBR_BINDING_CONSTANT(constant, define, value) inline constexpr unsigned constant = value;

@@ -2,6 +2,7 @@
 
 #include "passes/bindings.h"
 
+#include <algorithm>
 #include <span>
 
 namespace gbr {
@@ -25,10 +26,13 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
     lights_.upload("light list", GL_RGBA32F, lights.lights.data(), lights.lights.size() * sizeof(GpuLight));
     reach_.upload("light reach spheres", GL_RGBA32F, lights.reach_spheres.data(),
                   lights.reach_spheres.size() * sizeof(glm::vec4));
-    has_shadow_records_ = !shadow_records.empty();
-    if (has_shadow_records_)
-        shadow_records_.upload("shadow map records", GL_RGBA32F, shadow_records.data(),
-                               shadow_records.size() * sizeof(glm::vec4));
+    // The block is declared at its full size (kMaxShadowMaps records), so the buffer has it too:
+    // a bound range smaller than the block is undefined behaviour in GL.
+    const std::size_t records_bytes = std::min(shadow_records.size(), kShadowRecordsCapacity) * sizeof(glm::vec4);
+    if (!shadow_records.empty() && !shadow_records_)
+        shadow_records_ = gl::Buffer::create("shadow map records", kShadowRecordsCapacity * sizeof(glm::vec4),
+                                             nullptr, true);
+    if (records_bytes > 0) shadow_records_.update(0, records_bytes, shadow_records.data());
     const std::uint32_t zero[2] = {0, 0};
     if (!counters_) counters_ = gl::Buffer::create("pixel-light pair counters", sizeof zero, nullptr, true);
     counters_.update(0, sizeof zero, zero);
@@ -44,8 +48,8 @@ void FrameResources::bind(const SceneResources& scene, TargetPool& pool) const {
     pool.importTable(resource::kLights, lights_);
     pool.importTable(resource::kLightReach, reach_);
     pool.importTable(resource::kMaterials, scene.materials);
-    if (has_shadow_records_) pool.importTable(resource::kShadowRecords, shadow_records_);
     uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
+    if (shadow_records_) shadow_records_.bindBase(GL_UNIFORM_BUFFER, binding::kShadowRecords);
     counters_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kCounters);
 }
 

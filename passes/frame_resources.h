@@ -1,12 +1,14 @@
 // Per-frame GPU data: the culled light list and its reach spheres (buffer textures, imported
 // into the frame graph as "lights" and "lights.reach" and bound for the passes that declare
 // them, passes/frame_tables.h), and the frame-wide constants every shader may read: the frame
-// uniforms (projection, light ranges, ambient, viewport, cutoff) and the pair counters, bound
+// uniforms (projection, light ranges, ambient, viewport, cutoff), the shadow maps' records
+// (a uniform block, frame-wide: the maps themselves are bound per pass) and the pair counters, bound
 // once per frame at the binding points of shaders/common/bindings.glsl. The buffers live
 // across frames and are rewritten in place; the light buffer grows (never shrinks) when a
 // frame has more lights than it holds.
 #pragma once
 
+#include "frame/shadow_plan.h"
 #include "frame/view.h"
 #include "gl/buffer.h"
 #include "gl/buffer_texture.h"
@@ -30,8 +32,10 @@ public:
 private:
     gl::BufferTexture lights_;  // LightList::lights as RGBA32F texels, 4 per light
     gl::BufferTexture reach_;   // LightList::reach_spheres, 1 texel per light
-    gl::BufferTexture shadow_records_;  // ShadowPlan::records (frame/shadow_plan.h); empty: none
-    bool has_shadow_records_ = false;
+    // ShadowPlan::records (frame/shadow_plan.h) in the ShadowRecords uniform block; created by
+    // the first frame with a shadow map.
+    static constexpr std::size_t kShadowRecordsCapacity = std::size_t(kMaxShadowMaps) * kShadowRecordVec4s;
+    gl::Buffer shadow_records_;
     gl::Buffer uniforms_;
     gl::Buffer counters_;
 };

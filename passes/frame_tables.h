@@ -23,7 +23,6 @@ inline constexpr ImportedTable kImportedTables[] = {
     {resource::kMaterials, binding::kUnitMaterialTable},
     {resource::kLightCells, binding::kUnitLightCells},
     {resource::kLightIndices, binding::kUnitLightIndices},
-    {resource::kShadowRecords, binding::kUnitShadowRecords},
 };
 
 // Binds each of kImportedTables that `res`'s pass declared (or a version of it) at its unit,

@@ -78,6 +78,9 @@ struct Row {
     std::string auto_choice;  // what auto picks at this light count; for an auto row, what it chose
     int shadow_map = 0;       // the sweep's shadow axes (0: none)
     std::string shadow_filter;
+    // --shadowed-spots: the casting lights' maps re-rendered per timed frame (median), and the
+    // shadow-map pass's ms per map re-rendered (median over the frames that drew one).
+    std::optional<double> shadow_maps_rendered, shadow_ms_per_map;
     std::optional<ImageMetrics> error;  // with --error: against the exact reference
     std::string error_note;             // why there is no error measurement
     double spread() const { return min_ms > 0 ? max_ms / min_ms : 0.0; }
@@ -202,6 +205,51 @@ std::vector<Light> lightsOf(const Scene& scene, const Config& config) {
     return lights;
 }
 
+// --shadowed-spots N: the first N spots of the light list cast (the defaults: 2048, hard), and
+// a directional light is added that casts too; with `casts` false (--shadows off) the same
+// lights are added and move, casting nothing, which is the unshadowed frame to compare with.
+// Returns the indices of the lights that move from frame to frame (movingLights).
+std::vector<std::size_t> addShadowedSpots(Scene& scene, int count, bool casts) {
+    std::vector<std::size_t> moving;
+    if (count <= 0) return moving;
+    for (std::size_t i = 0; i < scene.lights.size() && int(moving.size()) < count; ++i) {
+        Light& l = scene.lights[i];
+        if (l.type != LightType::Spot) continue;
+        l.shadow = LightShadow{};
+        l.shadow.casts = casts;
+        moving.push_back(i);
+    }
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::dvec3(-0.35, -1.0, -0.25));
+    sun.intensity = glm::dvec3(0.25, 0.24, 0.22);
+    sun.shadow.casts = casts;
+    scene.lights.push_back(sun);
+    moving.push_back(scene.lights.size() - 1);
+    return moving;
+}
+
+// The lights of timed frame `k` (warm-up frames counted): the moving ones shifted so that no
+// two consecutive frames see one in the same place, and every casting light's map is drawn
+// again. Spots circle their place (0.25 m, 12 frames a turn, each its own phase); the
+// directional light turns about the vertical by 1 degree a frame.
+std::vector<Light> movingLights(std::vector<Light> lights, const std::vector<std::size_t>& moving, int k) {
+    constexpr double kTwoPi = 6.283185307179586;
+    for (std::size_t m = 0; m < moving.size(); ++m) {
+        Light& l = lights[moving[m]];
+        if (l.type == LightType::Directional) {
+            const double a = glm::radians(double(k + 1));
+            const glm::dvec3 d = l.direction;
+            l.direction = glm::normalize(glm::dvec3(d.x * std::cos(a) - d.z * std::sin(a), d.y,
+                                                    d.x * std::sin(a) + d.z * std::cos(a)));
+        } else {
+            const double a = kTwoPi * (double(k + 1) / 12.0 + double(m) / double(moving.size()));
+            l.position += 0.25 * glm::dvec3(std::cos(a), 0.0, std::sin(a));
+        }
+    }
+    return lights;
+}
+
 // What a run measures, from the command's options.
 struct BenchPlan {
     std::vector<std::size_t> counts;  // light counts
@@ -211,6 +259,8 @@ struct BenchPlan {
     std::vector<Config> configs;  // layout x cutoff x strategy
     bool error = false;           // measure each row against the reference at error_w x error_h
     bool shadows = false;         // the scene casts shadows: the reference traces shadowed too
+    int shadowed_spots = 0;       // --shadowed-spots: casting spots (and a directional light) that move
+    bool shadowed_spots_cast = true;  // false with --shadows off: the same lights, casting nothing
     int error_w = 0, error_h = 0;
     int frames = 0, warmup = 0;
     double budget_s = 0.0;
@@ -265,6 +315,7 @@ public:
         Scene scene = base;
         if (!plan_.own_lights)
             if (auto ok = rescaleGenerators(scene, n); !ok) return ok;
+        moving_ = addShadowedSpots(scene, plan_.shadowed_spots, plan_.shadowed_spots_cast);
         if (auto ok = renderer_.setScene(scene); !ok) return ok;
         auto oracle_pairs = countOraclePairs(scene);
         if (!oracle_pairs) return std::unexpected(oracle_pairs.error());
@@ -433,9 +484,13 @@ private:
         // timed as the readback column, not as part of the frame.
         RenderOptions timed = o;
         timed.display = DisplayOutput{.view = DisplayView::Final, .to_window = false, .capture = true};
+        std::vector<double> maps_rendered, ms_per_map;
+        std::vector<Light> moved;
         for (int k = 0; k < frames; ++k) {
             FrameInput input = frameInputOf(scene);
-            input.lights = lights;
+            // FrameInput holds a view of the lights: the moved ones must outlive the frame.
+            if (!moving_.empty()) moved = movingLights(lights, moving_, frame_counter_++);
+            input.lights = moving_.empty() ? std::span<const Light>(lights) : std::span<const Light>(moved);
             auto frame = renderer_.renderFrame(input, timed);
             if (!frame) return std::unexpected(frame.error());
             if (o.strategy == LightingStrategy::Auto) row.auto_choice = strategyName(frame->plan.strategy);
@@ -461,6 +516,12 @@ private:
             }
             frame_ms.push_back(frame->total_ms - readback);
             readback_ms.push_back(readback);
+            if (!moving_.empty()) {
+                const std::size_t drawn = frame->shadows.maps_rendered;
+                maps_rendered.push_back(double(drawn));
+                for (const PassTiming& t : frame->timings)
+                    if (t.pass == "shadow-maps" && drawn > 0) ms_per_map.push_back(t.ms / double(drawn));
+            }
             row.evaluated = frame->pixel_light_pairs;
             row.gbuffer_bytes = frame->plan.gbuffer_bytes_per_pixel;
             row.target_bytes = frame->target_bytes;
@@ -470,6 +531,10 @@ private:
         row.max_ms = *std::max_element(frame_ms.begin(), frame_ms.end());
         row.readback_ms = median(readback_ms);
         for (const auto& [pass, v] : pass_ms) row.pass_ms[pass] = median(v);
+        if (!moving_.empty()) {
+            row.shadow_maps_rendered = median(maps_rendered);
+            if (!ms_per_map.empty()) row.shadow_ms_per_map = median(ms_per_map);
+        }
         measured_[row.label][n] = row.median_ms;
         return {};
     }
@@ -533,6 +598,8 @@ private:
     // for a row skipped after it): what --budget-s's estimates start from.
     std::map<std::string, std::map<std::size_t, double>> measured_;
     std::optional<std::pair<std::size_t, double>> last_reference_;  // (lights, seconds)
+    std::vector<std::size_t> moving_;  // --shadowed-spots: the lights that move (addShadowedSpots)
+    int frame_counter_ = 0;            // frames rendered with moving lights, across rows
     // Per light count: the exact reference at the reduced size (or why there is none) and the
     // ids forward rows borrow at that size.
     std::optional<ChannelImage> reference_;
@@ -575,6 +642,11 @@ public:
             ->capture_default_str();
         command_->add_option("--cutoffs", cutoffs_, "cutoff EPS values of --sweep, comma-separated")
             ->capture_default_str();
+        command_->add_option("--shadowed-spots", shadowed_spots_,
+                             "N of the scene's spots cast shadows (2048 maps, hard), with an added shadowed "
+                             "directional light; they move every frame, so their maps are drawn again each frame "
+                             "(with --shadows off: the same lights, casting nothing)")
+            ->capture_default_str()->check(CLI::Range(0, kMaxShadowMaps - 1));
         CLI::Option* shard = command_->add_option(
             "--shard", shard_,
             "K/N: run only the K-th of N interleaved parts of the row set (rows i with i % N = K - 1, K from 1), "
@@ -616,6 +688,7 @@ public:
             if (auto ok = run.measureLightCount(*base, plan.counts[i], i); !ok) return ok;
         if (plan.tty) std::fputc('\n', stderr);
         plan_shadows_ = plan.shadows;
+        plan_shadowed_spots_ = plan.shadowed_spots;
         printTable(run.rows());
         if (auto ok = writeOutputs(run.rows(), (*context)->backendName(), plan); !ok) return ok;
         // A shard's plots would show a part of the lines; the merge draws the whole sweep's.
@@ -649,6 +722,8 @@ private:
         plan.error = error_;
         plan.frames = frames_;
         plan.warmup = warmup_;
+        plan.shadowed_spots = shadowed_spots_;
+        plan.shadowed_spots_cast = options_.shadows != "off";
         plan.budget_s = budget_s_;
         plan.tty = !options_.quiet && ::isatty(2);
         if (!shard_.empty()) {
@@ -685,7 +760,7 @@ private:
     // The sweep's axes; without --sweep the one layout and cutoff of the common options.
     Result<void> addSweepConfigs(BenchPlan& plan, const RenderOptions& options, const Scene& scene) const {
         std::vector<GBufferLayoutKind> layouts{options.gbuffer};
-        plan.shadows = castsShadows(scene);
+        plan.shadows = castsShadows(scene) || (plan.shadowed_spots > 0 && plan.shadowed_spots_cast);
         // SPEC 9: with shadow-casting lights the sweep adds map size and filter; a scene
         // without one keeps exactly the rows it had (shadow_map 0).
         std::vector<std::pair<int, ShadowFilter>> shadow_axes{{0, ShadowFilter::Hard}};
@@ -771,6 +846,8 @@ private:
         if (error_) std::printf(" %10s %8s", "rel_rmse", "psnr_db");
         const bool shadow_column = error_ && plan_shadows_;
         if (shadow_column) std::printf(" %13s", "misclassified");
+        const bool map_columns = plan_shadowed_spots_ > 0;
+        if (map_columns) std::printf(" %6s %9s", "maps", "ms/map");
         std::printf("  %s\n", "passes (median ms)");
         std::size_t noisy = 0;
         for (const Row& r : rows) {
@@ -787,6 +864,11 @@ private:
             else if (error_) std::printf(" %10s %8s", "-", "-");
             if (shadow_column && r.error && r.error->shadow) std::printf(" %13zu", r.error->shadow->misclassified_pixels);
             else if (shadow_column) std::printf(" %13s", "-");
+            if (map_columns) {
+                std::printf(" %6.1f", r.shadow_maps_rendered.value_or(0.0));
+                if (r.shadow_ms_per_map) std::printf(" %9.2f", *r.shadow_ms_per_map);
+                else std::printf(" %9s", "-");
+            }
             std::printf("  %s%s\n", passList(r, " ", "%s %.1f").c_str(), r.noisy() ? "  NOISY" : "");
         }
         for (const Row& r : rows)
@@ -837,6 +919,10 @@ private:
             // The plot script reads the relative RMSE at the top level of a row.
             if (r.error && std::isfinite(r.error->relative_rmse)) row["relative_rmse"] = r.error->relative_rmse;
             if (!r.error_note.empty()) row["error_note"] = r.error_note;
+            if (r.shadow_maps_rendered) {
+                row["shadow_maps_rendered"] = *r.shadow_maps_rendered;
+                row["shadow_ms_per_map"] = r.shadow_ms_per_map ? nlohmann::json(*r.shadow_ms_per_map) : nlohmann::json();
+            }
             if (r.shadow_map > 0) {
                 row["shadow_map"] = r.shadow_map;
                 row["shadow_filter"] = r.shadow_filter;
@@ -862,6 +948,8 @@ private:
                 {"strategies", strategies_},
                 {"frames", frames_},
                 {"warmup", warmup_},
+                {"shadowed_spots", shadowed_spots_},
+                {"shadows", options_.shadows},
                 {"budget_s", budget_s_},
                 {"error", error_ ? error_size_ : ""},
                 {"sweep", sweep_ ? layouts_ + " x " + cutoffs_ : ""},
@@ -880,10 +968,12 @@ private:
     std::string strategies_ = "forward,deferred-naive,volumes,tiled,clustered";
     int frames_ = 5;
     int warmup_ = 2;
+    int shadowed_spots_ = 0;
     std::string out_dir_ = "bench";
     std::string shadow_sizes_ = "512,1024,2048,4096";
     std::string shadow_filters_ = "hard,pcf";
     bool plan_shadows_ = false;
+    int plan_shadowed_spots_ = 0;
     double budget_s_ = 120.0;
     bool error_ = false;
     std::string error_size_ = "320x180";

@@ -37,7 +37,11 @@ std::string benchCsv(const nlohmann::json& rows) {
     // other runs keep the columns above.
     bool shadow_axes = false;
     for (const nlohmann::json& r : rows) shadow_axes = shadow_axes || r.contains("shadow_map");
-    csv += shadow_axes ? ",shadow_map,shadow_filter,shadow_misclassified,shadow_misclassified_outside_band\n" : "\n";
+    csv += shadow_axes ? ",shadow_map,shadow_filter,shadow_misclassified,shadow_misclassified_outside_band" : "";
+    // --shadowed-spots: the maps drawn per frame and the shadow-map pass's ms per map.
+    bool map_costs = false;
+    for (const nlohmann::json& r : rows) map_costs = map_costs || r.contains("shadow_maps_rendered");
+    csv += map_costs ? ",shadow_maps_rendered,shadow_ms_per_map\n" : "\n";
     for (const nlohmann::json& r : rows) {
         char error_fields[160] = ",,,";
         if (const nlohmann::json& e = r.at("error"); e.is_object())
@@ -62,6 +66,19 @@ std::string benchCsv(const nlohmann::json& rows) {
                                          std::to_string(e.at("misclassified_outside_band").get<std::size_t>())
                                    : ",,";
             csv += extra + "\n";
+        }
+        if (map_costs) {
+            csv.pop_back();
+            char extra[64] = ",,";
+            if (r.contains("shadow_maps_rendered")) {
+                const nlohmann::json& per_map = r.at("shadow_ms_per_map");
+                if (per_map.is_number())
+                    std::snprintf(extra, sizeof extra, ",%g,%.3f", r.at("shadow_maps_rendered").get<double>(),
+                                  per_map.get<double>());
+                else
+                    std::snprintf(extra, sizeof extra, ",%g,", r.at("shadow_maps_rendered").get<double>());
+            }
+            csv += std::string(extra) + "\n";
         }
     }
     return csv;

@@ -157,8 +157,9 @@ void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const View
                       std::size_t budget_bytes) {
     plan.shadow_maps = planShadowMaps(lights, plan.lights, view, box, budget_bytes);
     // Never silently: a light the budget shrank or left without a map is named.
-    std::vector<std::size_t> smaller, none;
-    for (const ShadowBudgetCut& c : plan.shadow_maps.cuts) (c.given > 0 ? smaller : none).push_back(c.scene_light);
+    std::vector<std::size_t> smaller, none, past_limit;
+    for (const ShadowBudgetCut& c : plan.shadow_maps.cuts)
+        (c.map_limit ? past_limit : c.given > 0 ? smaller : none).push_back(c.scene_light);
     const std::string budget = "--shadow-budget " + std::to_string(budget_bytes >> 20) + " MB";
     if (!smaller.empty())
         plan.warnings.push_back(namedLights(smaller) +
@@ -167,6 +168,10 @@ void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const View
     if (!none.empty())
         plan.warnings.push_back(namedLights(none) + (none.size() == 1 ? " casts" : " cast") + " no shadow: " +
                                 (none.size() == 1 ? "its map does" : "their maps do") + " not fit " + budget);
+    if (!past_limit.empty())
+        plan.warnings.push_back(namedLights(past_limit) + (past_limit.size() == 1 ? " casts" : " cast") +
+                                " no shadow: a frame has at most " + std::to_string(kMaxShadowMaps) +
+                                " shadow maps (their records fill one uniform block)");
     if (plan.shadow_maps.empty()) return;
     plan.features.shadows = true;
     // A perspective map covers a cone of at most 85 degrees (frame/shadow_plan.cpp).
@@ -311,7 +316,10 @@ std::string FramePlan::explain() const {
             out << "\n";
         }
         for (const ShadowBudgetCut& c : shadow_maps.cuts)
-            if (c.given == 0)
+            if (c.map_limit)
+                out << "  light " << c.scene_light << ": no map (asked " << c.asked << "; " << kMaxShadowMaps
+                    << " maps, the most a frame has, are given)\n";
+            else if (c.given == 0)
                 out << "  light " << c.scene_light << ": no map (asked " << c.asked << "; the shadow budget of "
                     << (shadow_maps.budget_bytes >> 20) << " MB is spent)\n";
     }

@@ -22,8 +22,9 @@ glm::dvec3 anyPerpendicular(const glm::dvec3& d) {
     return std::abs(d.y) < 0.99 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
 }
 
-void pushMatrix(std::vector<glm::vec4>& out, const glm::dmat4& m) {
-    for (int c = 0; c < 4; ++c) out.push_back(glm::vec4(m[c]));
+// The first three rows of an affine transform (glm is column-major: m[column][row]).
+void pushAffineRows(std::vector<glm::vec4>& out, const glm::dmat4& m) {
+    for (int r = 0; r < 3; ++r) out.push_back(glm::vec4(glm::dvec4(m[0][r], m[1][r], m[2][r], m[3][r])));
 }
 
 }  // namespace
@@ -51,7 +52,8 @@ ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const 
         casting.push_back(i);
         sizes.push_back(light.shadow.map_size);
     }
-    std::size_t kept = casting.size();
+    const std::size_t counted = std::min(casting.size(), std::size_t(kMaxShadowMaps));
+    std::size_t kept = counted;
     auto cost = [&] {
         int side = 0;
         std::size_t layers = 0;
@@ -73,7 +75,7 @@ ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const 
     for (std::size_t k = 0; k < casting.size(); ++k) {
         const int asked = lights[list.source[casting[k]]].shadow.map_size;
         const int given = k < kept ? sizes[k] : 0;
-        if (given != asked) plan.cuts.push_back({list.source[casting[k]], asked, given});
+        if (given != asked) plan.cuts.push_back({list.source[casting[k]], asked, given, k >= counted});
     }
 
     const glm::dmat4 shading_to_world = glm::inverse(camera.worldToShading());
@@ -93,7 +95,7 @@ ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const 
         // the perspective kinds and footprint itself for the orthographic one.
         double footprint = 0.0;
         double near = 0.0;
-        glm::dmat4 clip(1.0);      // shading -> the map's clip space (perspective, orthographic)
+        double uv_scale = 0.0;     // the light's space to the map's NDC (perspective, orthographic)
         glm::dmat4 to_light(1.0);  // shading -> the light's space, where the distances are
         if (light.type == LightType::Point) {
             map.kind = ShadowMapKind::Cube;
@@ -121,6 +123,7 @@ ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const 
                 view.near = near = lightNear(light.position, box);
                 view.far = std::numeric_limits<double>::infinity();
                 footprint = 2.0 * t / size;
+                uv_scale = 1.0 / t;  // makeViewSetup's projection: x_ndc = x / (t (-z))
             } else {
                 map.kind = ShadowMapKind::Orthographic;
                 const glm::dvec3 centre = box.empty ? glm::dvec3(0.0) : box.centre();
@@ -132,25 +135,21 @@ ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const 
                 view.near = near = back - r * margin;
                 view.far = back + r * margin;
                 footprint = 2.0 * r * margin / size;
+                uv_scale = 1.0 / (r * margin);  // x_ndc = x / half-height, a centred square
             }
             const ViewSetup v = makeViewSetup(view, size, size);
             plan.layers.push_back({v, size, map.kind == ShadowMapKind::Orthographic});
-            clip = v.projection * v.view * shading_to_world;
             to_light = v.view * shading_to_world;
         }
         plan.array_size = std::max(plan.array_size, size);
         const float index = float(plan.maps.size());
         list.lights[i].extras.x = index;
-        pushMatrix(plan.records, clip);
-        pushMatrix(plan.records, to_light);
-        plan.records.push_back(glm::vec4(float(int(map.kind)), float(size), 0.0f, float(map.first_layer)));
+        pushAffineRows(plan.records, to_light);
+        plan.records.push_back(
+            glm::vec4(float(int(map.kind)), float(size), float(map.first_layer), float(uv_scale)));
         plan.records.push_back(glm::vec4(float(footprint), float(map.taps), float(near), 0.0f));
         plan.maps.push_back(map);
     }
-    // Each map uses the lower-left size x size texels of its layers: its uv scale is known once
-    // the array's size is.
-    for (std::size_t m = 0; m < plan.maps.size(); ++m)
-        plan.records[m * kShadowRecordTexels + 8].z = float(plan.maps[m].size) / float(plan.array_size);
     return plan;
 }
 

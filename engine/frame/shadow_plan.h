@@ -48,15 +48,30 @@ struct ShadowMap {
 // beyond it casts no shadow, and the frame warns (docs/shadows.md).
 inline constexpr double kMaxSpotMapHalfAngleDeg = 85.0;
 
-// Texels (RGBA32F) per map record in the shadow table; shaders/common/shading.glsl reads the
-// same layout (its GBR_SHADOW_RECORD_TEXELS; tests/gl/test_shadow_maps.cpp renders through it).
-inline constexpr int kShadowRecordTexels = 10;
+// A map's record in the shadow records' uniform block (std140 vec4s), which
+// shaders/common/shading.glsl reads with the same layout (its GBR_SHADOW_RECORD_VEC4S and
+// GBR_MAX_SHADOW_MAPS; tests/gl/test_shadow_maps.cpp renders through it):
+//   0..2  the rows of the affine map from shading space to the light's space (the light's view
+//         space for a spot or directional light; the world's axes about the light for a point
+//         light), where the distances are and from which the texel follows;
+//   3     (kind, size, first layer, uv scale): uv = 0.5 (scale q.xy / -q.z + 1) for a spot,
+//         0.5 (scale q.xy + 1) for a directional light; a point light picks its cube face;
+//   4     (texel footprint factor, comparisons per side, near, 0).
+// One record is one affine transform, so a lookup is one matrix product, a face select for a
+// cube and the texel fetches (docs/benchmarks.md measures why that matters on llvmpipe).
+inline constexpr int kShadowRecordVec4s = 5;
+inline constexpr int kShadowRecordFootprint = 4;  // the vec4 whose x is the footprint factor
+// The most maps a frame has: the uniform block holds kMaxShadowMaps records, 16320 bytes, within
+// the 16384 every GL 4.5 implementation allows a uniform block. Lights past it get no map, and
+// the frame names them as it names those the budget leaves out.
+inline constexpr int kMaxShadowMaps = 204;
 
 // A light the budget gave a smaller map than asked, or none (given 0).
 struct ShadowBudgetCut {
     std::size_t scene_light = 0;
     int asked = 0;
     int given = 0;
+    bool map_limit = false;  // given none because kMaxShadowMaps lights before it have maps
 };
 
 struct ShadowPlan {
@@ -65,7 +80,7 @@ struct ShadowPlan {
     std::size_t budget_bytes = 0;
     std::vector<ShadowMapLayer> layers;
     int array_size = 0;  // the array's side: the largest map's size
-    std::vector<glm::vec4> records;  // kShadowRecordTexels per map, in shading space
+    std::vector<glm::vec4> records;  // kShadowRecordVec4s per map, in shading space
     bool empty() const { return maps.empty(); }
     std::size_t bytes() const;  // the map array's texels (R32F) and the depth buffer's
 };
@@ -95,8 +110,8 @@ struct ShadowPassStats {
 //
 // The maps and their depth buffer fit in `budget_bytes` (--shadow-budget): every layer has the
 // array's side, the largest map's, so while they do not fit the largest maps are halved
-// (down to kMinShadowMapSize), and past that the last lights in list order get none. Each
-// light so treated is in ShadowPlan::cuts.
+// (down to kMinShadowMapSize), and past that the last lights in list order get none; so do the
+// casting lights past the first kMaxShadowMaps. Each light so treated is in ShadowPlan::cuts.
 ShadowPlan planShadowMaps(std::span<const Light> lights, LightList& list, const ViewSetup& camera,
                           const SceneBox& box, std::size_t budget_bytes = std::size_t(512) << 20);
 

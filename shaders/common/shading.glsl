@@ -181,24 +181,24 @@ vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
 #ifdef GBR_HAS_SHADOWS
 // The shadow maps (passes/shadow_pass.h): one R32F 2D array of every map's layers, each map in
 // the lower-left `size` x `size` texels of its layers, and per map a record of
-// GBR_SHADOW_RECORD_TEXELS texels (engine/frame/shadow_plan.h, planShadowMaps):
-//   0..3 shading space -> the map's clip space (spot, directional), 4..7 shading space -> the
-//   light's space (the distances), 8: (kind, size, size / array side, first layer),
-//   9: (texel footprint factor, comparisons per side, near, 0). Kinds as ShadowMapKind.
-layout(binding = GBR_UNIT_SHADOW_RECORDS) uniform samplerBuffer u_shadow_records;
+// GBR_SHADOW_RECORD_VEC4S vec4s in a uniform block (engine/frame/shadow_plan.h, planShadowMaps):
+//   0..2 the rows of the affine map from shading space to the light's space (the distances),
+//   3: (kind, size, first layer, uv scale), 4: (texel footprint factor, comparisons per side,
+//   near, 0). Kinds as ShadowMapKind. A uniform block, not a buffer texture: llvmpipe reads a
+// block with plain loads, where each buffer-texture texel is a texture fetch of its own
+// (docs/benchmarks.md, "Shadow maps: what a shadowed frame costs").
+const int GBR_SHADOW_RECORD_VEC4S = 5;  // kShadowRecordVec4s
+const int GBR_MAX_SHADOW_MAPS = 204;    // kMaxShadowMaps
+layout(std140, binding = GBR_BINDING_SHADOW_RECORDS) uniform ShadowRecords {
+    vec4 u_shadow_records[GBR_MAX_SHADOW_MAPS * GBR_SHADOW_RECORD_VEC4S];
+};
 layout(binding = GBR_UNIT_SHADOW_MAPS) uniform sampler2DArray u_shadow_maps;
-const int GBR_SHADOW_RECORD_TEXELS = 10;
 const float GBR_SHADOW_PERSPECTIVE = 0.0;
 const float GBR_SHADOW_CUBE = 1.0;
 const float GBR_SHADOW_ORTHOGRAPHIC = 2.0;
 
 // `shadowed` of SPEC 7 for the dump: the lights with I_e > 0 whose V < 0.5 at this pixel.
 uint g_shadowed_lights = 0u;
-
-mat4 shadowMatrix(int t) {
-    return mat4(texelFetch(u_shadow_records, t), texelFetch(u_shadow_records, t + 1),
-                texelFetch(u_shadow_records, t + 2), texelFetch(u_shadow_records, t + 3));
-}
 
 // A direction's face (0..5: +X -X +Y -Y +Z -Z) and its place on it in [0, 1]^2, by GL's table
 // of major axes (GL 4.5 core, table 8.19): the texel frame/view.h's cubeFaceView drew it in.
@@ -228,10 +228,12 @@ vec2 cubeFaceCoordinates(vec3 d, out int face) {
 // spans across the kernel (the slope term). `hard` compares once (V is 0 or 1); `pcf` averages
 // taps x taps comparisons centred on the receiver's texel.
 float shadowMapVisibility(int map, Surface s, vec3 l) {
-    int t = map * GBR_SHADOW_RECORD_TEXELS;
-    vec4 info = texelFetch(u_shadow_records, t + 8);
-    vec4 bias = texelFetch(u_shadow_records, t + 9);
-    mat4 to_light = shadowMatrix(t + 4);
+    int t = map * GBR_SHADOW_RECORD_VEC4S;
+    vec4 row0 = u_shadow_records[t];
+    vec4 row1 = u_shadow_records[t + 1];
+    vec4 row2 = u_shadow_records[t + 2];
+    vec4 info = u_shadow_records[t + 3];
+    vec4 bias = u_shadow_records[t + 4];
     float kind = info.x;
     float size = info.y;
     float taps = bias.y;
@@ -244,27 +246,27 @@ float shadowMapVisibility(int map, Surface s, vec3 l) {
     }
     cos_theta = max(cos_theta, 0.01);  // tan(theta) at most 100 (89.4 degrees)
     float tan_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0)) / cos_theta;
-    vec3 q0 = (to_light * vec4(s.position, 1.0)).xyz;
+    vec4 p0 = vec4(s.position, 1.0);
+    vec3 q0 = vec3(dot(row0, p0), dot(row1, p0), dot(row2, p0));
     vec3 aq = abs(q0);
     float axial = kind == GBR_SHADOW_PERSPECTIVE ? -q0.z
                 : kind == GBR_SHADOW_CUBE        ? max(aq.x, max(aq.y, aq.z))
                                                  : 1.0;
     float footprint = bias.x * max(axial, 0.0);  // the texel's width at the receiver
-    vec3 p = s.position + n * (0.5 * (1.0 + radius) * footprint);
-    vec3 q = (to_light * vec4(p, 1.0)).xyz;
+    // The receiver moved along n, in the light's space: the transform is affine.
+    vec3 q = q0 + (0.5 * (1.0 + radius) * footprint) * vec3(dot(row0.xyz, n), dot(row1.xyz, n), dot(row2.xyz, n));
     float distance = kind == GBR_SHADOW_ORTHOGRAPHIC ? -q.z : length(q);
     // The slope term, and the float rounding of the stored and the computed distance.
     float reference = distance - (radius + 0.7072) * footprint * tan_theta - 4e-6 * abs(distance);
     vec2 uv;
-    int layer = int(info.w);
+    int layer = int(info.z);
     if (kind == GBR_SHADOW_CUBE) {
         int face;
         uv = cubeFaceCoordinates(q, face);
         layer += face;
     } else {
-        vec4 c = shadowMatrix(t) * vec4(p, 1.0);
-        if (c.w <= 0.0) return 1.0;  // behind a spot light: outside its cone
-        uv = 0.5 * (c.xy / c.w + 1.0);
+        if (kind == GBR_SHADOW_PERSPECTIVE && q.z >= 0.0) return 1.0;  // behind a spot light: outside its cone
+        uv = 0.5 * (q.xy * (kind == GBR_SHADOW_PERSPECTIVE ? info.w / -q.z : info.w) + 1.0);
     }
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;  // outside the map
     ivec2 centre = ivec2(min(floor(uv * size), vec2(size - 1.0)));

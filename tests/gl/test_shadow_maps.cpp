@@ -97,7 +97,7 @@ bool reaches(const Light& l, const glm::dvec3& p) {
 
 // The width of one map texel at p, from the map's record (frame/shadow_plan.h).
 double texelWidth(const Light& l, const std::vector<glm::vec4>& records, const glm::dvec3& p) {
-    const double factor = records[9].x;
+    const double factor = records[kShadowRecordFootprint].x;
     switch (l.type) {
         case LightType::Spot: return factor * glm::dot(p - l.position, l.direction);
         case LightType::Point: {

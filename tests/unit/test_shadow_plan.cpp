@@ -52,7 +52,7 @@ TEST(ShadowPlan, EveryCastingLightGetsAMapAndItsIndex) {
     ASSERT_EQ(p.plan.maps.size(), 3u);
     EXPECT_EQ(p.plan.layers.size(), 1u + 1u + 6u) << "a spot's view each, a point light's six faces";
     EXPECT_EQ(p.plan.array_size, 512);
-    EXPECT_EQ(p.plan.records.size(), 3u * kShadowRecordTexels);
+    EXPECT_EQ(p.plan.records.size(), 3u * kShadowRecordVec4s);
     EXPECT_TRUE(p.plan.cuts.empty());
     int with_map = 0;
     for (std::size_t i = 0; i < p.list.lights.size(); ++i) {
