@@ -9,7 +9,7 @@ namespace gbr {
 
 void FrameResources::update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
                             double environment, const glm::dvec3& background, double cutoff,
-                            const std::vector<glm::vec4>& shadow_records) {
+                            const ShadowPlan& shadows) {
     FrameUniforms u{};
     u.projection = glm::mat4(view.projection);
     u.inverse_projection = glm::mat4(glm::inverse(view.projection));
@@ -28,11 +28,15 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
                   lights.reach_spheres.size() * sizeof(glm::vec4));
     // The block is declared at its full size (kMaxShadowMaps records), so the buffer has it too:
     // a bound range smaller than the block is undefined behaviour in GL.
-    const std::size_t records_bytes = std::min(shadow_records.size(), kShadowRecordsCapacity) * sizeof(glm::vec4);
-    if (!shadow_records.empty() && !shadow_records_)
-        shadow_records_ = gl::Buffer::create("shadow map records", kShadowRecordsCapacity * sizeof(glm::vec4),
-                                             nullptr, true);
-    if (records_bytes > 0) shadow_records_.update(0, records_bytes, shadow_records.data());
+    const std::vector<glm::vec4>& records = shadows.records;
+    if (!records.empty()) {
+        if (!shadow_records_)
+            shadow_records_ = gl::Buffer::create("shadow map records", kShadowBlockBytes, nullptr, true);
+        std::uint32_t ends[4] = {0, 0, 0, 0};
+        for (std::size_t k = 0; k < kLightKindCount; ++k) ends[k] = lights.casting_ends[k];
+        shadow_records_.update(0, sizeof ends, ends);
+        shadow_records_.update(16, std::min(records.size(), kShadowRecordsCapacity) * sizeof(glm::vec4), records.data());
+    }
     const std::uint32_t zero[2] = {0, 0};
     if (!counters_) counters_ = gl::Buffer::create("pixel-light pair counters", sizeof zero, nullptr, true);
     counters_.update(0, sizeof zero, zero);

@@ -23,7 +23,7 @@ public:
     // `environment`: Scene::environment, the I_env metals reflect (0 outside the default rig).
     void update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
                 double environment, const glm::dvec3& background, double cutoff,
-                const std::vector<glm::vec4>& shadow_records = {});
+                const ShadowPlan& shadows);
     // Binds the uniforms and the counters (frame-wide) and imports the tables into `pool`.
     void bind(const SceneResources& scene, TargetPool& pool) const;
     // The pixel-light pairs the lighting shaders counted this frame (zeroed by update()).
@@ -34,7 +34,10 @@ private:
     gl::BufferTexture reach_;   // LightList::reach_spheres, 1 texel per light
     // ShadowPlan::records (frame/shadow_plan.h) in the ShadowRecords uniform block; created by
     // the first frame with a shadow map.
+    // The block: the casting lights' ends (uvec4), then kMaxShadowMaps records.
     static constexpr std::size_t kShadowRecordsCapacity = std::size_t(kMaxShadowMaps) * kShadowRecordVec4s;
+    static constexpr std::size_t kShadowBlockBytes = 16 + kShadowRecordsCapacity * sizeof(glm::vec4);
+    static_assert(kShadowBlockBytes <= 16384, "GL 4.5 guarantees uniform blocks of 16384 bytes");
     gl::Buffer shadow_records_;
     gl::Buffer uniforms_;
     gl::Buffer counters_;

@@ -61,8 +61,9 @@ inline constexpr double kMaxSpotMapHalfAngleDeg = 85.0;
 // cube and the texel fetches (docs/benchmarks.md measures why that matters on llvmpipe).
 inline constexpr int kShadowRecordVec4s = 5;
 inline constexpr int kShadowRecordFootprint = 4;  // the vec4 whose x is the footprint factor
-// The most maps a frame has: the uniform block holds kMaxShadowMaps records, 16320 bytes, within
-// the 16384 every GL 4.5 implementation allows a uniform block. Lights past it get no map, and
+// The most maps a frame has: the uniform block holds the casting lights' ends (16 bytes) and
+// kMaxShadowMaps records, 16336 bytes, within the 16384 every GL 4.5 implementation allows a
+// uniform block. Lights past it get no map, and
 // the frame names them as it names those the budget leaves out.
 inline constexpr int kMaxShadowMaps = 204;
 

@@ -42,7 +42,15 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
     std::array<std::vector<glm::vec4>, kLightKindCount> reach_by_type;
     std::array<std::vector<std::uint32_t>, kLightKindCount> source_by_type;
     const glm::dmat3 rotation(view);
-    for (std::size_t index = 0; index < lights.size(); ++index) {
+    std::array<std::uint32_t, kLightKindCount> casting{};
+    // The shadow-casting lights of each kind first, so that a kind's casting lights are one
+    // range that the shaders' loops can give the shadow lookup alone (a loop bound, where a
+    // per-light test would still run the lookup on llvmpipe's masked SIMD lanes).
+    const auto casts = [&](std::size_t i) { return lights[i].shadow.casts && lightKind(lights[i].type).shadows; };
+    std::vector<std::size_t> order(lights.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_partition(order.begin(), order.end(), casts);
+    for (const std::size_t index : order) {
         const Light& light = lights[index];
         if (isZero(light.intensity) && !keep_zero_intensity) {
             ++list.dropped_zero;
@@ -82,8 +90,10 @@ LightList buildLightList(const std::vector<Light>& lights, const glm::dmat4& vie
         bounds_by_type[kindIndex(light.type)].push_back(bounds);
         reach_by_type[kindIndex(light.type)].push_back(shaderReachSphere(shading_bounds));
         source_by_type[kindIndex(light.type)].push_back(std::uint32_t(index));
+        if (casts(index)) ++casting[kindIndex(light.type)];
     }
     for (std::size_t t = 0; t < kLightKindCount; ++t) {
+        list.casting_ends[t] = std::uint32_t(list.lights.size()) + casting[t];
         list.lights.insert(list.lights.end(), by_type[t].begin(), by_type[t].end());
         list.bounds.insert(list.bounds.end(), bounds_by_type[t].begin(), bounds_by_type[t].end());
         list.reach_spheres.insert(list.reach_spheres.end(), reach_by_type[t].begin(), reach_by_type[t].end());

@@ -43,6 +43,10 @@ struct LightList {
     std::array<std::uint32_t, kLightKindCount> ends{};
     std::uint32_t begin(LightType type) const { return kindIndex(type) == 0 ? 0u : ends[kindIndex(type) - 1]; }
     std::uint32_t end(LightType type) const { return ends[kindIndex(type)]; }
+    // Within each kind's run the lights that cast a shadow (Light::shadow, whether or not
+    // they get a map) come first, in input order, then the others: lights [begin(k),
+    // casting_ends[k]) cast. The shaders read these ends with the shadow records.
+    std::array<std::uint32_t, kLightKindCount> casting_ends{};
     std::size_t count(LightType type) const { return end(type) - begin(type); }
     // The kind whose run holds light `index`.
     LightType kindAt(std::size_t index) const {

@@ -141,7 +141,7 @@ Result<FrameResult> Renderer::renderFrame(const FrameInput& input, const RenderO
         return std::unexpected(ok.error());
     result.target_bytes = pool_.allocatedBytes();
     frame_buffers_.update(f.plan.lights, f.view, scene.ambient, scene.environment, input.image.background,
-                          options.cutoff, f.plan.shadow_maps.records);
+                          options.cutoff, f.plan.shadow_maps);
     frame_buffers_.bind(*resources_, pool_);
     pool_.importTable(resource::kLightCells, light_lists_.cells);
     pool_.importTable(resource::kLightIndices, light_lists_.indices);

@@ -63,8 +63,7 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
     LightingTerms terms = unlitTerms(s, m);
     evaluated = 0u;
 #ifdef GBR_HAS_DIRECTIONAL
-    for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
-        addDirectionalLight(lightAt(i), s, m, terms);
+    addDirectionalLightsOfKind(s, m, terms);
     evaluated += lightsEnd(GBR_LIGHT_DIRECTIONAL) - lightsBegin(GBR_LIGHT_DIRECTIONAL);
 #endif
 #if defined(GBR_HAS_POINT) || defined(GBR_HAS_SPOT)

@@ -190,8 +190,12 @@ vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
 const int GBR_SHADOW_RECORD_VEC4S = 5;  // kShadowRecordVec4s
 const int GBR_MAX_SHADOW_MAPS = 204;    // kMaxShadowMaps
 layout(std140, binding = GBR_BINDING_SHADOW_RECORDS) uniform ShadowRecords {
+    // Within each kind's run of the light table the casting lights come first
+    // (lighting/light_list.h, LightList::casting_ends): lights [lightsBegin(k), this[k]) cast.
+    uvec4 u_shadow_casting_ends;
     vec4 u_shadow_records[GBR_MAX_SHADOW_MAPS * GBR_SHADOW_RECORD_VEC4S];
 };
+uint castingEnd(uint kind) { return u_shadow_casting_ends[kind]; }
 layout(binding = GBR_UNIT_SHADOW_MAPS) uniform sampler2DArray u_shadow_maps;
 const float GBR_SHADOW_PERSPECTIVE = 0.0;
 const float GBR_SHADOW_CUBE = 1.0;
@@ -286,10 +290,14 @@ float shadowMapVisibility(int map, Surface s, vec3 l) {
 // light record's extras.x names its shadow map (-1: none). Counts the occluded lights that
 // reach into `shadowed` (SPEC 7). The reference (engine/reference/shading.cpp) traces exact
 // shadow rays in its place.
-float lightVisibility(GpuLight light, Surface s, vec3 l, bool reaches) {
+//
+// `may_cast` false (a constant at the loops over the lights that cast none) compiles the lookup
+// out: llvmpipe runs both sides of a branch on its masked SIMD lanes, so a test of the map index
+// alone would still pay for the lookup.
+float lightVisibility(GpuLight light, Surface s, vec3 l, bool reaches, bool may_cast) {
 #ifdef GBR_HAS_SHADOWS
     int map = int(light.extras.x);
-    if (map < 0 || !reaches) return 1.0;
+    if (!may_cast || map < 0 || !reaches) return 1.0;
     float v = shadowMapVisibility(map, s, l);
     if (v < 0.5) ++g_shadowed_lights;
     return v;
@@ -330,7 +338,7 @@ void addDirectLight(vec3 l, vec3 intensity, float scale, Surface s, GpuMaterial 
 // A light of a positioned kind (GBR_LIGHT_POINT, GBR_LIGHT_SPOT; a constant at every call
 // but the light volumes', so each call compiles only its kind's factors).
 void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
-                   inout LightingTerms terms) {
+                   inout LightingTerms terms, bool may_cast) {
     vec3 from_light = s.position - light.position_range.xyz;
     float d = length(from_light);
     bool on_the_point = lightOnThePoint(d, s.position);
@@ -346,7 +354,7 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
     vec3 l = travelDirection(from_light, d, s.normal);
     float scale = falloff * rangeWindow(light.position_range.w, d);
     if (kind == GBR_LIGHT_SPOT) scale *= spotCone(light, l);
-    float v = lightVisibility(light, s, l, scale * largest > 0.0);
+    float v = lightVisibility(light, s, l, scale * largest > 0.0, may_cast);
 #ifdef GBR_HAS_SHADOWS
     // With shadows the in-plane gate follows the visibility, as in the reference: `shadowed`
     // counts every light with I_e > 0, whichever side of the surface it is on (SPEC 7).
@@ -355,12 +363,28 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
     addDirectLight(l, intensity, scale * v, s, m, terms);
 }
 
+// A light that may cast, whose map (if any) the lookup reads.
+void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    addLocalLight(light, kind, s, m, terms, true);
+}
+
 // A directional light: its direction of travel and intensity, times V.
-void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms) {
+void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms, bool may_cast) {
     vec3 l = light.direction_one_minus_cos_cutoff.xyz;
     vec3 intensity = light.intensity_exponent.rgb;
-    addDirectLight(l, intensity, lightVisibility(light, s, l, max(intensity.r, max(intensity.g, intensity.b)) > 0.0),
+    addDirectLight(l, intensity,
+                   lightVisibility(light, s, l, max(intensity.r, max(intensity.g, intensity.b)) > 0.0, may_cast),
                    s, m, terms);
+}
+
+void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    addDirectionalLight(light, s, m, terms, true);
+}
+
+// The directional lights [begin, end), all casting or none (`may_cast`, a constant).
+void addDirectionalLights(uint begin, uint end, Surface s, GpuMaterial m, inout LightingTerms terms,
+                          bool may_cast) {
+    for (uint i = begin; i < end; ++i) addDirectionalLight(lightAt(i), s, m, terms, may_cast);
 }
 
 // 1 when p lies inside light `index`'s reach sphere, else 0: outside it the light adds exactly
@@ -396,23 +420,48 @@ uint takeLowestBit(inout uint reaching) {
 // to N / 32 + 2 N for N lights, safe to 32000 (ShaderFeatures::long_light_loops); beyond,
 // GBR_LONG_LIGHT_LOOPS tests 4 lights and evaluates 2 an iteration, N / 32 + N / 4 + N / 2,
 // safe to 84000 lights all reaching one pixel, at about 25% more time per pixel.
-void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
-    uint end = lightsEnd(kind);
-    for (uint first = lightsBegin(kind); first < end; first += 32u) {
+//
+// Lights [begin, end) of the kind, all casting or none (`may_cast`, a constant): with shadows,
+// each kind's casting lights come first in its run and get a loop of their own
+// (addReachingLights), so the lights that cast none run no lookup.
+void addReachingLightsIn(uint kind, uint begin, uint end, Surface s, GpuMaterial m, inout LightingTerms terms,
+                         bool may_cast) {
+    for (uint first = begin; first < end; first += 32u) {
         uint reaching = 0u;
 #ifdef GBR_LONG_LIGHT_LOOPS
         for (uint j = 0u; j < 32u; j += 4u) reaching |= reachBits4(first + j, end, s.position) << j;
         while (reaching != 0u) {
-            addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
-            if (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
+            addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms, may_cast);
+            if (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms, may_cast);
         }
 #else
         uint count = min(32u, end - first);
         for (uint j = 0u; j < count; ++j) reaching |= insideReach(first + j, s.position) << j;
-        while (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
+        while (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms, may_cast);
 #endif
     }
 }
+
+void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
+#ifdef GBR_HAS_SHADOWS
+    addReachingLightsIn(kind, lightsBegin(kind), castingEnd(kind), s, m, terms, true);
+    addReachingLightsIn(kind, castingEnd(kind), lightsEnd(kind), s, m, terms, false);
+#else
+    addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, false);
+#endif
+}
+
+#ifdef GBR_HAS_DIRECTIONAL
+// Every directional light, the casting ones (first in the run) with the lookup.
+void addDirectionalLightsOfKind(Surface s, GpuMaterial m, inout LightingTerms terms) {
+#ifdef GBR_HAS_SHADOWS
+    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), castingEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
+    addDirectionalLights(castingEnd(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
+#else
+    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
+#endif
+}
+#endif
 
 // Lights [begin, end) of the light list, by type; a light-list strategy (tiled,
 // clustered) calls addLight on the indices it kept.
@@ -451,8 +500,7 @@ LightingTerms shadeAllLights(Surface s) {
     GpuMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
-    for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
-        addDirectionalLight(lightAt(i), s, m, terms);
+    addDirectionalLightsOfKind(s, m, terms);
 #endif
 #ifdef GBR_HAS_POINT
     addReachingLights(GBR_LIGHT_POINT, s, m, terms);
