@@ -28,7 +28,8 @@ ViewSource sourceOf(DisplayView view, LightingStrategy strategy) {
         case DisplayView::Ambient: return {terms, 0};
         case DisplayView::Diffuse: return {terms, 1};
         case DisplayView::Specular: return {terms, 2};
-        case DisplayView::LightCount: return {terms, 4};
+        case DisplayView::LightCount:
+        case DisplayView::Shadowed: return {terms, 4};  // x: lights evaluated, y: shadowed
         case DisplayView::Final: break;
     }
     return {resource::kFinalRadiance, 0};
@@ -65,8 +66,11 @@ void addDebugViewPass(PassGraph& graph, const FrameContext& frame) {
         p.set("u_box_min", glm::vec4(glm::vec3(m.box_min), 0.0f));
         p.set("u_box_extent", glm::vec4(glm::vec3(m.box_max - m.box_min), 0.0f));
         p.set("u_depth_range", glm::vec4(float(m.depth_near), float(m.depth_far), 0.0f, 0.0f));
-        p.set("u_light_scale", float(std::max(1.0, m.light_scale)));
-        p.set("u_legend", view == DisplayView::LightCount && w >= kLegendMinWidth && h >= kLegendMinHeight ? 1 : 0);
+        // The shadowed view's ramp ends at the frame's maps: no pixel has more occluding lights.
+        const double scale = view == DisplayView::Shadowed ? double(frame.plan.shadow_maps.maps.size()) : m.light_scale;
+        p.set("u_light_scale", float(std::max(1.0, scale)));
+        const bool heatmap = view == DisplayView::LightCount || view == DisplayView::Shadowed;
+        p.set("u_legend", heatmap && w >= kLegendMinWidth && h >= kLegendMinHeight ? 1 : 0);
         p.set("u_size", glm::vec4(float(w), float(h), 0.0f, 0.0f));
         p.set("u_legend_box", glm::vec4(float(kLegendHeight), float(kLegendMargin), float(kLegendBarBottom),
                                         float(kLegendBarHeight)));

@@ -1,7 +1,7 @@
 // Debug views of gbr view (SPEC 10): one G-buffer layer or lighting term of the frame mapped
 // to display values, as docs/viewer.md defines each mapping. The source is the decode pass's
-// output (world P, N, C_dif) or one layer of the lighting pass's terms; the light-count view
-// adds a colour legend along the bottom of the image.
+// output (world P, N, C_dif) or one layer of the lighting pass's terms; the light-count and
+// shadowed views add a colour legend along the bottom of the image.
 #include "common/display.glsl"
 
 // As DisplayView in engine/frame/display_view.h.
@@ -13,6 +13,7 @@
 #define VIEW_DIFFUSE 6
 #define VIEW_SPECULAR 7
 #define VIEW_LIGHTS 8
+#define VIEW_SHADOWED 9
 
 layout(binding = 0) uniform sampler2D u_source;
 uniform int u_view;
@@ -21,8 +22,8 @@ uniform int u_tonemap;
 uniform vec4 u_box_min;        // positions: xyz
 uniform vec4 u_box_extent;     // positions: xyz = box_max - box_min
 uniform vec4 u_depth_range;    // depth: x = distance shown white, y = distance shown black
-uniform float u_light_scale;   // lights: the count at the top of the ramp (>= 1)
-uniform int u_legend;          // lights: 1 draws the legend
+uniform float u_light_scale;   // lights, shadowed: the count at the top of the ramp (>= 1)
+uniform int u_legend;          // lights, shadowed: 1 draws the legend
 uniform vec4 u_size;           // xy = image size in pixels
 // Legend geometry in pixels from the bottom-left corner (engine/frame/display_view.h): box
 // height, margin, bar bottom, bar height; then the labels' bottom.
@@ -117,8 +118,8 @@ void main() {
     } else if (u_view == VIEW_DEPTH) {
         if (!isinf(s.w))
             value = vec3(1.0 - clamp((s.w - u_depth_range.x) / (u_depth_range.y - u_depth_range.x), 0.0, 1.0));
-    } else if (u_view == VIEW_LIGHTS) {
-        value = lightCountColor(s.x);
+    } else if (u_view == VIEW_LIGHTS || u_view == VIEW_SHADOWED) {
+        value = lightCountColor(u_view == VIEW_LIGHTS ? s.x : s.y);
         vec3 legend;
         if (u_legend != 0 && legendColor(gl_FragCoord.xy, legend)) value = legend;
     } else {  // a lighting term, encoded like the final image

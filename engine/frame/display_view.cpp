@@ -6,7 +6,7 @@ namespace gbr {
 
 const std::vector<std::string>& displayViewNames() {
     static const std::vector<std::string> kNames = {"final",   "albedo",  "normals",  "positions", "depth",
-                                                    "ambient", "diffuse", "specular", "lights"};
+                                                    "ambient", "diffuse", "specular", "lights",    "shadowed"};
     return kNames;
 }
 

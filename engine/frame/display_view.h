@@ -15,10 +15,11 @@
 
 namespace gbr {
 
-// In key order: key 1 is Final, ..., key 9 is LightCount.
-enum class DisplayView { Final, Albedo, Normals, Positions, Depth, Ambient, Diffuse, Specular, LightCount };
+// In key order: key 1 is Final, ..., key 9 is LightCount, key 0 Shadowed (SPEC 7's `shadowed`:
+// the shadow-casting lights that reach a pixel but are occluded there).
+enum class DisplayView { Final, Albedo, Normals, Positions, Depth, Ambient, Diffuse, Specular, LightCount, Shadowed };
 
-inline constexpr int kDisplayViewCount = 9;
+inline constexpr int kDisplayViewCount = 10;
 
 const char* displayViewName(DisplayView view);  // "final", "albedo", ..., "lights"
 std::optional<DisplayView> displayViewFromName(std::string_view name);

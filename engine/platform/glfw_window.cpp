@@ -41,6 +41,7 @@ void* glfwLoad(const char* name) { return reinterpret_cast<void*>(glfwGetProcAdd
 Key keyOf(int key) {
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) return Key(int(Key::Digit1) + (key - GLFW_KEY_1));
     if (key >= GLFW_KEY_KP_1 && key <= GLFW_KEY_KP_9) return Key(int(Key::Digit1) + (key - GLFW_KEY_KP_1));
+    if (key == GLFW_KEY_0 || key == GLFW_KEY_KP_0) return Key::Digit0;
     switch (key) {
         case GLFW_KEY_L: return Key::L;
         case GLFW_KEY_K: return Key::K;

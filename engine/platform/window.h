@@ -14,7 +14,8 @@
 namespace gbr {
 
 // The keys the viewer binds (docs/viewer.md); everything else arrives as Key::Other.
-enum class Key { Other, Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, Digit9,
+// Digit0 follows Digit9, as its view (the tenth) follows the ninth.
+enum class Key { Other, Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, Digit9, Digit0,
                  L, K, S, G, R, Q, Space, F12, Escape };
 
 enum class MouseButton { Left, Right, Middle };

@@ -28,6 +28,7 @@ const std::vector<KeyBinding>& viewerKeyBindings() {
         {"right drag", "pan (the pivot moves along)"},
         {"wheel", "zoom towards or away from the pivot"},
         {"1 .. 9", "view: final, albedo, normals, positions, depth, ambient, diffuse, specular, light-count heatmap"},
+        {"0", "view: shadowed heatmap (lights that reach a pixel but are occluded there)"},
         {"L / K", "double / halve the generated lights"},
         {"space", "play / pause the light animation"},
         {"S", "next lighting strategy"},
@@ -94,7 +95,7 @@ std::optional<std::string> ViewerState::handle(const InputEvent& e, PixelSize fr
         case InputEvent::Kind::KeyPress: break;
     }
     const Key key = e.key;
-    if (key >= Key::Digit1 && key <= Key::Digit9) {
+    if (key >= Key::Digit1 && key <= Key::Digit0) {
         view_ = DisplayView(int(key) - int(Key::Digit1));
         return std::nullopt;
     }

@@ -19,6 +19,7 @@
 #include "support/gl_test_support.h"
 
 #include "frame/scene_box.h"
+#include "util/light_kinds.h"
 #include "scene/scene_loader.h"
 #include "viewer/viewer_state.h"
 
@@ -150,6 +151,7 @@ DumpPixel dumpPixel(const DumpBuffers& d, std::size_t i) {
     p.diffuse = rgb(d.diffuse);
     p.specular = rgb(d.specular);
     p.lights = d.light_count[4 * i];
+    p.shadowed = d.light_count[4 * i + 1];
     return p;
 }
 
@@ -174,7 +176,8 @@ void expectViewsMatchTheDump(const Scene& scene, LightingStrategy strategy) {
             for (int x = 0; x < w; ++x) {
                 const std::size_t i = std::size_t(y) * w + x;
                 const Rgb8 got = displayPixel(shown.display, i);
-                const LegendPart legend = view == DisplayView::LightCount ? legendPartOf(x, y, w, h) : LegendPart::None;
+                const bool heatmap = view == DisplayView::LightCount || view == DisplayView::Shadowed;
+                const LegendPart legend = heatmap ? legendPartOf(x, y, w, h) : LegendPart::None;
                 if (legend == LegendPart::Labels) {  // black, or white where a digit is
                     const bool black = got == Rgb8{0, 0, 0}, white = got == Rgb8{255, 255, 255};
                     EXPECT_TRUE(black || white) << "legend pixel " << x << "," << y;
@@ -189,7 +192,8 @@ void expectViewsMatchTheDump(const Scene& scene, LightingStrategy strategy) {
         EXPECT_EQ(d.pixels_over, 0u) << displayViewName(view) << ": " << d.first;
         std::printf("%s, view %s: %zu of %d pixels one code value off\n", strategyName(strategy),
                     displayViewName(view), differing, w * h);
-        if (view == DisplayView::LightCount && w >= kLegendMinWidth && h >= kLegendMinHeight) {
+        if ((view == DisplayView::LightCount || view == DisplayView::Shadowed) && w >= kLegendMinWidth &&
+            h >= kLegendMinHeight) {
             EXPECT_GT(label_pixels, 20u) << "the legend's labels are drawn";
         }
     }
@@ -233,6 +237,34 @@ TEST(DebugViewPass, TheHeatmapSpansManyLightsAndMarksMoreThanTheScaleInWhite) {
     ASSERT_TRUE(shown) << shown.error().message;
     const std::size_t centre = std::size_t(kHeight / 2) * kWidth + kWidth / 2;  // the floor
     EXPECT_EQ(displayPixel(shown->display, centre), (Rgb8{255, 255, 255}));
+}
+
+TEST(DebugViewPass, TheShadowedViewIsTheDumpsShadowedCount) {
+    // The showcase with every light casting: the views against the same frame's dump, where
+    // `shadowed` counts the occluding lights (the ramp ends at the lights that cast).
+    Scene scene = showcase();
+    std::size_t casting = 0;
+    for (Light& l : scene.lights)
+        if (lightKind(l.type).shadows) {
+            l.shadow.casts = true;
+            l.shadow.map_size = 256;
+            ++casting;
+        }
+    ASSERT_GE(casting, 2u);
+    for (LightingStrategy strategy : {LightingStrategy::DeferredNaive, LightingStrategy::Volumes, LightingStrategy::Tiled})
+        expectViewsMatchTheDump(scene, strategy);
+    // Not vacuous: some pixels are occluded from one light, some from more than one.
+    RenderOptions options;
+    options.dump = true;
+    const FrameResult dumped = renderOrFail(scene, options);
+    ASSERT_TRUE(dumped.dump.has_value());
+    std::size_t one = 0, more = 0;
+    for (std::size_t i = 1; i < dumped.dump->light_count.size(); i += 4) {
+        one += dumped.dump->light_count[i] == 1.0f;
+        more += dumped.dump->light_count[i] > 1.0f;
+    }
+    EXPECT_GT(one, 100u);
+    EXPECT_GT(more, 0u);
 }
 
 TEST(DisplayTargets, ResizedFramesMatchFreshOnesAtTheNewSize) {

@@ -27,6 +27,7 @@ using Rgb8 = std::array<int, 3>;
 struct ViewScales {
     glm::dvec3 box_min{0.0}, box_max{0.0};
     double depth_near = 0.0, depth_far = 0.0, light_scale = 1.0;
+    double shadow_scale = 1.0;  // shadowed: the lights that cast (each kept one gets a map), at least 1
     ToneMapping encoding;
 };
 
@@ -47,6 +48,9 @@ inline ViewScales viewScalesOf(const Scene& scene, const Camera& camera, std::si
     s.depth_far = zc + r;
     if (!(s.depth_far > s.depth_near)) s.depth_far = s.depth_near + std::max(r, camera.near);
     s.light_scale = double(std::max<std::size_t>(lights, 1));
+    std::size_t casting = 0;
+    for (const Light& l : scene.lights) casting += l.shadow.casts;
+    s.shadow_scale = double(std::max<std::size_t>(casting, 1));
     s.encoding = {scene.image.tonemap, scene.image.exposure};
     return s;
 }
@@ -58,6 +62,7 @@ struct DumpPixel {
     double material = -1.0;
     glm::dvec3 ambient{0.0}, diffuse{0.0}, specular{0.0};
     double lights = 0.0;
+    double shadowed = 0.0;  // SPEC 7's shadowed: 0 where no light casts
     bool surface() const { return material >= 0.0; }
 };
 
@@ -98,9 +103,12 @@ inline Rgb8 expectedDisplay(DisplayView view, const DumpPixel& p, const ViewScal
         case DisplayView::Ambient: return encoded(p.ambient);
         case DisplayView::Diffuse: return encoded(p.diffuse);
         case DisplayView::Specular: return encoded(p.specular);
-        case DisplayView::LightCount: {
-            if (!(p.lights > 0.0)) return {0, 0, 0};
-            const double t = std::log2(1.0 + p.lights) / std::log2(1.0 + s.light_scale);
+        case DisplayView::LightCount:
+        case DisplayView::Shadowed: {
+            const double c = view == DisplayView::LightCount ? p.lights : p.shadowed;
+            const double scale = view == DisplayView::LightCount ? s.light_scale : s.shadow_scale;
+            if (!(c > 0.0)) return {0, 0, 0};
+            const double t = std::log2(1.0 + c) / std::log2(1.0 + scale);
             return t > 1.0 ? Rgb8{255, 255, 255} : code8(heatRamp(t));
         }
         case DisplayView::Final: break;

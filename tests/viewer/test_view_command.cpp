@@ -129,6 +129,9 @@ DumpPixel dumpPixel(const ChannelImage& dump, std::size_t i) {
     p.diffuse = rgb("diffuse.", "R", "G", "B");
     p.specular = rgb("specular.", "R", "G", "B");
     p.lights = at("lights.X");
+    // Written only when a light casts (SPEC 7); the view shows 0 otherwise.
+    const ImageChannel* shadowed = dump.find("shadowed.X");
+    p.shadowed = shadowed ? double(shadowed->values[i]) : 0.0;
     return p;
 }
 
@@ -144,7 +147,9 @@ void expectViewMatchesDump(const std::string& screenshot, const ChannelImage& du
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const std::size_t i = std::size_t(y) * w + x;
-            const LegendPart legend = view == DisplayView::LightCount ? legendPartOf(x, y, w, h) : LegendPart::None;
+            const LegendPart legend = view == DisplayView::LightCount || view == DisplayView::Shadowed
+                                          ? legendPartOf(x, y, w, h)
+                                          : LegendPart::None;
             if (legend == LegendPart::Labels) {  // black, or white where a digit is
                 label_pixels += got[i] == Rgb8{255, 255, 255};
                 addPixel(d, x, y, got[i], got[i] == Rgb8{255, 255, 255} ? got[i] : Rgb8{0, 0, 0}, kTolerance);
@@ -157,7 +162,7 @@ void expectViewMatchesDump(const std::string& screenshot, const ChannelImage& du
     std::printf("view %s: largest difference %d/255, %zu pixels over %d/255\n", displayViewName(view), d.largest,
                 d.pixels_over, kTolerance);
     EXPECT_LE(double(d.pixels_over), kShareAllowed * double(w) * h) << displayViewName(view) << ": " << d.first;
-    if (view == DisplayView::LightCount) {
+    if (view == DisplayView::LightCount || view == DisplayView::Shadowed) {
         EXPECT_GT(label_pixels, 20u) << "the legend's labels are drawn";
     }
 }
