@@ -174,6 +174,10 @@ void planFrameShadows(FramePlan& plan, std::span<const Light> lights, const View
                                 " shadow maps (their records fill one uniform block)");
     if (plan.shadow_maps.empty()) return;
     plan.features.shadows = true;
+    // The casting lights come first in each kind's run (lighting/light_list.h): a run that
+    // ends past its casting lights holds lights that cast none.
+    for (std::size_t k = 0; k < kLightKindCount; ++k)
+        if (plan.lights.casting_ends[k] < plan.lights.ends[k]) plan.features.unshadowed = true;
     // A perspective map covers a cone of at most 85 degrees (frame/shadow_plan.cpp).
     std::vector<std::size_t> wide;
     for (const ShadowMap& m : plan.shadow_maps.maps)

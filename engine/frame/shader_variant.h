@@ -34,7 +34,10 @@ namespace gbr {
     X(write_ids, "GBR_WRITE_IDS", "ids")       /* the geometry pass writes object/primitive ids */          \
     X(write_terms, "GBR_WRITE_TERMS", "terms") /* lighting also writes its four terms (dumps) */            \
     X(long_light_loops, "GBR_LONG_LIGHT_LOOPS", "long-light-loops")                                    \
-    X(shadows, "GBR_HAS_SHADOWS", "shadows") /* some light of the frame has a shadow map (SPEC 4.5) */
+    X(shadows, "GBR_HAS_SHADOWS", "shadows") /* some light of the frame has a shadow map (SPEC 4.5) */  \
+    /* with shadows, some light casts none: each kind's casting lights get loops of their own, */       \
+    /* and the other lights' loops have no lookup (shaders/common/shading.glsl) */                     \
+    X(unshadowed, "GBR_HAS_UNSHADOWED", "unshadowed")
 
 struct ShaderFeatures {
 #define GBR_SHADER_FEATURE_MEMBER(member, define, name) bool member = false;

@@ -14,7 +14,7 @@
 //
 // Variant defines (from ShaderFeatures, engine/frame/shader_variant.h): GBR_HAS_DIRECTIONAL,
 // GBR_HAS_POINT, GBR_HAS_SPOT, GBR_HAS_SPECULAR, GBR_HAS_TOON,
-// GBR_HAS_METALLIC_ROUGHNESS_TEXTURE.
+// GBR_HAS_METALLIC_ROUGHNESS_TEXTURE, GBR_HAS_SHADOWS, GBR_HAS_UNSHADOWED.
 //
 // The constants shared with the C++ (GBR_USE_EXPONENT, GBR_MIN_ATTENUATION,
 // GBR_MIN_SQUARED_LENGTH, GBR_MAX_FLOAT, GBR_ON_THE_POINT, GBR_MIN_COS_INCIDENCE,
@@ -442,10 +442,15 @@ void addReachingLightsIn(uint kind, uint begin, uint end, Surface s, GpuMaterial
     }
 }
 
+// A loop runs its body at least once on llvmpipe (masked, when no lane has work), so the split
+// costs one evaluation per kind where a range is empty: only frames with lights that cast none
+// (GBR_HAS_UNSHADOWED) split; where every light casts, one loop looks up every light.
 void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
-#ifdef GBR_HAS_SHADOWS
+#if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
     addReachingLightsIn(kind, lightsBegin(kind), castingEnd(kind), s, m, terms, true);
     addReachingLightsIn(kind, castingEnd(kind), lightsEnd(kind), s, m, terms, false);
+#elif defined(GBR_HAS_SHADOWS)
+    addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, true);
 #else
     addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, false);
 #endif
@@ -454,9 +459,11 @@ void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms 
 #ifdef GBR_HAS_DIRECTIONAL
 // Every directional light, the casting ones (first in the run) with the lookup.
 void addDirectionalLightsOfKind(Surface s, GpuMaterial m, inout LightingTerms terms) {
-#ifdef GBR_HAS_SHADOWS
+#if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
     addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), castingEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
     addDirectionalLights(castingEnd(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
+#elif defined(GBR_HAS_SHADOWS)
+    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
 #else
     addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
 #endif
