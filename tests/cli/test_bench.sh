@@ -85,6 +85,28 @@ for r in rows:
 table = list(csv.DictReader(open(sys.argv[2])))
 assert [int(t["shadow_misclassified"]) for t in table] == [r["shadow_error"]["misclassified_pixels"] for r in rows]
 PY
+# --shadowed-spots: N spots and an added directional light cast and move every frame, so each
+# timed frame draws all N + 1 maps again (counted by the frame's own stats, not timed); with
+# --shadows off the same lights (one more than the count) move and cast nothing.
+expect_exit 0 "bench --shadowed-spots 2" -- "$GBR" bench --size 64x36 --lights 16 --shadowed-spots 2 --frames 2 --warmup 1 --strategies deferred-naive,tiled --out "$WORK/ss" --quiet
+expect_exit 0 "bench --shadowed-spots 2 --shadows off" -- "$GBR" bench --size 64x36 --lights 16 --shadowed-spots 2 --shadows off --frames 2 --warmup 1 --strategies deferred-naive --out "$WORK/ss-off" --quiet
+python3 - "$WORK/ss" "$WORK/ss-off" <<'PY' && pass "shadowed spots: 3 maps drawn per frame, ms per map reported; none with --shadows off" || fail "shadowed spots"
+import csv, json, sys
+on = json.load(open(sys.argv[1] + "/bench.json"))["rows"]
+off = json.load(open(sys.argv[2] + "/bench.json"))["rows"]
+assert len(on) == 2 and len(off) == 1, (on, off)
+for r in on:
+    assert r["lights"] == 17, r
+    assert r["shadow_maps_rendered"] == 3, r
+    assert r["shadow_ms_per_map"] > 0, r
+for r in off:
+    assert r["lights"] == 17 and r["shadow_maps_rendered"] == 0 and r["shadow_ms_per_map"] is None, r
+    assert "shadow-maps" not in r["pass_ms"] or r["pass_ms"]["shadow-maps"] < 1, r
+rows = list(csv.DictReader(open(sys.argv[1] + "/bench.csv")))
+assert [float(r["shadow_maps_rendered"]) for r in rows] == [3.0, 3.0], rows
+assert all(float(r["shadow_ms_per_map"]) > 0 for r in rows), rows
+PY
+expect_exit 2 "bad --shadowed-spots" -- "$GBR" bench --shadowed-spots 204 --out "$WORK/d"
 expect_exit 2 "bad --shadow-sizes" -- "$GBR" bench --sweep --shadow-sizes 256,1000 --out "$WORK/d"
 expect_stderr "--shadow-sizes: '1000' is not a power of two" "the message names the size"
 expect_exit 2 "bad --shadow-filters" -- "$GBR" bench --sweep --shadow-filters hard,soft --out "$WORK/d"

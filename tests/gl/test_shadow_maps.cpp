@@ -440,7 +440,9 @@ TEST(ShadowMaps, AThinWallLetsNoLightThrough) {
 // Every strategy shades through the one lookup with the same maps: the radiance agrees with
 // deferred-naive's to 1e-5 of the peak (float rounding of the different loops' sums), with a
 // spot, a point and a directional light casting shadows, and a transparent pane receiving them.
-TEST(ShadowMaps, AllStrategiesAgreeWithShadowsOn) {
+// A sphere, a box, a floor and a transparent pane under a shadowed directional light, spot
+// and point light.
+Scene strategiesScene() {
     Scene s = emptyScene(160, 90);
     lookAt(s, {3.0, 4.0, 6.0}, {0.0, 0.3, 0.0});
     s.ambient = {0.05, 0.05, 0.05};
@@ -466,7 +468,12 @@ TEST(ShadowMaps, AllStrategiesAgreeWithShadowsOn) {
     Light lamp = point({1.5, 2.0, -1.0}, 256);
     lamp.range = 6.0;
     s.lights.push_back(lamp);
+    return s;
+}
 
+// Every strategy against deferred-naive with the same maps, to 1e-5 of the peak radiance
+// (float rounding of the same sums in another order, as without shadows).
+void expectStrategiesAgree(const Scene& s) {
     RenderOptions options;
     options.strategy = LightingStrategy::DeferredNaive;
     options.dump = true;
@@ -489,6 +496,35 @@ TEST(ShadowMaps, AllStrategiesAgreeWithShadowsOn) {
             worst = std::max(worst, std::abs(f.radiance.pixels[i] - base.radiance.pixels[i]));
         EXPECT_LE(worst, 1e-5f * peak) << strategyName(strategy);
     }
+}
+
+TEST(ShadowMaps, AllStrategiesAgreeWithShadowsOn) {
+    const Scene s = strategiesScene();
+    const FrameResult f = renderOrFail(s);
+    EXPECT_FALSE(f.plan.features.unshadowed) << "every light casts: one loop per kind";
+    expectStrategiesAgree(s);
+}
+
+// Lights that cast nothing beside casting ones of every kind, listed before them: the light
+// list puts each kind's casting lights first, forward and deferred-naive loop over the two
+// ranges apart (the second without the lookup), while tiled, clustered and volumes test each
+// light's map index. Both must give the same image.
+TEST(ShadowMaps, AllStrategiesAgreeWithLightsThatCastNoneBesideCastingOnes) {
+    Scene s = strategiesScene();
+    std::vector<Light> plain = {directional({-0.5, -1.0, 0.2}, 512), spot({1.5, 3.0, 1.5}, {0.0, 0.0, 0.0}, 30.0, 512),
+                                point({-1.0, 1.5, -1.5}, 256)};
+    for (Light& l : plain) {
+        l.shadow.casts = false;
+        l.intensity *= 0.5;
+    }
+    s.lights.insert(s.lights.begin(), plain.begin(), plain.end());
+    const FrameResult f = renderOrFail(s);
+    EXPECT_TRUE(f.plan.features.unshadowed);
+    EXPECT_EQ(f.plan.shadow_maps.maps.size(), 3u);
+    for (std::size_t k = 0; k < kLightKindCount; ++k)
+        EXPECT_EQ(f.plan.lights.casting_ends[k], (k == 0 ? 0u : f.plan.lights.ends[k - 1]) + 1u) << "kind " << k;
+    for (const ShadowMap& m : f.plan.shadow_maps.maps) EXPECT_GE(m.scene_light, 3u) << "only the casting lights";
+    expectStrategiesAgree(s);
 }
 
 // The maps persist across frames: a steady frame, or one whose camera moved, draws no map (a

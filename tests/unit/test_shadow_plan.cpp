@@ -38,6 +38,44 @@ Planned plan(const std::vector<Light>& lights, std::size_t budget) {
 
 constexpr std::size_t kMB = std::size_t(1) << 20;
 
+// The light list puts each kind's casting lights first, in input order, then the others:
+// the shaders give [begin, casting_ends) the lookup and the rest none.
+TEST(ShadowPlan, TheLightListPutsEachKindsCastingLightsFirst) {
+    Light plain_spot = spotLight(0.0, 512);
+    plain_spot.shadow.casts = false;
+    Light point;
+    point.position = {0.0, 2.0, 0.0};
+    Light casting_point = point;
+    casting_point.shadow.casts = true;
+    // Input: plain spot 0, casting spot 1, plain point 2, casting point 3, casting spot 4.
+    const std::vector<Light> lights = {plain_spot, spotLight(1.0, 512), point, casting_point, spotLight(2.0, 256)};
+    const Planned p = plan(lights, 512 * kMB);
+    const std::vector<std::uint32_t> want_source = {3, 2, 1, 4, 0};  // points, then spots
+    EXPECT_EQ(p.list.source, want_source);
+    EXPECT_EQ(p.list.casting_ends[kindIndex(LightType::Directional)], 0u);
+    EXPECT_EQ(p.list.casting_ends[kindIndex(LightType::Point)], 1u);
+    EXPECT_EQ(p.list.casting_ends[kindIndex(LightType::Spot)], 4u);
+    ASSERT_EQ(p.plan.maps.size(), 3u);
+    for (std::size_t i = 0; i < p.list.lights.size(); ++i)
+        EXPECT_EQ(p.list.lights[i].extras.x >= 0.0f, lights[p.list.source[i]].shadow.casts) << i;
+}
+
+// The records fill one uniform block: past kMaxShadowMaps casting lights the rest get none,
+// and the cut says why (not the budget).
+TEST(ShadowPlan, LightsPastTheMostMapsAFrameHasGetNoneAndAreNamed) {
+    std::vector<Light> lights;
+    for (int i = 0; i < kMaxShadowMaps + 2; ++i) lights.push_back(spotLight(0.01 * i, 64));
+    const Planned p = plan(lights, 512 * kMB);
+    EXPECT_EQ(p.plan.maps.size(), std::size_t(kMaxShadowMaps));
+    EXPECT_EQ(p.plan.records.size(), std::size_t(kMaxShadowMaps) * kShadowRecordVec4s);
+    ASSERT_EQ(p.plan.cuts.size(), 2u);
+    for (const ShadowBudgetCut& c : p.plan.cuts) {
+        EXPECT_TRUE(c.map_limit);
+        EXPECT_EQ(c.given, 0);
+        EXPECT_GE(c.scene_light, std::size_t(kMaxShadowMaps));
+    }
+}
+
 TEST(ShadowPlan, EveryCastingLightGetsAMapAndItsIndex) {
     std::vector<Light> lights = {spotLight(0.0, 512), spotLight(1.0, 256)};
     Light point;
