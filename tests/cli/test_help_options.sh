@@ -50,7 +50,7 @@ SAMPLE = {
     "--size": "16x9", "--camera": "auto", "--stats": W("stats.json"), "--screenshot": W("shot.png"),
     "--lights": "3", "--frames": "1", "--warmup": "1", "--out": W("bench2"), "--error-size": "16x9",
     "--max-abs": "1", "--min-psnr": "1", "--samples": "2", "--budget-s": "60", "--threads": "1",
-    "--shard": "1/2", "--merge": W("bench"),
+    "--shard": "1/2", "--merge": W("bench"), "--shadowed-spots": "1",
 }
 # Values for TEXT options whose namesake elsewhere is a number (render's --exposure X|auto, diff's
 # --exposure FLOAT=1, which takes its default).
