@@ -31,29 +31,51 @@ uint lightCell(ivec2 pixel, float depth) {
 }
 
 // For list entry k of `list` (offset, count) as bit 0: x whether its light reaches p, y
-// whether it is a spot light; entries from the list's end on count as (0, 0).
-uvec2 listedBits(uvec2 list, uint k, vec3 p) {
-    if (k >= list.y) return uvec2(0u);
+// whether it is a spot light, z whether it casts a shadow (with GBR_HAS_UNSHADOWED: each
+// kind's casting lights come first in its run, common/shading.glsl castingEnd); entries from
+// the list's end on count as (0, 0, 0).
+uvec3 listedBits(uvec2 list, uint k, vec3 p) {
+    if (k >= list.y) return uvec3(0u);
     uint index = listedLight(list.x + k);
-    return uvec2(insideReach(index, p), uint(index >= lightsBegin(GBR_LIGHT_SPOT)));
+    bool spot = index >= lightsBegin(GBR_LIGHT_SPOT);
+#if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
+    uint casts = uint(index < castingEnd(spot ? GBR_LIGHT_SPOT : GBR_LIGHT_POINT));
+#else
+    uint casts = 0u;
+#endif
+    return uvec3(insideReach(index, p), uint(spot), casts);
 }
 
 // listedBits of entries k .. k + 3 as bits 0 .. 3, written out (no loop) so that the
 // long form's loop takes a quarter of the iterations (see addReachingLights).
-uvec2 listedBits4(uvec2 list, uint k, vec3 p) {
+uvec3 listedBits4(uvec2 list, uint k, vec3 p) {
     return listedBits(list, k, p) | listedBits(list, k + 1u, p) << 1 | listedBits(list, k + 2u, p) << 2 |
            listedBits(list, k + 3u, p) << 3;
 }
 
 // Evaluates list entries base + j for the set bits j of `bits`, lowest first, as lights of
-// `kind` (a constant at each call, so the point lights' loop has no cone).
-void addListedLights(uint base, uint bits, uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
+// `kind` (a constant at each call, so the point lights' loop has no cone); `may_cast` (a
+// constant) false compiles the shadow lookup out.
+void addListedLights(uint base, uint bits, uint kind, Surface s, GpuMaterial m, inout LightingTerms terms,
+                     bool may_cast) {
     while (bits != 0u) {
-        addLocalLight(lightAt(listedLight(base + takeLowestBit(bits))), kind, s, m, terms);
+        addLocalLight(lightAt(listedLight(base + takeLowestBit(bits))), kind, s, m, terms, may_cast);
 #ifdef GBR_LONG_LIGHT_LOOPS
-        if (bits != 0u) addLocalLight(lightAt(listedLight(base + takeLowestBit(bits))), kind, s, m, terms);
+        if (bits != 0u) addLocalLight(lightAt(listedLight(base + takeLowestBit(bits))), kind, s, m, terms, may_cast);
 #endif
     }
+}
+
+// A group's reaching lights of one kind: with GBR_HAS_UNSHADOWED the casting ones (lower
+// indices, so the order stays ascending) with the lookup, then the others without it.
+void addListedLightsOfKind(uint base, uint reaching, uint casting, uint kind, Surface s, GpuMaterial m,
+                           inout LightingTerms terms) {
+#if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
+    addListedLights(base, reaching & casting, kind, s, m, terms, true);
+    addListedLights(base, reaching & ~casting, kind, s, m, terms, false);
+#else
+    addListedLights(base, reaching, kind, s, m, terms, true);
+#endif
 }
 
 // shadeAllLights with the cell's list instead of every light; `evaluated` counts the lights
@@ -72,7 +94,7 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
     // its spot lights, and evaluating a group's points, then its spots keeps the order.
     uvec2 list = texelFetch(u_light_cells, int(cell)).xy;
     for (uint first = 0u; first < list.y; first += 32u) {
-        uvec2 bits = uvec2(0u);  // x: reaching, y: spot lights
+        uvec3 bits = uvec3(0u);  // x: reaching, y: spot lights, z: casting
 #ifdef GBR_LONG_LIGHT_LOOPS
         for (uint j = 0u; j < 32u; j += 4u) bits |= listedBits4(list, first + j, s.position) << j;
 #else
@@ -80,10 +102,10 @@ LightingTerms shadeListedLights(Surface s, uint cell, out uint evaluated) {
         for (uint j = 0u; j < count; ++j) bits |= listedBits(list, first + j, s.position) << j;
 #endif
 #ifdef GBR_HAS_POINT
-        addListedLights(list.x + first, bits.x & ~bits.y, GBR_LIGHT_POINT, s, m, terms);
+        addListedLightsOfKind(list.x + first, bits.x & ~bits.y, bits.z, GBR_LIGHT_POINT, s, m, terms);
 #endif
 #ifdef GBR_HAS_SPOT
-        addListedLights(list.x + first, bits.x & bits.y, GBR_LIGHT_SPOT, s, m, terms);
+        addListedLightsOfKind(list.x + first, bits.x & bits.y, bits.z, GBR_LIGHT_SPOT, s, m, terms);
 #endif
     }
     evaluated += list.y;
