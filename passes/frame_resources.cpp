@@ -2,13 +2,14 @@
 
 #include "passes/bindings.h"
 
+#include <algorithm>
 #include <span>
 
 namespace gbr {
 
 void FrameResources::update(const LightList& lights, const ViewSetup& view, const glm::dvec3& ambient,
                             double environment, const glm::dvec3& background, double cutoff,
-                            const std::vector<glm::vec4>& shadow_records) {
+                            const ShadowPlan& shadows) {
     FrameUniforms u{};
     u.projection = glm::mat4(view.projection);
     u.inverse_projection = glm::mat4(glm::inverse(view.projection));
@@ -25,10 +26,17 @@ void FrameResources::update(const LightList& lights, const ViewSetup& view, cons
     lights_.upload("light list", GL_RGBA32F, lights.lights.data(), lights.lights.size() * sizeof(GpuLight));
     reach_.upload("light reach spheres", GL_RGBA32F, lights.reach_spheres.data(),
                   lights.reach_spheres.size() * sizeof(glm::vec4));
-    has_shadow_records_ = !shadow_records.empty();
-    if (has_shadow_records_)
-        shadow_records_.upload("shadow map records", GL_RGBA32F, shadow_records.data(),
-                               shadow_records.size() * sizeof(glm::vec4));
+    // The block is declared at its full size (kMaxShadowMaps records), so the buffer has it too:
+    // a bound range smaller than the block is undefined behaviour in GL.
+    const std::vector<glm::vec4>& records = shadows.records;
+    if (!records.empty()) {
+        if (!shadow_records_)
+            shadow_records_ = gl::Buffer::create("shadow map records", kShadowBlockBytes, nullptr, true);
+        std::uint32_t ends[4] = {0, 0, 0, 0};
+        for (std::size_t k = 0; k < kLightKindCount; ++k) ends[k] = lights.casting_ends[k];
+        shadow_records_.update(0, sizeof ends, ends);
+        shadow_records_.update(16, std::min(records.size(), kShadowRecordsCapacity) * sizeof(glm::vec4), records.data());
+    }
     const std::uint32_t zero[2] = {0, 0};
     if (!counters_) counters_ = gl::Buffer::create("pixel-light pair counters", sizeof zero, nullptr, true);
     counters_.update(0, sizeof zero, zero);
@@ -44,8 +52,8 @@ void FrameResources::bind(const SceneResources& scene, TargetPool& pool) const {
     pool.importTable(resource::kLights, lights_);
     pool.importTable(resource::kLightReach, reach_);
     pool.importTable(resource::kMaterials, scene.materials);
-    if (has_shadow_records_) pool.importTable(resource::kShadowRecords, shadow_records_);
     uniforms_.bindBase(GL_UNIFORM_BUFFER, binding::kFrame);
+    if (shadow_records_) shadow_records_.bindBase(GL_UNIFORM_BUFFER, binding::kShadowRecords);
     counters_.bindBase(GL_SHADER_STORAGE_BUFFER, binding::kCounters);
 }
 

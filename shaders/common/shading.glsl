@@ -14,7 +14,7 @@
 //
 // Variant defines (from ShaderFeatures, engine/frame/shader_variant.h): GBR_HAS_DIRECTIONAL,
 // GBR_HAS_POINT, GBR_HAS_SPOT, GBR_HAS_SPECULAR, GBR_HAS_TOON,
-// GBR_HAS_METALLIC_ROUGHNESS_TEXTURE.
+// GBR_HAS_METALLIC_ROUGHNESS_TEXTURE, GBR_HAS_SHADOWS, GBR_HAS_UNSHADOWED.
 //
 // The constants shared with the C++ (GBR_USE_EXPONENT, GBR_MIN_ATTENUATION,
 // GBR_MIN_SQUARED_LENGTH, GBR_MAX_FLOAT, GBR_ON_THE_POINT, GBR_MIN_COS_INCIDENCE,
@@ -181,24 +181,28 @@ vec3 travelDirection(vec3 from_light, float d, vec3 normal) {
 #ifdef GBR_HAS_SHADOWS
 // The shadow maps (passes/shadow_pass.h): one R32F 2D array of every map's layers, each map in
 // the lower-left `size` x `size` texels of its layers, and per map a record of
-// GBR_SHADOW_RECORD_TEXELS texels (engine/frame/shadow_plan.h, planShadowMaps):
-//   0..3 shading space -> the map's clip space (spot, directional), 4..7 shading space -> the
-//   light's space (the distances), 8: (kind, size, size / array side, first layer),
-//   9: (texel footprint factor, comparisons per side, near, 0). Kinds as ShadowMapKind.
-layout(binding = GBR_UNIT_SHADOW_RECORDS) uniform samplerBuffer u_shadow_records;
+// GBR_SHADOW_RECORD_VEC4S vec4s in a uniform block (engine/frame/shadow_plan.h, planShadowMaps):
+//   0..2 the rows of the affine map from shading space to the light's space (the distances),
+//   3: (kind, size, first layer, uv scale), 4: (texel footprint factor, comparisons per side,
+//   near, 0). Kinds as ShadowMapKind. A uniform block, not a buffer texture: llvmpipe reads a
+// block with plain loads, where each buffer-texture texel is a texture fetch of its own
+// (docs/benchmarks.md, "Shadow maps: what a shadowed frame costs").
+const int GBR_SHADOW_RECORD_VEC4S = 5;  // kShadowRecordVec4s
+const int GBR_MAX_SHADOW_MAPS = 204;    // kMaxShadowMaps
+layout(std140, binding = GBR_BINDING_SHADOW_RECORDS) uniform ShadowRecords {
+    // Within each kind's run of the light table the casting lights come first
+    // (lighting/light_list.h, LightList::casting_ends): lights [lightsBegin(k), this[k]) cast.
+    uvec4 u_shadow_casting_ends;
+    vec4 u_shadow_records[GBR_MAX_SHADOW_MAPS * GBR_SHADOW_RECORD_VEC4S];
+};
+uint castingEnd(uint kind) { return u_shadow_casting_ends[kind]; }
 layout(binding = GBR_UNIT_SHADOW_MAPS) uniform sampler2DArray u_shadow_maps;
-const int GBR_SHADOW_RECORD_TEXELS = 10;
 const float GBR_SHADOW_PERSPECTIVE = 0.0;
 const float GBR_SHADOW_CUBE = 1.0;
 const float GBR_SHADOW_ORTHOGRAPHIC = 2.0;
 
 // `shadowed` of SPEC 7 for the dump: the lights with I_e > 0 whose V < 0.5 at this pixel.
 uint g_shadowed_lights = 0u;
-
-mat4 shadowMatrix(int t) {
-    return mat4(texelFetch(u_shadow_records, t), texelFetch(u_shadow_records, t + 1),
-                texelFetch(u_shadow_records, t + 2), texelFetch(u_shadow_records, t + 3));
-}
 
 // A direction's face (0..5: +X -X +Y -Y +Z -Z) and its place on it in [0, 1]^2, by GL's table
 // of major axes (GL 4.5 core, table 8.19): the texel frame/view.h's cubeFaceView drew it in.
@@ -228,10 +232,12 @@ vec2 cubeFaceCoordinates(vec3 d, out int face) {
 // spans across the kernel (the slope term). `hard` compares once (V is 0 or 1); `pcf` averages
 // taps x taps comparisons centred on the receiver's texel.
 float shadowMapVisibility(int map, Surface s, vec3 l) {
-    int t = map * GBR_SHADOW_RECORD_TEXELS;
-    vec4 info = texelFetch(u_shadow_records, t + 8);
-    vec4 bias = texelFetch(u_shadow_records, t + 9);
-    mat4 to_light = shadowMatrix(t + 4);
+    int t = map * GBR_SHADOW_RECORD_VEC4S;
+    vec4 row0 = u_shadow_records[t];
+    vec4 row1 = u_shadow_records[t + 1];
+    vec4 row2 = u_shadow_records[t + 2];
+    vec4 info = u_shadow_records[t + 3];
+    vec4 bias = u_shadow_records[t + 4];
     float kind = info.x;
     float size = info.y;
     float taps = bias.y;
@@ -244,27 +250,27 @@ float shadowMapVisibility(int map, Surface s, vec3 l) {
     }
     cos_theta = max(cos_theta, 0.01);  // tan(theta) at most 100 (89.4 degrees)
     float tan_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0)) / cos_theta;
-    vec3 q0 = (to_light * vec4(s.position, 1.0)).xyz;
+    vec4 p0 = vec4(s.position, 1.0);
+    vec3 q0 = vec3(dot(row0, p0), dot(row1, p0), dot(row2, p0));
     vec3 aq = abs(q0);
     float axial = kind == GBR_SHADOW_PERSPECTIVE ? -q0.z
                 : kind == GBR_SHADOW_CUBE        ? max(aq.x, max(aq.y, aq.z))
                                                  : 1.0;
     float footprint = bias.x * max(axial, 0.0);  // the texel's width at the receiver
-    vec3 p = s.position + n * (0.5 * (1.0 + radius) * footprint);
-    vec3 q = (to_light * vec4(p, 1.0)).xyz;
+    // The receiver moved along n, in the light's space: the transform is affine.
+    vec3 q = q0 + (0.5 * (1.0 + radius) * footprint) * vec3(dot(row0.xyz, n), dot(row1.xyz, n), dot(row2.xyz, n));
     float distance = kind == GBR_SHADOW_ORTHOGRAPHIC ? -q.z : length(q);
     // The slope term, and the float rounding of the stored and the computed distance.
     float reference = distance - (radius + 0.7072) * footprint * tan_theta - 4e-6 * abs(distance);
     vec2 uv;
-    int layer = int(info.w);
+    int layer = int(info.z);
     if (kind == GBR_SHADOW_CUBE) {
         int face;
         uv = cubeFaceCoordinates(q, face);
         layer += face;
     } else {
-        vec4 c = shadowMatrix(t) * vec4(p, 1.0);
-        if (c.w <= 0.0) return 1.0;  // behind a spot light: outside its cone
-        uv = 0.5 * (c.xy / c.w + 1.0);
+        if (kind == GBR_SHADOW_PERSPECTIVE && q.z >= 0.0) return 1.0;  // behind a spot light: outside its cone
+        uv = 0.5 * (q.xy * (kind == GBR_SHADOW_PERSPECTIVE ? info.w / -q.z : info.w) + 1.0);
     }
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;  // outside the map
     ivec2 centre = ivec2(min(floor(uv * size), vec2(size - 1.0)));
@@ -284,10 +290,14 @@ float shadowMapVisibility(int map, Surface s, vec3 l) {
 // light record's extras.x names its shadow map (-1: none). Counts the occluded lights that
 // reach into `shadowed` (SPEC 7). The reference (engine/reference/shading.cpp) traces exact
 // shadow rays in its place.
-float lightVisibility(GpuLight light, Surface s, vec3 l, bool reaches) {
+//
+// `may_cast` false (a constant at the loops over the lights that cast none) compiles the lookup
+// out: llvmpipe runs both sides of a branch on its masked SIMD lanes, so a test of the map index
+// alone would still pay for the lookup.
+float lightVisibility(GpuLight light, Surface s, vec3 l, bool reaches, bool may_cast) {
 #ifdef GBR_HAS_SHADOWS
     int map = int(light.extras.x);
-    if (map < 0 || !reaches) return 1.0;
+    if (!may_cast || map < 0 || !reaches) return 1.0;
     float v = shadowMapVisibility(map, s, l);
     if (v < 0.5) ++g_shadowed_lights;
     return v;
@@ -328,7 +338,7 @@ void addDirectLight(vec3 l, vec3 intensity, float scale, Surface s, GpuMaterial 
 // A light of a positioned kind (GBR_LIGHT_POINT, GBR_LIGHT_SPOT; a constant at every call
 // but the light volumes', so each call compiles only its kind's factors).
 void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
-                   inout LightingTerms terms) {
+                   inout LightingTerms terms, bool may_cast) {
     vec3 from_light = s.position - light.position_range.xyz;
     float d = length(from_light);
     bool on_the_point = lightOnThePoint(d, s.position);
@@ -344,7 +354,7 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
     vec3 l = travelDirection(from_light, d, s.normal);
     float scale = falloff * rangeWindow(light.position_range.w, d);
     if (kind == GBR_LIGHT_SPOT) scale *= spotCone(light, l);
-    float v = lightVisibility(light, s, l, scale * largest > 0.0);
+    float v = lightVisibility(light, s, l, scale * largest > 0.0, may_cast);
 #ifdef GBR_HAS_SHADOWS
     // With shadows the in-plane gate follows the visibility, as in the reference: `shadowed`
     // counts every light with I_e > 0, whichever side of the surface it is on (SPEC 7).
@@ -353,12 +363,28 @@ void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m,
     addDirectLight(l, intensity, scale * v, s, m, terms);
 }
 
+// A light that may cast, whose map (if any) the lookup reads.
+void addLocalLight(GpuLight light, uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    addLocalLight(light, kind, s, m, terms, true);
+}
+
 // A directional light: its direction of travel and intensity, times V.
-void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms) {
+void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms, bool may_cast) {
     vec3 l = light.direction_one_minus_cos_cutoff.xyz;
     vec3 intensity = light.intensity_exponent.rgb;
-    addDirectLight(l, intensity, lightVisibility(light, s, l, max(intensity.r, max(intensity.g, intensity.b)) > 0.0),
+    addDirectLight(l, intensity,
+                   lightVisibility(light, s, l, max(intensity.r, max(intensity.g, intensity.b)) > 0.0, may_cast),
                    s, m, terms);
+}
+
+void addDirectionalLight(GpuLight light, Surface s, GpuMaterial m, inout LightingTerms terms) {
+    addDirectionalLight(light, s, m, terms, true);
+}
+
+// The directional lights [begin, end), all casting or none (`may_cast`, a constant).
+void addDirectionalLights(uint begin, uint end, Surface s, GpuMaterial m, inout LightingTerms terms,
+                          bool may_cast) {
+    for (uint i = begin; i < end; ++i) addDirectionalLight(lightAt(i), s, m, terms, may_cast);
 }
 
 // 1 when p lies inside light `index`'s reach sphere, else 0: outside it the light adds exactly
@@ -394,23 +420,55 @@ uint takeLowestBit(inout uint reaching) {
 // to N / 32 + 2 N for N lights, safe to 32000 (ShaderFeatures::long_light_loops); beyond,
 // GBR_LONG_LIGHT_LOOPS tests 4 lights and evaluates 2 an iteration, N / 32 + N / 4 + N / 2,
 // safe to 84000 lights all reaching one pixel, at about 25% more time per pixel.
-void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
-    uint end = lightsEnd(kind);
-    for (uint first = lightsBegin(kind); first < end; first += 32u) {
+//
+// Lights [begin, end) of the kind, all casting or none (`may_cast`, a constant): with shadows,
+// each kind's casting lights come first in its run and get a loop of their own
+// (addReachingLights), so the lights that cast none run no lookup.
+void addReachingLightsIn(uint kind, uint begin, uint end, Surface s, GpuMaterial m, inout LightingTerms terms,
+                         bool may_cast) {
+    for (uint first = begin; first < end; first += 32u) {
         uint reaching = 0u;
 #ifdef GBR_LONG_LIGHT_LOOPS
         for (uint j = 0u; j < 32u; j += 4u) reaching |= reachBits4(first + j, end, s.position) << j;
         while (reaching != 0u) {
-            addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
-            if (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
+            addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms, may_cast);
+            if (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms, may_cast);
         }
 #else
         uint count = min(32u, end - first);
         for (uint j = 0u; j < count; ++j) reaching |= insideReach(first + j, s.position) << j;
-        while (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms);
+        while (reaching != 0u) addLocalLight(lightAt(first + takeLowestBit(reaching)), kind, s, m, terms, may_cast);
 #endif
     }
 }
+
+// A loop runs its body at least once on llvmpipe (masked, when no lane has work), so the split
+// costs one evaluation per kind where a range is empty: only frames with lights that cast none
+// (GBR_HAS_UNSHADOWED) split; where every light casts, one loop looks up every light.
+void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms terms) {
+#if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
+    addReachingLightsIn(kind, lightsBegin(kind), castingEnd(kind), s, m, terms, true);
+    addReachingLightsIn(kind, castingEnd(kind), lightsEnd(kind), s, m, terms, false);
+#elif defined(GBR_HAS_SHADOWS)
+    addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, true);
+#else
+    addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, false);
+#endif
+}
+
+#ifdef GBR_HAS_DIRECTIONAL
+// Every directional light, the casting ones (first in the run) with the lookup.
+void addDirectionalLightsOfKind(Surface s, GpuMaterial m, inout LightingTerms terms) {
+#if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
+    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), castingEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
+    addDirectionalLights(castingEnd(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
+#elif defined(GBR_HAS_SHADOWS)
+    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
+#else
+    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
+#endif
+}
+#endif
 
 // Lights [begin, end) of the light list, by type; a light-list strategy (tiled,
 // clustered) calls addLight on the indices it kept.
@@ -449,8 +507,7 @@ LightingTerms shadeAllLights(Surface s) {
     GpuMaterial m = surfaceMaterial(s);
     LightingTerms terms = unlitTerms(s, m);
 #ifdef GBR_HAS_DIRECTIONAL
-    for (uint i = lightsBegin(GBR_LIGHT_DIRECTIONAL); i < lightsEnd(GBR_LIGHT_DIRECTIONAL); ++i)
-        addDirectionalLight(lightAt(i), s, m, terms);
+    addDirectionalLightsOfKind(s, m, terms);
 #endif
 #ifdef GBR_HAS_POINT
     addReachingLights(GBR_LIGHT_POINT, s, m, terms);
