@@ -233,29 +233,16 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered,
 // It writes what the fragment lighting pass writes: the radiance (background, alpha 0, where
 // there is no geometry) and, for dumps, the terms.
 void addGpuTiledLightingPass(PassGraph& graph, const FrameContext& frame, LightCullingResult& culling) {
-    const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
-    const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
-    std::vector<std::string> reads;
-    for (const GBufferAttachment& a : present)
-        if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
-    reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
-    addShadowReads(reads, frame);
+    const auto present = lightingAttachments(frame);
     const bool terms = frame.options.dump;
     const int tile = frame.options.tile_size;
     const std::size_t bounded = frame.plan.lights.lights.size() - frame.plan.lights.unboundedEnd();
-    PassDeclaration pass{
-        .name = "lighting",
-        .reads = reads,
-        .writes = {resource::kRadiance},
-        .creates = hdrTargetCreations(terms),
-        .enabled = true,
-        .reason = "strategy tiled, culled on the GPU: a compute workgroup per " + std::to_string(tile) + "x" +
-                  std::to_string(tile) + " px tile bounds its surfaces, lists which of the " +
-                  std::to_string(bounded) + " point and spot light" + (bounded == 1 ? "" : "s") +
-                  " can reach them, " + std::to_string(tile * tile) +
-                  " at a time, and shades its pixels with that list; background pixels not lit",
-    };
-    if (terms) pass.writes.push_back(resource::kTerms);
+    PassDeclaration pass = lightingPassDeclaration(
+        frame, "strategy tiled, culled on the GPU: a compute workgroup per " + std::to_string(tile) + "x" +
+                   std::to_string(tile) + " px tile bounds its surfaces, lists which of the " +
+                   std::to_string(bounded) + " point and spot light" + (bounded == 1 ? "" : "s") +
+                   " can reach them, " + std::to_string(tile * tile) +
+                   " at a time, and shades its pixels with that list; background pixels not lit");
     pass.execute = [&frame, present, terms, tile, bounded, &out = culling](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;
         features.light_lists = 0;

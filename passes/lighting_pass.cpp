@@ -31,20 +31,38 @@ bool lightingEncodesDisplay(const FrameContext& frame) {
            !frame.options.disable_skips && frame.plan.transparent_draws == 0 && !frame.image.outline.has_value();
 }
 
-void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists, bool local_lights,
-                             const LightCullingResult* culling) {
-    if (light_lists > 0 && !culling) throw std::logic_error("lighting pass: light lists without their culling pass");
-    const GBufferLayout& layout = gbufferLayout(frame.plan.layout);
-    const auto present = layout.present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
+std::vector<GBufferAttachment> lightingAttachments(const FrameContext& frame) {
+    return gbufferLayout(frame.plan.layout)
+        .present(frame.plan.features.write_ids, frame.plan.features.emissive_textures);
+}
+
+std::vector<std::string> lightingReads(const FrameContext& frame) {
     std::vector<std::string> reads;
-    for (const GBufferAttachment& a : present)
+    for (const GBufferAttachment& a : lightingAttachments(frame))
         if (a.unit >= 0 || a.location < 0) reads.push_back(a.resource());  // sampled, or the depth
     reads.insert(reads.end(), {resource::kLights, resource::kLightReach, resource::kMaterials});
     addShadowReads(reads, frame);
-    if (light_lists > 0) {
-        reads.push_back(resource::kCulledLightCells);
-        reads.push_back(resource::kCulledLightIndices);
-    }
+    return reads;
+}
+
+PassDeclaration lightingPassDeclaration(const FrameContext& frame, std::string reason) {
+    const bool terms = frame.options.dump;
+    PassDeclaration pass{
+        .name = "lighting",
+        .reads = lightingReads(frame),
+        .writes = {resource::kRadiance},
+        .creates = hdrTargetCreations(terms),
+        .enabled = true,
+        .reason = std::move(reason),
+    };
+    if (terms) pass.writes.push_back(resource::kTerms);
+    return pass;
+}
+
+void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsigned light_lists, bool local_lights,
+                             const LightCullingResult* culling) {
+    if (light_lists > 0 && !culling) throw std::logic_error("lighting pass: light lists without their culling pass");
+    const auto present = lightingAttachments(frame);
     const bool terms = frame.options.dump;
     const bool encode_display = local_lights && lightingEncodesDisplay(frame);
     const std::size_t lights = frame.plan.lights.lights.size();
@@ -55,16 +73,14 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         : light_lists == 0 ? "every pixel loops over all " + std::to_string(lights) + " light" + (lights == 1 ? "" : "s")
                            : std::string("every pixel loops over its ") + (light_lists == 1 ? "tile's" : "cluster's") +
                                  " list";
-    PassDeclaration pass{
-        .name = "lighting",
-        .reads = reads,
-        .writes = {resource::kRadiance},
-        .creates = hdrTargetCreations(terms),
-        .enabled = true,
-        .reason = "strategy " + std::string(strategyName(frame.plan.strategy)) + ": " + what +
-                  ", background pixels not lit" +
-                  (encode_display ? "; writes the display image (exposure, tonemap, sRGB) itself" : ""),
-    };
+    PassDeclaration pass = lightingPassDeclaration(
+        frame, "strategy " + std::string(strategyName(frame.plan.strategy)) + ": " + what +
+                   ", background pixels not lit" +
+                   (encode_display ? "; writes the display image (exposure, tonemap, sRGB) itself" : ""));
+    if (light_lists > 0) {
+        pass.reads.push_back(resource::kCulledLightCells);
+        pass.reads.push_back(resource::kCulledLightIndices);
+    }
     if (encode_display) {
         // The radiance stays declared for the passes after lighting, which do not run here:
         // created only if read, it is never allocated.
@@ -72,7 +88,6 @@ void addDeferredLightingPass(PassGraph& graph, const FrameContext& frame, unsign
         pass.creates.front().only_if_read = true;
         pass.creates.push_back({resource::kDisplayColor, TextureDesc{PixelFormat::RGBA8}});
     }
-    if (terms) pass.writes.push_back(resource::kTerms);
     pass.execute = [&frame, present, terms, encode_display, light_lists, local_lights,
                     culling](PassResources& res) -> Result<void> {
         ShaderFeatures features = frame.plan.features;

@@ -6,6 +6,7 @@
 // or, where lightingEncodesDisplay, the finished display image instead of the radiance.
 #pragma once
 
+#include "frame/gbuffer_layout.h"
 #include "frame/pass_graph.h"
 #include "passes/readback_pass.h"
 
@@ -40,6 +41,15 @@ inline constexpr const char* kLightIndices = "light.indices";
 inline constexpr const char* kCulledLightCells = "light.cells@light-culling";
 inline constexpr const char* kCulledLightIndices = "light.indices@light-culling";
 }  // namespace resource
+
+// What a pass that lights the G-buffer reads: the layout's attachments present this frame
+// (sampled ones and the depth), the light and material tables, and the shadow maps if any;
+// and those attachments, to bind.
+std::vector<GBufferAttachment> lightingAttachments(const FrameContext& frame);
+std::vector<std::string> lightingReads(const FrameContext& frame);
+// The lighting pass's declaration before a strategy's additions: named "lighting", reading
+// lightingReads, creating and writing the radiance (and for dumps the terms).
+PassDeclaration lightingPassDeclaration(const FrameContext& frame, std::string reason);
 
 // The HDR targets every lighting strategy creates: the radiance, and the dump's terms (one
 // layer each, passes/readback_pass.h's kDumpTerms) when the frame is dumped.
