@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <expected>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -101,19 +102,35 @@ double median(std::vector<double> v) {
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-Result<std::vector<std::size_t>> parseCounts(const std::string& text) {
-    std::vector<std::size_t> out;
+template <typename T>
+using ItemOr = std::expected<T, std::string>;  // an item's value, or what is wrong with it
+
+// A comma-separated list given to `option`: each item through `parse_item`, which returns its
+// value or what is wrong with it; at least one item (`what` names one in the message).
+template <typename T, typename ParseItem>
+Result<std::vector<T>> parseList(const std::string& text, const std::string& option, const std::string& what,
+                                 ParseItem parse_item) {
+    std::vector<T> out;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
+        auto value = parse_item(item);
+        if (!value) return badInput(option + ": " + value.error());
+        out.push_back(std::move(*value));
+    }
+    if (out.empty()) return badInput(option + ": give at least one " + what);
+    return out;
+}
+
+Result<std::vector<std::size_t>> parseCounts(const std::string& text) {
+    const auto parse = [](const std::string& item) -> ItemOr<std::size_t> {
         char* end = nullptr;
         const unsigned long long n = std::strtoull(item.c_str(), &end, 10);
         if (item.empty() || *end != '\0' || n == 0 || n > kMaxLights)
-            return badInput("--lights: '" + item + "' is not a light count in 1.." + std::to_string(kMaxLights));
-        out.push_back(std::size_t(n));
-    }
-    if (out.empty()) return badInput("--lights: give at least one count");
-    return out;
+            return std::unexpected("'" + item + "' is not a light count in 1.." + std::to_string(kMaxLights));
+        return std::size_t(n);
+    };
+    return parseList<std::size_t>(text, "--lights", "count", parse);
 }
 
 // A strategy of --strategies, with tiled's culling where the item names it (tiled/cpu, tiled/gpu).
@@ -123,86 +140,65 @@ struct StrategyItem {
 };
 
 Result<std::vector<StrategyItem>> parseStrategies(const std::string& text) {
-    std::vector<StrategyItem> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
+    const auto parse = [](const std::string& item) -> ItemOr<StrategyItem> {
         // auto: each row renders with what the renderer picks at its light count (as --lighting
         // auto does), and says what that was.
         // tiled/cpu, tiled/gpu: tiled with its lights culled there (--culling).
         if (const std::size_t slash = item.find('/'); slash != std::string::npos) {
             const auto culling = cullingFromName(item.substr(slash + 1));
             if (item.substr(0, slash) != "tiled" || !culling || *culling == LightCulling::Auto)
-                return badInput("--strategies: unknown strategy '" + item +
-                                "' (only tiled names a culling: tiled/cpu or tiled/gpu)");
-            out.push_back({LightingStrategy::Tiled, *culling});
-            continue;
+                return std::unexpected("unknown strategy '" + item +
+                                       "' (only tiled names a culling: tiled/cpu or tiled/gpu)");
+            return StrategyItem{LightingStrategy::Tiled, *culling};
         }
         const auto s = strategyFromName(item);
         if (!s)
-            return badInput("--strategies: unknown strategy '" + item +
-                            "' (auto, forward, deferred-naive, volumes, tiled, tiled/cpu, tiled/gpu, clustered)");
-        out.push_back({*s, LightCulling::Auto});
-    }
-    if (out.empty()) return badInput("--strategies: give at least one strategy");
-    return out;
+            return std::unexpected("unknown strategy '" + item + "' (auto, forward, deferred-naive, volumes, " +
+                                   "tiled, tiled/cpu, tiled/gpu, clustered)");
+        return StrategyItem{*s, LightCulling::Auto};
+    };
+    return parseList<StrategyItem>(text, "--strategies", "strategy", parse);
 }
 
 Result<std::vector<double>> parseCutoffs(const std::string& text) {
-    std::vector<double> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
+    const auto parse = [](const std::string& item) -> ItemOr<double> {
         char* end = nullptr;
         const double eps = std::strtod(item.c_str(), &end);
         if (item.empty() || *end != '\0' || !(eps >= 0.0) || eps >= 1.0)
-            return badInput("--cutoffs: '" + item + "' is not a cutoff EPS in [0, 1)");
-        out.push_back(eps);
-    }
-    if (out.empty()) return badInput("--cutoffs: give at least one EPS");
-    return out;
+            return std::unexpected("'" + item + "' is not a cutoff EPS in [0, 1)");
+        return eps;
+    };
+    return parseList<double>(text, "--cutoffs", "EPS", parse);
 }
 
 Result<std::vector<GBufferLayoutKind>> parseLayouts(const std::string& text) {
-    std::vector<GBufferLayoutKind> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        if (item == "full") out.push_back(GBufferLayoutKind::Full);
-        else if (item == "compact") out.push_back(GBufferLayoutKind::Compact);
-        else return badInput("--layouts: unknown G-buffer layout '" + item + "' (full, compact)");
-    }
-    if (out.empty()) return badInput("--layouts: give at least one layout");
-    return out;
+    const auto parse = [](const std::string& item) -> ItemOr<GBufferLayoutKind> {
+        if (item == "full") return GBufferLayoutKind::Full;
+        if (item == "compact") return GBufferLayoutKind::Compact;
+        return std::unexpected("unknown G-buffer layout '" + item + "' (full, compact)");
+    };
+    return parseList<GBufferLayoutKind>(text, "--layouts", "layout", parse);
 }
 
 Result<std::vector<int>> parseShadowSizes(const std::string& text) {
-    std::vector<int> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
+    const auto parse = [](const std::string& item) -> ItemOr<int> {
         char* end = nullptr;
         const long n = std::strtol(item.c_str(), &end, 10);
         if (item.empty() || *end != '\0' || n < kMinShadowMapSize || n > kMaxShadowMapSize || (n & (n - 1)) != 0)
-            return badInput("--shadow-sizes: '" + item + "' is not a power of two in " +
-                            std::to_string(kMinShadowMapSize) + ".." + std::to_string(kMaxShadowMapSize));
-        out.push_back(int(n));
-    }
-    if (out.empty()) return badInput("--shadow-sizes: give at least one map size");
-    return out;
+            return std::unexpected("'" + item + "' is not a power of two in " + std::to_string(kMinShadowMapSize) +
+                                   ".." + std::to_string(kMaxShadowMapSize));
+        return int(n);
+    };
+    return parseList<int>(text, "--shadow-sizes", "map size", parse);
 }
 
 Result<std::vector<ShadowFilter>> parseShadowFilters(const std::string& text) {
-    std::vector<ShadowFilter> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        if (item == "hard") out.push_back(ShadowFilter::Hard);
-        else if (item == "pcf") out.push_back(ShadowFilter::Pcf);
-        else return badInput("--shadow-filters: unknown filter '" + item + "' (hard, pcf)");
-    }
-    if (out.empty()) return badInput("--shadow-filters: give at least one filter");
-    return out;
+    const auto parse = [](const std::string& item) -> ItemOr<ShadowFilter> {
+        if (item == "hard") return ShadowFilter::Hard;
+        if (item == "pcf") return ShadowFilter::Pcf;
+        return std::unexpected("unknown filter '" + item + "' (hard, pcf)");
+    };
+    return parseList<ShadowFilter>(text, "--shadow-filters", "filter", parse);
 }
 
 // Whether any light of the scene, or any light a generator makes, casts a shadow.
