@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <thread>
 
 namespace gbr {
@@ -117,14 +118,16 @@ Result<LightBins> binLights(const FrameContext& frame, const TileGrid& grid, con
     return bins;
 }
 
-LightCullingStats listStats(const LightBins& bins) {
+// The statistics of the lists from their lengths, one per cell (the CPU's bins, or the
+// compute pass's per-tile counts).
+LightCullingStats listStats(std::span<const std::uint32_t> counts) {
     LightCullingStats stats;
-    stats.cells = bins.cellCount();
+    stats.cells = counts.size();
     std::size_t occupied = 0;
-    for (std::size_t c = 0; c < bins.cellCount(); ++c) {
-        stats.listed_pairs += bins.counts[c];
-        stats.max_list = std::max<std::size_t>(stats.max_list, bins.counts[c]);
-        occupied += bins.counts[c] > 0;
+    for (std::uint32_t n : counts) {
+        stats.listed_pairs += n;
+        stats.max_list = std::max<std::size_t>(stats.max_list, n);
+        occupied += n > 0;
     }
     stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
     return stats;
@@ -213,7 +216,7 @@ void addCullingPass(PassGraph& graph, const FrameContext& frame, bool clustered,
         ClusterGrid clusters{grid, frame.options.cluster_slices, 1.0, 2.0};
         auto bins = binLights(frame, grid, depths, clustered ? &clusters : nullptr, out);
         if (!bins) return std::unexpected(bins.error());
-        out.stats = listStats(*bins);
+        out.stats = listStats(bins->counts);
         out.stats.culling = LightCulling::Cpu;
         if (auto ok = uploadLists(*bins, frame.plan.lights.unboundedEnd(), res.writableTable(resource::kCulledLightCells),
                                   res.writableTable(resource::kCulledLightIndices));
@@ -287,17 +290,8 @@ void addGpuTiledLightingPass(PassGraph& graph, const FrameContext& frame, LightC
         // for anyway.
         std::vector<std::uint32_t> listed(tiles);
         glGetNamedBufferSubData(out.tile_listed.id(), 0, GLsizeiptr(tiles * 4), listed.data());
-        LightCullingStats stats;
-        stats.culling = LightCulling::Gpu;
-        stats.cells = tiles;
-        std::size_t occupied = 0;
-        for (std::uint32_t n : listed) {
-            stats.listed_pairs += n;
-            stats.max_list = std::max<std::size_t>(stats.max_list, n);
-            occupied += n > 0;
-        }
-        stats.average_list = occupied ? double(stats.listed_pairs) / double(occupied) : 0.0;
-        out.stats = stats;
+        out.stats = listStats(listed);
+        out.stats.culling = LightCulling::Gpu;
         return {};
     };
     graph.addPass(std::move(pass));

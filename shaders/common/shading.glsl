@@ -449,10 +449,8 @@ void addReachingLights(uint kind, Surface s, GpuMaterial m, inout LightingTerms 
 #if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
     addReachingLightsIn(kind, lightsBegin(kind), castingEnd(kind), s, m, terms, true);
     addReachingLightsIn(kind, castingEnd(kind), lightsEnd(kind), s, m, terms, false);
-#elif defined(GBR_HAS_SHADOWS)
+#else  // without GBR_HAS_SHADOWS there is no lookup to compile in or out
     addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, true);
-#else
-    addReachingLightsIn(kind, lightsBegin(kind), lightsEnd(kind), s, m, terms, false);
 #endif
 }
 
@@ -462,10 +460,8 @@ void addDirectionalLightsOfKind(Surface s, GpuMaterial m, inout LightingTerms te
 #if defined(GBR_HAS_SHADOWS) && defined(GBR_HAS_UNSHADOWED)
     addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), castingEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
     addDirectionalLights(castingEnd(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
-#elif defined(GBR_HAS_SHADOWS)
+#else  // without GBR_HAS_SHADOWS there is no lookup to compile in or out
     addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, true);
-#else
-    addDirectionalLights(lightsBegin(GBR_LIGHT_DIRECTIONAL), lightsEnd(GBR_LIGHT_DIRECTIONAL), s, m, terms, false);
 #endif
 }
 #endif
